@@ -1,0 +1,50 @@
+cmake_minimum_required(VERSION 3.22)
+project(toyrun VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+# Every binary and the OpenImageIO plugin land in one folder, so the plugin is found beside the
+# executable that opens it.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(TOYRUN_BUILD_TESTS "Build the tests" ON)
+option(TOYRUN_BUILD_VIEWER "Build the GLFW viewer" ON)
+option(TOYRUN_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
+# Debian's OpenImageIO CMake config names a missing /usr/include/opencv4; pkg-config works.
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+find_package(glslang CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
+find_package(Threads REQUIRED)
+if(TOYRUN_BUILD_VIEWER)
+  find_package(glfw3 CONFIG REQUIRED)
+endif()
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+if(TOYRUN_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+
+add_subdirectory(runner/core)
+add_subdirectory(runner/cli)
+if(TOYRUN_BUILD_VIEWER)
+  add_subdirectory(runner/viewer)
+endif()
+if(TOYRUN_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

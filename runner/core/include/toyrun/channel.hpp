@@ -1,0 +1,61 @@
+// What may be bound to iChannel0..3, and how it is sampled. Shared by the in-file directives,
+// the CLI's --channelN flags and the golden manifest.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+
+#include "toyrun/result.hpp"
+
+namespace toyrun {
+
+inline constexpr int kChannelCount = 4;
+
+enum class ChannelType {
+  kNone,       // empty channel: declared sampler2D, reads black
+  kTexture2D,  // an image file or a built-in 2D texture
+  kCubeMap,    // six faces (files, a folder, or a built-in)
+  kBuffer,     // another pass of the pass graph (Buffers A-D)
+  kKeyboard,   // the 256x3 keyboard texture
+};
+const char* to_string(ChannelType type);
+
+enum class Filter { kNearest, kLinear, kMipmap };
+enum class Wrap { kClamp, kRepeat };
+const char* to_string(Filter filter);
+const char* to_string(Wrap wrap);
+
+// Shadertoy's sampler. Defaults are the site's defaults for an image texture.
+struct Sampler {
+  Filter filter = Filter::kMipmap;
+  Wrap wrap = Wrap::kRepeat;
+  bool vflip = true;
+};
+
+// One channel as configured (not yet loaded).
+struct ChannelSpec {
+  ChannelType type = ChannelType::kNone;
+  // For files: the resolved path. A cube map path may hold "{}" (replaced by each face's name)
+  // or name a folder holding six faces. Built-ins are "builtin://NAME" (see builtin_assets.hpp).
+  std::string source;
+  std::optional<Filter> filter;  // unset: the type's default (buffers nearest, else mipmap)
+  std::optional<Wrap> wrap;      // unset: repeat (buffers clamp)
+  std::optional<bool> vflip;     // unset: true for files and cube maps; never for buffers
+  // Where it was configured, for messages: "shader.glsl:3" or "--channel0".
+  std::string origin;
+
+  bool empty() const { return type == ChannelType::kNone; }
+  Sampler sampler() const;  // the effective sampler, defaults applied
+};
+
+using ChannelSpecs = std::array<ChannelSpec, kChannelCount>;
+
+// Parses a --channelN value: "PATH[,key=value...]" with keys type=2d|cube|keyboard,
+// filter=nearest|linear|mipmap, wrap=clamp|repeat, vflip=true|false. PATH may be
+// "builtin://sky" etc. A PATH holding "{}" or naming a folder implies type=cube.
+// `base_dir` resolves relative paths (the CLI passes the working directory).
+Result<ChannelSpec> parse_channel_flag(const std::string& value, const std::string& base_dir,
+                                       const std::string& origin);
+
+}  // namespace toyrun

@@ -1,0 +1,34 @@
+// Image files. PNG goes through libspng directly (every render and golden takes this path, and it
+// keeps process start-up fast); every other format (JPEG, EXR, HDR, TIFF...) goes through
+// OpenImageIO, which lives in a plugin (libtoyrun_oiio.so) opened on first use.
+#pragma once
+
+#include <string>
+
+#include "toyrun/image.hpp"
+#include "toyrun/result.hpp"
+
+namespace toyrun {
+
+enum class ReadAs { kNative, kRGBA8, kRGBA32F };
+
+// Reads any supported file as RGBA (gray and RGB are expanded, alpha 1). kNative gives RGBA8 for
+// 8-bit files and RGBA32F for anything deeper or floating point. Errors: ErrorKind::kInput
+// naming the path.
+Result<Image> read_image(const std::string& path, ReadAs as = ReadAs::kNative);
+
+// Writes by extension (.png: RGBA8, 16-bit never; .exr/.hdr/.tif...: through OpenImageIO,
+// floats kept). Atomic: written to a temporary file in the same folder, then renamed, so a
+// reader never sees a half-written file and a failure leaves the old file in place.
+Status write_image(const std::string& path, const Image& image);
+
+// True when the extension is handled without OpenImageIO.
+bool is_direct_format(const std::string& path);
+
+// Whether the OpenImageIO plugin was loaded in this process (for tests and --stats).
+bool oiio_plugin_loaded();
+
+// Writes `bytes` to `path` atomically (temp file + rename). Used for every output file.
+Status write_file_atomic(const std::string& path, const std::string& bytes);
+
+}  // namespace toyrun

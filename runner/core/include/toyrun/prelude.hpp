@@ -1,0 +1,48 @@
+// Wraps user code the way shadertoy.com does: version, precision, HW_PERFORMANCE, the uniforms
+// in the site's order, the channel samplers (samplerCube for cube maps, sampler2D otherwise),
+// the mainImage prototype and main() itself, then `#line 1` and the user's code (Common first).
+// Because main() is compiled before the user's code, user macros cannot break the wrapper.
+#pragma once
+
+#include <array>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "toyrun/channel.hpp"
+#include "toyrun/source.hpp"
+
+namespace toyrun {
+
+enum class PassKind { kImage, kBuffer, kCubeMap };
+const char* to_string(PassKind kind);
+
+struct Define {
+  std::string name;
+  std::string value;  // empty: `#define NAME`
+};
+
+struct PreludeOptions {
+  PassKind pass = PassKind::kImage;
+  std::array<ChannelType, kChannelCount> channel_types{};  // kNone declares sampler2D
+  std::vector<Define> defines;  // -D NAME=VALUE, emitted before `#line 1` so they stay out of
+                                // the user's line numbers
+};
+
+struct WrappedSource {
+  std::string text;      // the full fragment shader, starting with "#version 300 es"
+  int user_first_line;   // line of `text` holding the user's line 1 (right after `#line 1`)
+  LineMap line_map;      // the user's region: line i after `#line 1` -> file/line
+};
+
+// `common` may be empty. The user's region is common's lines followed by code's lines.
+WrappedSource wrap_source(const LoadedSource& code, const LoadedSource* common,
+                          const PreludeOptions& options);
+
+// The vertex shader that draws the full-screen triangle (no attributes, gl_VertexID).
+const char* fullscreen_vertex_shader();
+
+// Parses "NAME=VALUE" or "NAME" (a -D flag). Names must be GLSL identifiers.
+Result<Define> parse_define(const std::string& flag);
+
+}  // namespace toyrun

@@ -1,0 +1,1 @@
+extern "C" int toyrun_oiio_placeholder() { return 0; }

@@ -1,0 +1,5 @@
+file(GLOB viewer_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(FILTER viewer_sources EXCLUDE REGEX "_test\\.cpp$")
+add_library(toyrun_viewer STATIC ${viewer_sources})
+target_include_directories(toyrun_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(toyrun_viewer PUBLIC toyrun_core PRIVATE glfw)

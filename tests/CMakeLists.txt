@@ -1,0 +1,1 @@
+# GL and golden tests are registered here (labels: gl, golden).
