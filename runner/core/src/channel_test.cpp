@@ -1,0 +1,179 @@
+#include "toyrun/channel.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "toyrun/builtin_names.hpp"
+
+namespace toyrun {
+namespace {
+
+ChannelSpec of_type(ChannelType type) {
+  ChannelSpec spec;
+  spec.type = type;
+  return spec;
+}
+
+Result<ChannelSpec> flag(const std::string& value) {
+  return parse_channel_flag(value, "/base", "--channel0");
+}
+
+TEST(ChannelNames, ToString) {
+  EXPECT_STREQ(to_string(ChannelType::kNone), "none");
+  EXPECT_STREQ(to_string(ChannelType::kTexture2D), "2d");
+  EXPECT_STREQ(to_string(ChannelType::kCubeMap), "cube");
+  EXPECT_STREQ(to_string(ChannelType::kBuffer), "buffer");
+  EXPECT_STREQ(to_string(ChannelType::kKeyboard), "keyboard");
+  EXPECT_STREQ(to_string(Filter::kNearest), "nearest");
+  EXPECT_STREQ(to_string(Filter::kLinear), "linear");
+  EXPECT_STREQ(to_string(Filter::kMipmap), "mipmap");
+  EXPECT_STREQ(to_string(Wrap::kClamp), "clamp");
+  EXPECT_STREQ(to_string(Wrap::kRepeat), "repeat");
+}
+
+TEST(ChannelBuiltins, KnownNamesAndTheirTypes) {
+  EXPECT_EQ(builtin_channel_type("builtin://sky"), ChannelType::kCubeMap);
+  EXPECT_EQ(builtin_channel_type("builtin://faces"), ChannelType::kCubeMap);
+  EXPECT_EQ(builtin_channel_type("builtin://noise"), ChannelType::kTexture2D);
+  EXPECT_EQ(builtin_channel_type("builtin://checker"), ChannelType::kTexture2D);
+  EXPECT_EQ(builtin_channel_type("builtin://nope"), std::nullopt);
+  EXPECT_EQ(builtin_channel_type("sky"), std::nullopt);
+  EXPECT_TRUE(is_builtin_source("builtin://nope"));
+  EXPECT_FALSE(is_builtin_source("file://a.png"));
+  EXPECT_NE(known_builtin_names().find("builtin://faces"), std::string::npos);
+}
+
+TEST(ChannelSampler, DefaultsPerType) {
+  ChannelSpec tex = of_type(ChannelType::kTexture2D);
+  Sampler s = tex.sampler();
+  EXPECT_EQ(s.filter, Filter::kMipmap);
+  EXPECT_EQ(s.wrap, Wrap::kRepeat);
+  EXPECT_TRUE(s.vflip);
+
+  ChannelSpec cube = of_type(ChannelType::kCubeMap);
+  EXPECT_EQ(cube.sampler().filter, Filter::kMipmap);
+  EXPECT_TRUE(cube.sampler().vflip);
+
+  ChannelSpec buffer = of_type(ChannelType::kBuffer);
+  s = buffer.sampler();
+  EXPECT_EQ(s.filter, Filter::kNearest);
+  EXPECT_EQ(s.wrap, Wrap::kClamp);
+  EXPECT_FALSE(s.vflip);
+
+  ChannelSpec keyboard = of_type(ChannelType::kKeyboard);
+  s = keyboard.sampler();
+  EXPECT_EQ(s.filter, Filter::kNearest);
+  EXPECT_EQ(s.wrap, Wrap::kClamp);
+  EXPECT_FALSE(s.vflip);
+}
+
+TEST(ChannelSampler, OverridesApplyButBuffersNeverFlip) {
+  ChannelSpec tex = of_type(ChannelType::kTexture2D);
+  tex.filter = Filter::kLinear;
+  tex.wrap = Wrap::kClamp;
+  tex.vflip = false;
+  EXPECT_EQ(tex.sampler().filter, Filter::kLinear);
+  EXPECT_EQ(tex.sampler().wrap, Wrap::kClamp);
+  EXPECT_FALSE(tex.sampler().vflip);
+
+  ChannelSpec buffer = of_type(ChannelType::kBuffer);
+  buffer.filter = Filter::kMipmap;
+  buffer.wrap = Wrap::kRepeat;
+  buffer.vflip = true;
+  EXPECT_EQ(buffer.sampler().filter, Filter::kMipmap);
+  EXPECT_EQ(buffer.sampler().wrap, Wrap::kRepeat);
+  EXPECT_FALSE(buffer.sampler().vflip);
+}
+
+TEST(ChannelFlag, PlainPathIsResolvedAgainstBaseDir) {
+  Result<ChannelSpec> r = flag("tex/a.png");
+  ASSERT_TRUE(r.ok()) << r.error().format();
+  EXPECT_EQ(r->type, ChannelType::kTexture2D);
+  EXPECT_EQ(r->source, "/base/tex/a.png");
+  EXPECT_EQ(r->origin, "--channel0");
+  EXPECT_FALSE(r->filter.has_value());
+  EXPECT_FALSE(r->wrap.has_value());
+  EXPECT_FALSE(r->vflip.has_value());
+  EXPECT_EQ(flag("../up/a.png")->source, "/up/a.png");
+  EXPECT_EQ(flag("/abs/a.png")->source, "/abs/a.png");
+}
+
+TEST(ChannelFlag, Options) {
+  Result<ChannelSpec> r = flag("a.png,filter=nearest,wrap=clamp,vflip=false");
+  ASSERT_TRUE(r.ok()) << r.error().format();
+  EXPECT_EQ(r->filter, Filter::kNearest);
+  EXPECT_EQ(r->wrap, Wrap::kClamp);
+  EXPECT_EQ(r->vflip, false);
+  r = flag("a.png, FILTER=Mipmap , wrap=Repeat,vflip=TRUE");
+  ASSERT_TRUE(r.ok()) << r.error().format();
+  EXPECT_EQ(r->filter, Filter::kMipmap);
+  EXPECT_EQ(r->wrap, Wrap::kRepeat);
+  EXPECT_EQ(r->vflip, true);
+  r = flag("a.png,filter=linear");
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(r->filter, Filter::kLinear);
+}
+
+TEST(ChannelFlag, TypesImpliedAndExplicit) {
+  EXPECT_EQ(flag("sky_{}.png")->type, ChannelType::kCubeMap);
+  EXPECT_EQ(flag("sky.png,type=cube")->type, ChannelType::kCubeMap);
+  EXPECT_EQ(flag("sky.png,type=texture")->type, ChannelType::kTexture2D);
+  EXPECT_EQ(flag("sky_{}.png,type=2d")->type, ChannelType::kTexture2D);
+  Result<ChannelSpec> folder = parse_channel_flag("source/lib", TOYRUN_TEST_DATA_DIR, "--channel1");
+  ASSERT_TRUE(folder.ok());
+  EXPECT_EQ(folder->type, ChannelType::kCubeMap);
+  Result<ChannelSpec> kb = flag("keyboard");
+  ASSERT_TRUE(kb.ok());
+  EXPECT_EQ(kb->type, ChannelType::kKeyboard);
+  EXPECT_EQ(flag("keyboard,type=keyboard")->type, ChannelType::kKeyboard);
+}
+
+TEST(ChannelFlag, BuiltinsAreNotResolved) {
+  Result<ChannelSpec> r = flag("builtin://sky");
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(r->source, "builtin://sky");
+  EXPECT_EQ(r->type, ChannelType::kCubeMap);
+  r = flag("builtin://noise,filter=nearest");
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(r->type, ChannelType::kTexture2D);
+  EXPECT_EQ(r->filter, Filter::kNearest);
+}
+
+TEST(ChannelFlag, UnknownKeyMessage) {
+  Result<ChannelSpec> r = flag("a.png,fliter=nearest");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().kind, ErrorKind::kUsage);
+  EXPECT_EQ(r.error().message,
+            "--channel0: unknown key 'fliter' (expected type, filter, wrap, vflip)");
+}
+
+TEST(ChannelFlag, Errors) {
+  struct Case {
+    std::string value;
+    std::string word;  // expected in the message
+  };
+  const Case cases[] = {
+      {"a.png,filter=cubic", "cubic"},
+      {"a.png,wrap=mirror", "mirror"},
+      {"a.png,vflip=maybe", "maybe"},
+      {"a.png,type=volume", "volume"},
+      {"a.png,nearest", "key=value"},
+      {",filter=nearest", "missing path"},
+      {"", "missing path"},
+      {"builtin://nope", "unknown built-in"},
+      {"builtin://noise,type=cube", "builtin://noise"},
+      {"a.png,type=keyboard", "keyboard"},
+      {"keyboard,type=cube", "keyboard"},
+  };
+  for (const Case& c : cases) {
+    Result<ChannelSpec> r = parse_channel_flag(c.value, "/base", "--channel2");
+    ASSERT_FALSE(r.ok()) << c.value;
+    EXPECT_EQ(r.error().kind, ErrorKind::kUsage) << c.value;
+    EXPECT_EQ(r.error().message.rfind("--channel2: ", 0), 0u) << r.error().message;
+    EXPECT_NE(r.error().message.find(c.word), std::string::npos) << r.error().message;
+  }
+}
+
+}  // namespace
+}  // namespace toyrun

@@ -1,0 +1,3 @@
+float a1;
+#include "b.glsl"
+float a3;

@@ -1,0 +1,2 @@
+float b1;
+#iChannel1 "../cube/sky_{}.png"
