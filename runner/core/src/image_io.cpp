@@ -1,0 +1,370 @@
+// Image files: PNG through libspng, every other format through the OpenImageIO plugin
+// (libtoyrun_oiio.so, see oiio_plugin_abi.h), and the atomic temp-file-and-rename writer that
+// every output goes through.
+#include "toyrun/image_io.hpp"
+
+#include <dlfcn.h>
+#include <fcntl.h>
+#include <spng.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "oiio_plugin_abi.h"
+
+namespace toyrun {
+namespace {
+
+// zlib level 1 with the Paeth filter only. Measured (spng 0.7.3, one core) on a smooth
+// shader-like image: 800x450 level 1 18 ms vs level 6 35 ms with spng's all-filters heuristic,
+// 8 ms vs 25 ms with Paeth only; 1920x1080: 96 vs 164 ms (all), 38 vs 103 ms (Paeth). On noise
+// level 6 is 4-5x slower and no smaller. Level 1 files are ~1.7x larger on smooth images, and
+// Paeth-only costs ~8% size on noise only. Renders are written far more often than archived.
+constexpr int kPngCompressionLevel = 1;
+constexpr int kPngFilterChoice = SPNG_FILTER_CHOICE_PAETH;
+constexpr uint32_t kMaxPngDimension = 1u << 15;
+constexpr const char* kPluginFileName = "libtoyrun_oiio.so";
+constexpr unsigned char kPngSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+
+std::string quoted(const std::string& path) { return "'" + path + "'"; }
+
+Error input_error(std::string message) { return make_error(ErrorKind::kInput, std::move(message)); }
+
+std::string errno_text(int error) { return std::strerror(error); }
+
+std::string lower_extension(const std::string& path) {
+  size_t slash = path.find_last_of('/');
+  size_t dot = path.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+  std::string ext = path.substr(dot + 1);
+  for (char& c : ext) c = static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
+  return ext;
+}
+
+Status check_image(const std::string& path, const Image& image) {
+  if (image.empty()) return input_error("cannot write " + quoted(path) + ": the image is empty");
+  if (image.bytes.size() != image.row_bytes() * static_cast<size_t>(image.height)) {
+    return input_error("cannot write " + quoted(path) + ": pixel data does not match its size");
+  }
+  return Status::success();
+}
+
+// ---------------------------------------------------------------------------------------------
+// Atomic writing.
+
+struct TempFile {
+  std::string path;
+  int fd = -1;
+};
+
+// Creates `.<name>.tmp.<pid>.<random>` beside `path`, exclusively.
+Result<TempFile> create_temp_beside(const std::string& path) {
+  size_t slash = path.find_last_of('/');
+  std::string dir = slash == std::string::npos ? "" : path.substr(0, slash + 1);
+  std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+  if (name.empty()) return input_error("cannot write " + quoted(path) + ": not a file name");
+  uint64_t seed =
+      static_cast<uint64_t>(std::chrono::steady_clock::now().time_since_epoch().count()) ^
+      reinterpret_cast<uintptr_t>(&seed);
+  for (int attempt = 0; attempt < 32; ++attempt) {
+    seed = seed * 6364136223846793005ull + 1442695040888963407ull;  // PCG step
+    char suffix[64];
+    std::snprintf(suffix, sizeof suffix, ".tmp.%ld.%08x", static_cast<long>(getpid()),
+                  static_cast<unsigned>(seed >> 32));
+    TempFile temp{dir + "." + name + suffix, -1};
+    temp.fd = open(temp.path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (temp.fd >= 0) return temp;
+    if (errno != EEXIST) {
+      return input_error("cannot write " + quoted(path) + ": " + errno_text(errno));
+    }
+  }
+  return input_error("cannot write " + quoted(path) + ": cannot create a unique temporary file");
+}
+
+// Renames `temp` over `path`; removes `temp` when that fails.
+Status commit_temp(const std::string& temp, const std::string& path) {
+  if (std::rename(temp.c_str(), path.c_str()) != 0) {
+    int error = errno;
+    unlink(temp.c_str());
+    return input_error("cannot write " + quoted(path) + ": " + errno_text(error));
+  }
+  return Status::success();
+}
+
+Status write_bytes_atomic(const std::string& path, const void* data, size_t size) {
+  Result<TempFile> temp = create_temp_beside(path);
+  if (!temp) return std::move(temp).error();
+  const char* p = static_cast<const char*>(data);
+  size_t left = size;
+  int error = 0;
+  while (left > 0) {
+    ssize_t n = write(temp->fd, p, left);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      error = errno;
+      break;
+    }
+    p += n;
+    left -= static_cast<size_t>(n);
+  }
+  if (close(temp->fd) != 0 && error == 0) error = errno;
+  if (error != 0) {
+    unlink(temp->path.c_str());
+    return input_error("cannot write " + quoted(path) + ": " + errno_text(error));
+  }
+  return commit_temp(temp->path, path);
+}
+
+// ---------------------------------------------------------------------------------------------
+// PNG through libspng.
+
+struct SpngDeleter {
+  void operator()(spng_ctx* ctx) const { spng_ctx_free(ctx); }
+};
+using SpngContext = std::unique_ptr<spng_ctx, SpngDeleter>;
+
+Error png_error(const std::string& path, int code) {
+  return input_error("unsupported or corrupt PNG " + quoted(path) + ": " + spng_strerror(code));
+}
+
+Result<Image> decode_png(const std::string& path, const std::string& file, ReadAs as) {
+  SpngContext ctx(spng_ctx_new(0));
+  if (!ctx) return input_error("cannot read " + quoted(path) + ": out of memory");
+  int r = spng_set_image_limits(ctx.get(), kMaxPngDimension, kMaxPngDimension);
+  if (r == 0) r = spng_set_png_buffer(ctx.get(), file.data(), file.size());
+  spng_ihdr ihdr{};
+  if (r == 0) r = spng_get_ihdr(ctx.get(), &ihdr);
+  if (r != 0) return png_error(path, r);
+  const int width = static_cast<int>(ihdr.width), height = static_cast<int>(ihdr.height);
+  const size_t values = static_cast<size_t>(width) * height * 4;
+
+  if (ihdr.bit_depth == 16) {
+    std::vector<uint16_t> wide(values);  // host order
+    r = spng_decode_image(ctx.get(), wide.data(), values * 2, SPNG_FMT_RGBA16, SPNG_DECODE_TRNS);
+    if (r != 0) return png_error(path, r);
+    if (as == ReadAs::kRGBA8) {
+      Image image = Image::make(width, height, PixelFormat::kRGBA8);
+      for (size_t i = 0; i < values; ++i) {
+        image.bytes[i] = static_cast<uint8_t>((wide[i] * 255u + 32767u) / 65535u);
+      }
+      return image;
+    }
+    Image image = Image::make(width, height, PixelFormat::kRGBA32F);
+    float* out = image.floats();
+    for (size_t i = 0; i < values; ++i) out[i] = wide[i] / 65535.0f;
+    return image;
+  }
+  Image image = Image::make(width, height, PixelFormat::kRGBA8);
+  r = spng_decode_image(ctx.get(), image.bytes.data(), values, SPNG_FMT_RGBA8, SPNG_DECODE_TRNS);
+  if (r != 0) return png_error(path, r);
+  if (as == ReadAs::kRGBA32F) return image.to_rgba32f();
+  return image;
+}
+
+Status write_png(const std::string& path, const Image& rgba8) {
+  SpngContext ctx(spng_ctx_new(SPNG_CTX_ENCODER));
+  if (!ctx) return input_error("cannot write " + quoted(path) + ": out of memory");
+  spng_ihdr ihdr{};
+  ihdr.width = static_cast<uint32_t>(rgba8.width);
+  ihdr.height = static_cast<uint32_t>(rgba8.height);
+  ihdr.bit_depth = 8;
+  ihdr.color_type = SPNG_COLOR_TYPE_TRUECOLOR_ALPHA;
+  int r = spng_set_option(ctx.get(), SPNG_ENCODE_TO_BUFFER, 1);
+  if (r == 0) r = spng_set_option(ctx.get(), SPNG_IMG_COMPRESSION_LEVEL, kPngCompressionLevel);
+  if (r == 0) r = spng_set_option(ctx.get(), SPNG_FILTER_CHOICE, kPngFilterChoice);
+  if (r == 0) r = spng_set_ihdr(ctx.get(), &ihdr);
+  if (r == 0) {
+    r = spng_encode_image(ctx.get(), rgba8.bytes.data(), rgba8.bytes.size(), SPNG_FMT_PNG,
+                          SPNG_ENCODE_FINALIZE);
+  }
+  size_t size = 0;
+  void* png = r == 0 ? spng_get_png_buffer(ctx.get(), &size, &r) : nullptr;
+  if (png == nullptr) {
+    return input_error("cannot encode PNG " + quoted(path) + ": " + spng_strerror(r));
+  }
+  Status status = write_bytes_atomic(path, png, size);
+  std::free(png);
+  return status;
+}
+
+// ---------------------------------------------------------------------------------------------
+// The OpenImageIO plugin: the one process-wide handle, loaded on first use.
+
+struct OiioPlugin {
+  std::once_flag once;
+  std::atomic<bool> loaded{false};
+  std::string error;  // why loading failed
+  ToyrunOiioReadFn read = nullptr;
+  ToyrunOiioWriteFn write = nullptr;
+  ToyrunOiioFreeFn free = nullptr;
+};
+
+OiioPlugin& plugin_state() {
+  static OiioPlugin plugin;  // constructing it loads nothing
+  return plugin;
+}
+
+std::string exe_dir() {
+  char buffer[4096];
+  ssize_t n = readlink("/proc/self/exe", buffer, sizeof buffer - 1);
+  if (n <= 0) return "";
+  std::string exe(buffer, static_cast<size_t>(n));
+  size_t slash = exe.find_last_of('/');
+  return slash == std::string::npos ? "" : exe.substr(0, slash);
+}
+
+std::vector<std::string> plugin_candidates() {
+  if (const char* env = std::getenv("TOYRUN_OIIO_PLUGIN"); env != nullptr && *env != '\0') {
+    return {env};
+  }
+  std::string dir = exe_dir();
+  if (dir.empty()) return {};
+  return {dir + "/" + kPluginFileName, dir + "/../lib/toyrun/" + kPluginFileName};
+}
+
+// Fills `plugin` from the first candidate that opens; returns an empty string or the reason.
+std::string open_plugin(OiioPlugin& plugin) {
+  std::string tried;
+  for (const std::string& candidate : plugin_candidates()) {
+    void* handle = dlopen(candidate.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (handle == nullptr) {
+      const char* why = dlerror();
+      tried += "\n  " + candidate + ": " + (why != nullptr ? why : "cannot open");
+      continue;
+    }
+    auto version =
+        reinterpret_cast<ToyrunOiioAbiVersionFn>(dlsym(handle, "toyrun_oiio_abi_version"));
+    plugin.read = reinterpret_cast<ToyrunOiioReadFn>(dlsym(handle, "toyrun_oiio_read"));
+    plugin.write = reinterpret_cast<ToyrunOiioWriteFn>(dlsym(handle, "toyrun_oiio_write"));
+    plugin.free = reinterpret_cast<ToyrunOiioFreeFn>(dlsym(handle, "toyrun_oiio_free"));
+    if (version == nullptr || plugin.read == nullptr || plugin.write == nullptr ||
+        plugin.free == nullptr) {
+      tried += "\n  " + candidate + ": missing toyrun_oiio_* symbols";
+    } else if (int v = version(); v != TOYRUN_OIIO_ABI_VERSION) {
+      tried += "\n  " + candidate + ": plugin ABI version " + std::to_string(v) + ", expected " +
+               std::to_string(TOYRUN_OIIO_ABI_VERSION);
+    } else {
+      return "";  // the handle stays open for the life of the process
+    }
+    dlclose(handle);
+  }
+  if (tried.empty()) tried = "\n  (no candidate path: /proc/self/exe is unreadable)";
+  return std::string("the OpenImageIO plugin ") + kPluginFileName +
+         " could not be loaded (set TOYRUN_OIIO_PLUGIN to its path); tried:" + tried;
+}
+
+Result<const OiioPlugin*> load_plugin() {
+  OiioPlugin& plugin = plugin_state();
+  std::call_once(plugin.once, [&plugin] {
+    plugin.error = open_plugin(plugin);
+    plugin.loaded.store(plugin.error.empty(), std::memory_order_release);
+  });
+  if (!plugin.loaded.load(std::memory_order_acquire)) return input_error(plugin.error);
+  return &plugin;
+}
+
+std::string take_plugin_error(const OiioPlugin& plugin, char* error) {
+  std::string message = error != nullptr ? error : "unknown error";
+  plugin.free(error);
+  return message;
+}
+
+Result<Image> read_with_plugin(const std::string& path, ReadAs as) {
+  Result<const OiioPlugin*> plugin = load_plugin();
+  if (!plugin) return input_error("cannot read " + quoted(path) + ": " + plugin.error().message);
+  // Native, then converted here, so that float -> 8-bit rounds exactly as Image::to_rgba8.
+  const int32_t want = as == ReadAs::kRGBA32F ? kToyrunOiioWantRgba32f : kToyrunOiioWantNative;
+  ToyrunOiioImage raw{};
+  char* error = nullptr;
+  if ((*plugin)->read(path.c_str(), want, &raw, &error) != 0) {
+    return input_error("cannot read " + quoted(path) + ": " + take_plugin_error(**plugin, error));
+  }
+  const PixelFormat format =
+      raw.pixels == kToyrunOiioRgba32f ? PixelFormat::kRGBA32F : PixelFormat::kRGBA8;
+  Image image = Image::make(raw.width, raw.height, format);
+  if (!image.bytes.empty()) std::memcpy(image.bytes.data(), raw.data, image.bytes.size());
+  (*plugin)->free(raw.data);
+  if (as == ReadAs::kRGBA8 && format == PixelFormat::kRGBA32F) return image.to_rgba8();
+  return image;
+}
+
+Status write_with_plugin(const std::string& path, const Image& image) {
+  Result<const OiioPlugin*> plugin = load_plugin();
+  if (!plugin) return input_error("cannot write " + quoted(path) + ": " + plugin.error().message);
+  Result<TempFile> temp = create_temp_beside(path);
+  if (!temp) return std::move(temp).error();
+  close(temp->fd);  // the name is reserved; the plugin rewrites the file
+  const int32_t pixels =
+      image.format == PixelFormat::kRGBA32F ? kToyrunOiioRgba32f : kToyrunOiioRgba8;
+  char* error = nullptr;
+  if ((*plugin)->write(temp->path.c_str(), path.c_str(), image.width, image.height, pixels,
+                       image.bytes.data(), &error) != 0) {
+    unlink(temp->path.c_str());
+    return input_error("cannot write " + quoted(path) + ": " + take_plugin_error(**plugin, error));
+  }
+  return commit_temp(temp->path, path);
+}
+
+}  // namespace
+
+Result<Image> read_image(const std::string& path, ReadAs as) {
+  FILE* file = std::fopen(path.c_str(), "rb");
+  if (file == nullptr) return input_error("cannot open " + quoted(path) + ": " + errno_text(errno));
+  unsigned char head[8] = {};
+  size_t got = std::fread(head, 1, sizeof head, file);
+  bool is_png = got == sizeof head && std::memcmp(head, kPngSignature, sizeof head) == 0;
+  if (!is_png && !is_direct_format(path)) {
+    std::fclose(file);
+    return read_with_plugin(path, as);
+  }
+  std::string bytes(reinterpret_cast<const char*>(head), got);
+  char buffer[1 << 16];
+  int error = 0;
+  while (true) {
+    size_t n = std::fread(buffer, 1, sizeof buffer, file);
+    bytes.append(buffer, n);
+    if (n < sizeof buffer) {
+      if (std::ferror(file)) error = errno != 0 ? errno : EIO;
+      break;
+    }
+  }
+  std::fclose(file);
+  if (error != 0) return input_error("cannot read " + quoted(path) + ": " + errno_text(error));
+  if (!is_png) {
+    return input_error("unsupported or corrupt PNG " + quoted(path) + ": not a PNG file");
+  }
+  return decode_png(path, bytes, as);
+}
+
+Status write_image(const std::string& path, const Image& image) {
+  if (Status ok = check_image(path, image); !ok) return ok;
+  if (is_direct_format(path)) {
+    if (image.format == PixelFormat::kRGBA8) return write_png(path, image);
+    return write_png(path, image.to_rgba8());
+  }
+  if (lower_extension(path).empty()) {
+    return input_error("cannot write " + quoted(path) +
+                       ": no file extension to choose an image format");
+  }
+  return write_with_plugin(path, image);
+}
+
+bool is_direct_format(const std::string& path) { return lower_extension(path) == "png"; }
+
+bool oiio_plugin_loaded() { return plugin_state().loaded.load(std::memory_order_acquire); }
+
+Status write_file_atomic(const std::string& path, const std::string& bytes) {
+  return write_bytes_atomic(path, bytes.data(), bytes.size());
+}
+
+}  // namespace toyrun
