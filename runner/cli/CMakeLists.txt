@@ -1,7 +1,7 @@
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(FILTER cli_sources EXCLUDE REGEX "_test\\.cpp$")
 add_executable(toyrun ${cli_sources})
 target_link_libraries(toyrun PRIVATE toyrun_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_definitions(toyrun PRIVATE TOYRUN_VERSION_STRING="${PROJECT_VERSION}")
 if(TOYRUN_BUILD_VIEWER)
   target_link_libraries(toyrun PRIVATE toyrun_viewer)
   target_compile_definitions(toyrun PRIVATE TOYRUN_HAVE_VIEWER=1)

@@ -1,1 +1,32 @@
-int main() { return 0; }
+// toyrun: a Shadertoy-compatible GLSL runner. Each subcommand lives in its own cmd_*.cpp.
+#include <iostream>
+
+#include "cli_common.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"toyrun: render, view and test Shadertoy-style GLSL shaders without a browser"};
+  app.set_version_flag("--version", "toyrun " TOYRUN_VERSION_STRING);
+  app.require_subcommand(1);
+  int exit_code = 0;
+  toyrun::cli::register_render(app, exit_code);
+  toyrun::cli::register_validate(app, exit_code);
+  toyrun::cli::register_info(app, exit_code);
+  toyrun::cli::register_test(app, exit_code);
+  toyrun::cli::register_compare(app, exit_code);
+  toyrun::cli::register_view(app, exit_code);
+  toyrun::cli::register_bench(app, exit_code);
+  toyrun::cli::register_stress(app, exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);  // prints the message and usage
+    return static_cast<int>(toyrun::ExitCode::kUsage);
+  }
+  return exit_code;
+}

@@ -8,7 +8,7 @@ target_include_directories(toyrun_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/includ
                                        PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_definitions(toyrun_core PRIVATE TOYRUN_VERSION="${PROJECT_VERSION}")
 target_link_libraries(toyrun_core
-  PRIVATE PkgConfig::EGL PkgConfig::OSMESA PkgConfig::SPNG
+  PRIVATE PkgConfig::SPNG
           glslang::glslang glslang::glslang-default-resource-limits
           nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS}
   PUBLIC Threads::Threads)

@@ -203,9 +203,15 @@ Sampler ChannelSpec::sampler() const {
       s.wrap = wrap.value_or(Wrap::kClamp);
       s.vflip = false;
       break;
+    case ChannelType::kCubeMap:
+      // Cube faces are stored top row first and GL's cube-map convention expects exactly that:
+      // the site's cube maps come with vflip off.
+      s.filter = filter.value_or(Filter::kMipmap);
+      s.wrap = wrap.value_or(Wrap::kClamp);
+      s.vflip = vflip.value_or(false);
+      break;
     case ChannelType::kNone:
     case ChannelType::kTexture2D:
-    case ChannelType::kCubeMap:
       s.filter = filter.value_or(Filter::kMipmap);
       s.wrap = wrap.value_or(Wrap::kRepeat);
       s.vflip = vflip.value_or(true);

@@ -53,7 +53,9 @@ TEST(ChannelSampler, DefaultsPerType) {
 
   ChannelSpec cube = of_type(ChannelType::kCubeMap);
   EXPECT_EQ(cube.sampler().filter, Filter::kMipmap);
-  EXPECT_TRUE(cube.sampler().vflip);
+  // Cube faces are uploaded as stored (GL's cube convention is top row first).
+  EXPECT_FALSE(cube.sampler().vflip);
+  EXPECT_EQ(cube.sampler().wrap, Wrap::kClamp);
 
   ChannelSpec buffer = of_type(ChannelType::kBuffer);
   s = buffer.sampler();

@@ -1,0 +1,101 @@
+#include "cli_common.hpp"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+namespace toyrun::cli {
+
+void add_scene_flags(CLI::App& app, SceneFlags& flags, bool with_size) {
+  app.add_option("-D,--define", flags.defines,
+                 "Define a macro before the shader's code: -D NAME=VALUE (repeatable)");
+  for (int i = 0; i < kChannelCount; ++i) {
+    app.add_option("--channel" + std::to_string(i), flags.channels[i],
+                   "iChannel" + std::to_string(i) +
+                       ": PATH[,type=2d|cube,filter=nearest|linear|mipmap,wrap=clamp|repeat,"
+                       "vflip=true|false]; PATH may be builtin://sky|faces|noise|checker, a cube "
+                       "pattern with {} or a folder of six faces");
+  }
+  app.add_option("--backend", flags.backend, "GL backend: egl (default) or osmesa")
+      ->capture_default_str();
+  if (with_size) {
+    app.add_option("--size", flags.size, "Output size WxH")->capture_default_str();
+  }
+}
+
+Result<std::pair<int, int>> parse_size(const std::string& text) {
+  int w = 0, h = 0;
+  char extra = 0;
+  if (std::sscanf(text.c_str(), "%dx%d%c", &w, &h, &extra) != 2 || w < 1 || h < 1) {
+    return make_error(ErrorKind::kUsage, "--size " + text + ": expected WxH, e.g. 800x450");
+  }
+  return std::pair{w, h};
+}
+
+Result<SceneOptions> resolve_scene_options(const SceneFlags& flags) {
+  SceneOptions options;
+  for (const std::string& d : flags.defines) {
+    auto def = parse_define(d);
+    if (!def) return std::move(def).error();
+    options.defines.push_back(*def);
+  }
+  std::string cwd = std::filesystem::current_path().string();
+  for (int i = 0; i < kChannelCount; ++i) {
+    if (flags.channels[i].empty()) continue;
+    std::string origin = "--channel" + std::to_string(i);
+    auto spec = parse_channel_flag(flags.channels[i], cwd, origin);
+    if (!spec) return std::move(spec).error();
+    options.channel_overrides[i] = *spec;
+  }
+  return options;
+}
+
+nlohmann::json to_json(const Diagnostic& d) {
+  return {{"severity", to_string(d.severity)}, {"file", d.file},     {"line", d.line},
+          {"column", d.column},                {"message", d.message}, {"origin", d.origin}};
+}
+
+nlohmann::json to_json(const std::vector<Diagnostic>& ds) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const Diagnostic& d : ds) out.push_back(to_json(d));
+  return out;
+}
+
+nlohmann::json to_json(const ShaderUsage& u) {
+  nlohmann::json channels = nlohmann::json::array();
+  for (bool c : u.channels) channels.push_back(c);
+  return {{"uniforms", u.uniforms}, {"channels", channels},    {"time", u.time},
+          {"time_delta", u.time_delta}, {"frame", u.frame},   {"frame_rate", u.frame_rate},
+          {"mouse", u.mouse},           {"date", u.date},     {"channel_time", u.channel_time},
+          {"animated", u.animated()}};
+}
+
+nlohmann::json to_json(const DeviceInfo& d) {
+  return {{"backend", d.backend},   {"vendor", d.vendor},
+          {"renderer", d.renderer}, {"version", d.version},
+          {"glsl_version", d.glsl_version}, {"max_size", {d.max_width, d.max_height}}};
+}
+
+void print_warnings(const std::vector<Diagnostic>& warnings) {
+  for (const Diagnostic& d : warnings) std::cerr << d.format() << "\n";
+}
+
+int report_error(const Error& error, bool json) {
+  int code = static_cast<int>(exit_code_for(error.kind));
+  if (json) {
+    nlohmann::json j = {{"ok", false},
+                        {"exit_code", code},
+                        {"kind", to_string(error.kind)},
+                        {"error", error.message},
+                        {"diagnostics", to_json(error.diagnostics)}};
+    std::cout << j.dump(2) << "\n";
+  }
+  // Diagnostics first, in the compiler's `file:line:col: error:` form, then the summary.
+  for (const Diagnostic& d : error.diagnostics) std::cerr << d.format() << "\n";
+  if (!error.message.empty()) std::cerr << "toyrun: " << error.message << "\n";
+  return code;
+}
+
+}  // namespace toyrun::cli

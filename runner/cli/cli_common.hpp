@@ -1,0 +1,47 @@
+// Flags shared by the subcommands and the reporting every subcommand does the same way.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "toyrun/render_job.hpp"
+#include "toyrun/result.hpp"
+
+namespace toyrun::cli {
+
+// Raw flag values as CLI11 fills them; `resolve` turns them into core types.
+struct SceneFlags {
+  std::vector<std::string> defines;
+  std::array<std::string, kChannelCount> channels;
+  std::string backend = "egl";
+  std::string size = "800x450";
+};
+
+void add_scene_flags(CLI::App& app, SceneFlags& flags, bool with_size = true);
+Result<SceneOptions> resolve_scene_options(const SceneFlags& flags);
+Result<std::pair<int, int>> parse_size(const std::string& text);
+
+nlohmann::json to_json(const Diagnostic& d);
+nlohmann::json to_json(const std::vector<Diagnostic>& ds);
+nlohmann::json to_json(const ShaderUsage& u);
+nlohmann::json to_json(const DeviceInfo& d);
+
+// Prints warnings (stderr) and returns the error's exit code after printing it; with `json`, the
+// error goes to stdout as {"ok": false, ...}.
+int report_error(const Error& error, bool json);
+void print_warnings(const std::vector<Diagnostic>& warnings);
+
+// One subcommand: registers its flags; the callback runs it and stores the exit code.
+using Register = void (*)(CLI::App& app, int& exit_code);
+void register_render(CLI::App& app, int& exit_code);    // cmd_render.cpp
+void register_validate(CLI::App& app, int& exit_code);  // cmd_validate.cpp
+void register_info(CLI::App& app, int& exit_code);      // cmd_info.cpp
+void register_test(CLI::App& app, int& exit_code);      // cmd_test.cpp
+void register_compare(CLI::App& app, int& exit_code);   // cmd_compare.cpp
+void register_view(CLI::App& app, int& exit_code);      // cmd_view.cpp
+void register_bench(CLI::App& app, int& exit_code);     // cmd_bench.cpp
+void register_stress(CLI::App& app, int& exit_code);    // cmd_stress.cpp
+
+}  // namespace toyrun::cli

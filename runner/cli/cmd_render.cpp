@@ -1,0 +1,135 @@
+// toyrun render: one shader to PNG/EXR, a frame or a sequence.
+#include <unistd.h>
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "cli_common.hpp"
+
+namespace toyrun::cli {
+namespace {
+
+struct RenderFlags {
+  std::string shader, output, frames, mouse, date;
+  SceneFlags scene;
+  std::optional<int> frame;
+  std::optional<double> time;
+  double fps = 60.0;
+  double timeout = kDefaultTimeoutSeconds;
+  bool float_target = false, stats = false, json = false;
+};
+
+Result<RenderJob> make_job(const RenderFlags& f) {
+  RenderJob job;
+  job.shader = f.shader;
+  job.output = f.output;
+  auto scene = resolve_scene_options(f.scene);
+  if (!scene) return std::move(scene).error();
+  job.scene = *scene;
+  auto backend = parse_backend(f.scene.backend);
+  if (!backend) return std::move(backend).error();
+  job.context.backend = *backend;
+  auto size = parse_size(f.scene.size);
+  if (!size) return std::move(size).error();
+  job.target = {size->first, size->second, f.float_target};
+  if (!f.frames.empty()) {
+    auto r = parse_frame_range(f.frames);
+    if (!r) return std::move(r).error();
+    job.frames = *r;
+  }
+  if (!(f.fps > 0)) return make_error(ErrorKind::kUsage, "--fps must be positive");
+  if (!(f.timeout >= 0)) return make_error(ErrorKind::kUsage, "--timeout must be >= 0");
+  job.frame = f.frame;
+  job.time = f.time;
+  job.fps = f.fps;
+  job.timeout_s = f.timeout;
+  if (!f.mouse.empty()) {
+    auto m = parse_mouse(f.mouse);
+    if (!m) return std::move(m).error();
+    job.mouse = *m;
+  }
+  if (!f.date.empty()) {
+    auto d = parse_date(f.date);
+    if (!d) return std::move(d).error();
+    job.date = *d;
+  }
+  return job;
+}
+
+nlohmann::json stats_json(const RenderStats& s) {
+  return {{"context_ms", s.context_ms}, {"load_ms", s.load_ms},   {"compile_ms", s.compile_ms},
+          {"upload_ms", s.upload_ms},   {"draw_ms", s.draw_ms},   {"readback_ms", s.readback_ms},
+          {"encode_ms", s.encode_ms},   {"total_ms", s.total_ms}, {"frames_drawn", s.frames_drawn},
+          {"frames_written", s.frames_written}};
+}
+
+void print_stats(const RenderStats& s) {
+  std::fprintf(stderr,
+               "device    %s (%s)\n"
+               "load      %8.2f ms\ncontext   %8.2f ms\ncompile   %8.2f ms  (GL + glslang in "
+               "parallel)\nupload    %8.2f ms\ndraw      %8.2f ms  (%d frame%s)\n"
+               "readback  %8.2f ms\nencode    %8.2f ms  (%d file%s)\ntotal     %8.2f ms\n",
+               s.device.renderer.c_str(), s.device.backend.c_str(), s.load_ms, s.context_ms,
+               s.compile_ms, s.upload_ms, s.draw_ms, s.frames_drawn,
+               s.frames_drawn == 1 ? "" : "s", s.readback_ms, s.encode_ms, s.frames_written,
+               s.frames_written == 1 ? "" : "s", s.total_ms);
+}
+
+int run(const RenderFlags& f) {
+  auto job = make_job(f);
+  if (!job) return report_error(job.error(), f.json);
+  bool tty = isatty(STDERR_FILENO) && !f.json;
+  ProgressFn progress;
+  if (tty && job->frames && job->frames->count() > 1) {
+    progress = [](int done, int total) {
+      std::fprintf(stderr, "\rrendering frame %d/%d", done, total);
+      if (done == total) std::fputc('\n', stderr);
+      std::fflush(stderr);
+    };
+  }
+  auto stats = run_render_job(*job, progress);
+  if (!stats) return report_error(stats.error(), f.json);
+  print_warnings(stats->warnings);
+  if (f.stats) print_stats(*stats);
+  if (f.json) {
+    nlohmann::json j = {{"ok", true},
+                        {"output", f.output},
+                        {"warnings", to_json(stats->warnings)},
+                        {"device", to_json(stats->device)},
+                        {"usage", to_json(stats->usage)},
+                        {"stats", stats_json(*stats)}};
+    std::cout << j.dump(2) << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+void register_render(CLI::App& app, int& exit_code) {
+  auto flags = std::make_shared<RenderFlags>();
+  CLI::App* cmd = app.add_subcommand("render", "Render a shader offscreen to PNG or EXR");
+  cmd->add_option("shader", flags->shader, "Shadertoy-style shader (mainImage)")->required();
+  cmd->add_option("-o,--output", flags->output,
+                  "Output image: .png (RGBA8), .exr/.hdr/.tif (with --float, RGBA32F); a "
+                  "sequence takes a pattern such as f%04d.png")
+      ->required();
+  add_scene_flags(*cmd, flags->scene);
+  cmd->add_option("--time", flags->time, "iTime in seconds (default: frame / fps)");
+  cmd->add_option("--frame", flags->frame, "iFrame (default 0, or floor(time * fps))");
+  cmd->add_option("--frames", flags->frames, "Render a sequence: FIRST:LAST (inclusive)");
+  cmd->add_option("--fps", flags->fps, "Frames per second of the fixed timestep")
+      ->capture_default_str();
+  cmd->add_option("--mouse", flags->mouse, "iMouse as x,y,z,w in pixels, bottom-left origin");
+  cmd->add_option("--date", flags->date,
+                  "iDate as YYYY-MM-DD[THH:MM:SS[.fff]] (default 2025-01-01, advancing with iTime)");
+  cmd->add_option("--timeout", flags->timeout,
+                  "Seconds a frame may take before the render is stopped (0: no limit)")
+      ->capture_default_str();
+  cmd->add_flag("--float", flags->float_target, "Render to RGBA32F (no clamping, NaN/Inf kept)");
+  cmd->add_flag("--stats", flags->stats, "Print where the time went");
+  cmd->add_flag("--json", flags->json, "Print the result (or the diagnostics) as JSON");
+  cmd->callback([flags, &exit_code] { exit_code = run(*flags); });
+}
+
+}  // namespace toyrun::cli

@@ -1,0 +1,17 @@
+// toyrun test: placeholder until the subcommand lands.
+#include <iostream>
+
+#include "cli_common.hpp"
+
+namespace toyrun::cli {
+
+void register_test(CLI::App& app, int& exit_code) {
+  CLI::App* cmd = app.add_subcommand("test", "Check renders against golden images (not implemented yet)");
+  cmd->allow_extras();
+  cmd->callback([&exit_code] {
+    std::cerr << "toyrun test: not implemented yet\n";
+    exit_code = static_cast<int>(ExitCode::kUsage);
+  });
+}
+
+}  // namespace toyrun::cli

@@ -1,0 +1,94 @@
+// The render core: compiles a Scene's passes (glslang for diagnostics and reflection, the GL
+// driver for the verdict), binds its inputs, runs the pass graph into the core's own framebuffer
+// and reads it back. Front ends (render, test, bench, view) are thin layers over this class.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "toyrun/gl_context.hpp"
+#include "toyrun/image.hpp"
+#include "toyrun/result.hpp"
+#include "toyrun/scene.hpp"
+#include "toyrun/uniforms.hpp"
+
+namespace toyrun {
+
+struct DeviceInfo {
+  std::string backend;   // "egl-surfaceless", "osmesa", ...
+  std::string vendor, renderer, version, glsl_version;
+  int max_width = 0, max_height = 0;  // the largest framebuffer the driver allows
+};
+
+// What the compiled program really reads (the driver's active uniforms: the preprocessor and
+// dead code count as the compiler sees them).
+struct ShaderUsage {
+  std::vector<std::string> uniforms;  // active uniform names, sorted
+  std::array<bool, kChannelCount> channels{};  // iChannelN sampled
+  bool time = false, time_delta = false, frame = false, frame_rate = false, mouse = false,
+       date = false, channel_time = false, channel_resolution = false, resolution = false;
+  // The image can change between two frames of the same size.
+  bool animated() const { return time || time_delta || frame || frame_rate || mouse || date ||
+                                 channel_time; }
+};
+
+struct FrameInput {
+  FrameTiming timing;
+  Mouse mouse;
+  Date date;
+  std::array<float, kChannelCount> channel_time{};
+};
+
+struct TargetOptions {
+  int width = 800;
+  int height = 450;
+  bool float_target = false;  // RGBA32F (NaN/Inf kept) instead of RGBA8
+};
+
+struct CompileReport {
+  std::vector<Diagnostic> warnings;  // driver warnings and glslang-only objections
+  ShaderUsage usage;                 // of the Image pass
+  double validate_ms = 0;            // glslang
+  double compile_ms = 0;             // GL compile + link
+  double upload_ms = 0;              // channel decode + upload
+};
+
+class Renderer {
+ public:
+  // Takes a current context; the context must outlive the renderer.
+  static Result<std::unique_ptr<Renderer>> create(GlContext& context);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  const DeviceInfo& device() const;
+
+  // Compiles and binds. On failure the previously loaded scene stays usable (the viewer keeps
+  // the last good program running). ErrorKind::kCompile carries every diagnostic.
+  Result<CompileReport> load(const Scene& scene);
+  bool loaded() const;
+
+  // (Re)allocates the framebuffer. Sizes beyond the driver's limit are ErrorKind::kUsage.
+  Status set_target(const TargetOptions& target);
+  const TargetOptions& target() const;
+
+  // Runs every pass once and waits for the GPU. `timeout_s` > 0 ends the process with
+  // ExitCode::kTimeout (and a message) if the frame has not finished by then: a GPU hang cannot
+  // be interrupted any other way.
+  Status draw(const FrameInput& input, double timeout_s = 0);
+
+  // The output of the last draw, top row first. RGBA32F reads need a float target.
+  Result<Image> read_pixels(PixelFormat format);
+
+  // The GL name of the framebuffer holding the output (for a viewer's blit).
+  unsigned output_framebuffer() const;
+
+ private:
+  struct Impl;
+  explicit Renderer(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace toyrun

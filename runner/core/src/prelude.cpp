@@ -1,0 +1,135 @@
+#include "toyrun/prelude.hpp"
+
+#include <cctype>
+
+namespace toyrun {
+
+const char* to_string(PassKind kind) {
+  switch (kind) {
+    case PassKind::kImage: return "image";
+    case PassKind::kBuffer: return "buffer";
+    case PassKind::kCubeMap: return "cubemap";
+  }
+  return "image";
+}
+
+namespace {
+
+// The site's header, in its order. Samplers are declared highp: WebGL2 implementations on desktop
+// GPUs (ANGLE) ignore sampler precision, and llvmpipe honours the ES default lowp (cube lookups
+// then differ by up to 1/255); highp matches what WebGL2 users see and makes the ES (EGL) and
+// desktop (OSMesa) contexts agree.
+constexpr const char* kHeader =
+    "#version 300 es\n"
+    "#ifdef GL_ES\n"
+    "precision highp float;\n"
+    "precision highp int;\n"
+    "precision mediump sampler3D;\n"
+    "#endif\n";
+
+constexpr const char* kUniforms =
+    "uniform vec3 iResolution;\n"
+    "uniform float iTime;\n"
+    "uniform float iChannelTime[4];\n"
+    "uniform vec4 iMouse;\n"
+    "uniform vec4 iDate;\n"
+    "uniform float iSampleRate;\n"
+    "uniform vec3 iChannelResolution[4];\n"
+    "uniform int iFrame;\n"
+    "uniform float iTimeDelta;\n"
+    "uniform float iFrameRate;\n";
+
+int count_lines(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+}  // namespace
+
+WrappedSource wrap_source(const LoadedSource& code, const LoadedSource* common,
+                          const PreludeOptions& options) {
+  std::string t = kHeader;
+  t += "#define HW_PERFORMANCE 1\n";
+  for (const Define& d : options.defines) {
+    t += "#define " + d.name;
+    if (!d.value.empty()) t += " " + d.value;
+    t += "\n";
+  }
+  t += kUniforms;
+  for (int i = 0; i < kChannelCount; ++i) {
+    const char* type = options.channel_types[i] == ChannelType::kCubeMap ? "samplerCube" : "sampler2D";
+    t += "uniform highp " + std::string(type) + " iChannel" + std::to_string(i) + ";\n";
+  }
+  if (options.pass == PassKind::kCubeMap) {
+    t += "void mainCubemap(out vec4 c, in vec2 f, in vec3 ro, in vec3 rd);\n";
+    t += "uniform vec3 toyrun_CubeFace[3];\n";  // forward, right, up of the face being drawn
+  } else {
+    t += "void mainImage(out vec4 c, in vec2 f);\n";
+  }
+  t += "out vec4 toyrun_FragColor;\n";
+  switch (options.pass) {
+    case PassKind::kImage:
+      t += "void main() {\n"
+           "  vec4 color = vec4(0.0, 0.0, 0.0, 1.0);\n"
+           "  mainImage(color, gl_FragCoord.xy);\n"
+           "  toyrun_FragColor = vec4(color.rgb, 1.0);\n"
+           "}\n";
+      break;
+    case PassKind::kBuffer:
+      t += "void main() {\n"
+           "  vec4 color = vec4(0.0, 0.0, 0.0, 1.0);\n"
+           "  mainImage(color, gl_FragCoord.xy);\n"
+           "  toyrun_FragColor = color;\n"
+           "}\n";
+      break;
+    case PassKind::kCubeMap:
+      t += "void main() {\n"
+           "  vec4 color = vec4(0.0, 0.0, 0.0, 1.0);\n"
+           "  vec2 uv = gl_FragCoord.xy / iResolution.xy * 2.0 - 1.0;\n"
+           "  vec3 rd = normalize(toyrun_CubeFace[0] + uv.x * toyrun_CubeFace[1] +"
+           " uv.y * toyrun_CubeFace[2]);\n"
+           "  mainCubemap(color, gl_FragCoord.xy, vec3(0.0), rd);\n"
+           "  toyrun_FragColor = color;\n"
+           "}\n";
+      break;
+  }
+  t += "#line 1\n";
+  WrappedSource out;
+  out.user_first_line = count_lines(t) + 1;
+  if (common != nullptr) {
+    t += common->code;
+    out.line_map.append(common->line_map);
+  }
+  t += code.code;
+  out.line_map.append(code.line_map);
+  out.text = std::move(t);
+  return out;
+}
+
+const char* fullscreen_vertex_shader() {
+  return "#version 300 es\n"
+         "void main() {\n"
+         "  vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));\n"
+         "  gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);\n"
+         "}\n";
+}
+
+Result<Define> parse_define(const std::string& flag) {
+  Define d;
+  auto eq = flag.find('=');
+  d.name = flag.substr(0, eq);
+  if (eq != std::string::npos) d.value = flag.substr(eq + 1);
+  bool valid = !d.name.empty() && !std::isdigit(static_cast<unsigned char>(d.name[0]));
+  for (char c : d.name) valid = valid && (std::isalnum(static_cast<unsigned char>(c)) || c == '_');
+  if (!valid) {
+    return make_error(ErrorKind::kUsage, "-D " + flag + ": '" + d.name +
+                                             "' is not a macro name (expected -D NAME or -D NAME=VALUE)");
+  }
+  if (d.value.find('\n') != std::string::npos) {
+    return make_error(ErrorKind::kUsage, "-D " + d.name + ": the value may not contain a newline");
+  }
+  return d;
+}
+
+}  // namespace toyrun

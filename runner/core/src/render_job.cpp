@@ -1,0 +1,158 @@
+#include "toyrun/render_job.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+
+#include "toyrun/image_io.hpp"
+
+namespace toyrun {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+Date advance(Date d, double seconds) {
+  d.seconds = static_cast<float>(static_cast<double>(d.seconds) + seconds);
+  return d;
+}
+
+}  // namespace
+
+Result<FrameRange> parse_frame_range(const std::string& text) {
+  FrameRange r;
+  char extra = 0;
+  if (std::sscanf(text.c_str(), "%d:%d%c", &r.first, &r.last, &extra) == 2 ||
+      (std::sscanf(text.c_str(), "%d%c", &r.first, &extra) == 1 && (r.last = r.first, true))) {
+    if (r.first >= 0 && r.last >= r.first) return r;
+  }
+  return make_error(ErrorKind::kUsage, "--frames " + text +
+                                           ": expected N or FIRST:LAST with 0 <= FIRST <= LAST");
+}
+
+bool has_frame_conversion(const std::string& pattern) {
+  for (size_t i = 0; i + 1 < pattern.size(); ++i) {
+    if (pattern[i] == '%' && pattern[i + 1] == '%') {
+      ++i;
+    } else if (pattern[i] == '%') {
+      return true;
+    }
+  }
+  return false;
+}
+
+Result<std::string> format_frame_path(const std::string& pattern, int frame) {
+  std::string out;
+  int conversions = 0;
+  for (size_t i = 0; i < pattern.size(); ++i) {
+    if (pattern[i] != '%') {
+      out += pattern[i];
+      continue;
+    }
+    if (i + 1 < pattern.size() && pattern[i + 1] == '%') {
+      out += '%';
+      ++i;
+      continue;
+    }
+    size_t j = i + 1;
+    bool zero = j < pattern.size() && pattern[j] == '0';
+    int width = 0;
+    while (j < pattern.size() && std::isdigit(static_cast<unsigned char>(pattern[j]))) {
+      width = width * 10 + (pattern[j] - '0');
+      ++j;
+    }
+    if (j >= pattern.size() || pattern[j] != 'd' || width > 16 || ++conversions > 1) {
+      return make_error(ErrorKind::kUsage, "-o " + pattern +
+                                               ": the frame pattern takes one %d or %0Nd");
+    }
+    char buf[32];
+    std::snprintf(buf, sizeof buf, zero ? "%0*d" : "%*d", width, frame);
+    out += buf;
+    i = j;
+  }
+  return out;
+}
+
+FrameInput frame_input(const RenderJob& job, std::optional<int> frame_index) {
+  FrameInput in;
+  std::optional<int> frame = frame_index ? frame_index : job.frame;
+  std::optional<double> time = frame_index ? std::nullopt : job.time;
+  in.timing = fixed_timestep(frame, time, job.fps);
+  in.mouse = job.mouse;
+  in.date = job.date ? *job.date : advance(kDefaultOfflineDate, in.timing.time);
+  return in;
+}
+
+Result<RenderStats> run_render_job(const RenderJob& job, const ProgressFn& progress) {
+  auto t_start = Clock::now();
+  RenderStats stats;
+  bool sequence = job.frames.has_value();
+  if (sequence && job.frames->count() > 1 && !has_frame_conversion(job.output)) {
+    return make_error(ErrorKind::kUsage, "-o " + job.output +
+                                             ": a sequence needs a frame pattern such as "
+                                             "frames/f%04d.png");
+  }
+  auto t0 = Clock::now();
+  auto scene = load_scene(job.shader, job.scene);
+  if (!scene) return std::move(scene).error();
+  stats.load_ms = ms_since(t0);
+  stats.warnings = scene->warnings;
+
+  t0 = Clock::now();
+  auto context = create_context(job.context);
+  if (!context) return std::move(context).error();
+  auto renderer = Renderer::create(**context);
+  if (!renderer) return std::move(renderer).error();
+  stats.context_ms = ms_since(t0);
+  stats.device = (*renderer)->device();
+
+  auto report = (*renderer)->load(*scene);
+  if (!report) return std::move(report).error();
+  stats.compile_ms = report->compile_ms;
+  stats.upload_ms = report->upload_ms;
+  stats.usage = report->usage;
+  for (const Diagnostic& d : report->warnings) stats.warnings.push_back(d);
+  if (Status s = (*renderer)->set_target(job.target); !s) return std::move(s).error();
+
+  PixelFormat format = job.target.float_target ? PixelFormat::kRGBA32F : PixelFormat::kRGBA8;
+  FrameRange range = sequence ? *job.frames : FrameRange{0, 0};
+  // A shader that depends on nothing that changes between frames is drawn once.
+  bool draw_once = !report->usage.animated();
+  std::optional<Image> image;
+  for (int f = range.first; f <= range.last; ++f) {
+    if (!image || !draw_once) {
+      t0 = Clock::now();
+      if (Status s = (*renderer)->draw(frame_input(job, sequence ? std::optional<int>(f)
+                                                                 : std::nullopt),
+                                       job.timeout_s);
+          !s) {
+        return std::move(s).error();
+      }
+      stats.draw_ms += ms_since(t0);
+      ++stats.frames_drawn;
+      t0 = Clock::now();
+      auto pixels = (*renderer)->read_pixels(format);
+      if (!pixels) return std::move(pixels).error();
+      image = std::move(pixels).value();
+      stats.readback_ms += ms_since(t0);
+    }
+    t0 = Clock::now();
+    auto path = format_frame_path(job.output, f);
+    if (!path) return std::move(path).error();
+    std::filesystem::path parent = std::filesystem::path(*path).parent_path();
+    if (!parent.empty()) {
+      std::error_code ec;
+      std::filesystem::create_directories(parent, ec);
+    }
+    if (Status s = write_image(*path, *image); !s) return std::move(s).error();
+    stats.encode_ms += ms_since(t0);
+    ++stats.frames_written;
+    if (progress) progress(f - range.first + 1, range.count());
+  }
+  stats.total_ms = ms_since(t_start);
+  return stats;
+}
+
+}  // namespace toyrun

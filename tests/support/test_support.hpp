@@ -1,0 +1,52 @@
+// Helpers shared by the GL and CLI tests.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "toyrun/gl_context.hpp"
+#include "toyrun/image.hpp"
+#include "toyrun/render_job.hpp"
+#include "toyrun/renderer.hpp"
+
+namespace toyrun::testing {
+
+// A fresh temporary directory, removed with the object.
+class TempDir {
+ public:
+  TempDir();
+  ~TempDir();
+  const std::string& path() const { return path_; }
+  std::string file(const std::string& name) const { return path_ + "/" + name; }
+  std::string write(const std::string& name, const std::string& text) const;
+
+ private:
+  std::string path_;
+};
+
+// A context and renderer for one test. Skips nothing: a missing backend fails the test.
+struct GlFixture {
+  std::unique_ptr<GlContext> context;
+  std::unique_ptr<Renderer> renderer;
+  std::string error;  // set when creation failed
+};
+GlFixture make_gl(Backend backend = Backend::kEgl);
+
+// Compiles `shader_text` (a mainImage shader; its #includes and directives resolve relative to
+// `path`), renders one frame of the given size and returns it (RGBA32F when float_target).
+Result<Image> render_text(Renderer& renderer, const std::string& shader_text, int width,
+                          int height, bool float_target, const FrameInput& input = {},
+                          const std::string& path = "test.glsl", const SceneOptions& options = {});
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string out;  // stdout
+  std::string err;  // stderr
+};
+// Runs the toyrun binary with `args` (a shell-quoted string) in `cwd`.
+CommandResult run_toyrun(const std::string& args, const std::string& cwd = ".");
+
+std::string read_file(const std::string& path);
+std::string source_path(const std::string& relative);  // under the repository
+
+}  // namespace toyrun::testing
