@@ -43,6 +43,7 @@ namespace toyrun {
   X(PFNGLUNIFORM1FPROC, Uniform1f)                                               \
   X(PFNGLUNIFORM1FVPROC, Uniform1fv)                                             \
   X(PFNGLUNIFORM1IPROC, Uniform1i)                                               \
+  X(PFNGLUNIFORM2FVPROC, Uniform2fv)                                             \
   X(PFNGLUNIFORM3FVPROC, Uniform3fv)                                             \
   X(PFNGLUNIFORM4FVPROC, Uniform4fv)                                             \
   X(PFNGLGENTEXTURESPROC, GenTextures)                                           \
@@ -50,6 +51,7 @@ namespace toyrun {
   X(PFNGLBINDTEXTUREPROC, BindTexture)                                           \
   X(PFNGLACTIVETEXTUREPROC, ActiveTexture)                                       \
   X(PFNGLTEXIMAGE2DPROC, TexImage2D)                                             \
+  X(PFNGLTEXSUBIMAGE2DPROC, TexSubImage2D)                                       \
   X(PFNGLTEXPARAMETERIPROC, TexParameteri)                                       \
   X(PFNGLGENERATEMIPMAPPROC, GenerateMipmap)                                     \
   X(PFNGLPIXELSTOREIPROC, PixelStorei)                                           \

@@ -68,18 +68,19 @@ WrappedSource wrap_source(const LoadedSource& code, const LoadedSource* common,
     t += "void mainImage(out vec4 c, in vec2 f);\n";
   }
   t += "out vec4 toyrun_FragColor;\n";
+  t += "uniform vec2 toyrun_FragOffset;\n";  // zero unless a stability test jitters fragCoord
   switch (options.pass) {
     case PassKind::kImage:
       t += "void main() {\n"
            "  vec4 color = vec4(0.0, 0.0, 0.0, 1.0);\n"
-           "  mainImage(color, gl_FragCoord.xy);\n"
+           "  mainImage(color, gl_FragCoord.xy + toyrun_FragOffset);\n"
            "  toyrun_FragColor = vec4(color.rgb, 1.0);\n"
            "}\n";
       break;
     case PassKind::kBuffer:
       t += "void main() {\n"
            "  vec4 color = vec4(0.0, 0.0, 0.0, 1.0);\n"
-           "  mainImage(color, gl_FragCoord.xy);\n"
+           "  mainImage(color, gl_FragCoord.xy + toyrun_FragOffset);\n"
            "  toyrun_FragColor = color;\n"
            "}\n";
       break;
@@ -89,7 +90,7 @@ WrappedSource wrap_source(const LoadedSource& code, const LoadedSource* common,
            "  vec2 uv = gl_FragCoord.xy / iResolution.xy * 2.0 - 1.0;\n"
            "  vec3 rd = normalize(toyrun_CubeFace[0] + uv.x * toyrun_CubeFace[1] +"
            " uv.y * toyrun_CubeFace[2]);\n"
-           "  mainCubemap(color, gl_FragCoord.xy, vec3(0.0), rd);\n"
+           "  mainCubemap(color, gl_FragCoord.xy + toyrun_FragOffset, vec3(0.0), rd);\n"
            "  toyrun_FragColor = color;\n"
            "}\n";
       break;

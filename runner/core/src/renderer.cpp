@@ -30,7 +30,7 @@ struct Texture {
 
 struct Locations {
   GLint resolution = -1, time = -1, channel_time = -1, mouse = -1, date = -1, sample_rate = -1,
-        channel_resolution = -1, frame = -1, time_delta = -1, frame_rate = -1;
+        channel_resolution = -1, frame = -1, time_delta = -1, frame_rate = -1, frag_offset = -1;
   std::array<GLint, kChannelCount> channel{-1, -1, -1, -1};
 };
 
@@ -245,6 +245,7 @@ Result<std::shared_ptr<Program>> Renderer::Impl::compile(const PassDesc& pass, c
   l.frame = loc("iFrame");
   l.time_delta = loc("iTimeDelta");
   l.frame_rate = loc("iFrameRate");
+  l.frag_offset = loc("toyrun_FragOffset");
   gl.UseProgram(p);
   for (int i = 0; i < kChannelCount; ++i) {
     l.channel[i] = loc(("iChannel" + std::to_string(i)).c_str());
@@ -334,6 +335,7 @@ void Renderer::Impl::set_uniforms(const Pass& pass, const FrameInput& in) {
   if (l.frame >= 0) gl.Uniform1i(l.frame, in.timing.frame);
   if (l.time_delta >= 0) gl.Uniform1f(l.time_delta, in.timing.time_delta);
   if (l.frame_rate >= 0) gl.Uniform1f(l.frame_rate, in.timing.frame_rate);
+  if (l.frag_offset >= 0) gl.Uniform2fv(l.frag_offset, 1, in.frag_offset.data());
 }
 
 Renderer::Renderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -349,6 +351,34 @@ const DeviceInfo& Renderer::device() const { return impl_->device; }
 bool Renderer::loaded() const { return !impl_->passes.empty(); }
 const TargetOptions& Renderer::target() const { return impl_->target; }
 unsigned Renderer::output_framebuffer() const { return impl_->fbo.get(); }
+
+const ShaderUsage& Renderer::usage() const {
+  static const ShaderUsage kNone;
+  return impl_->passes.empty() ? kNone : impl_->passes.back().program->usage;
+}
+
+void Renderer::set_keyboard(const std::array<uint8_t, kKeyboardBytes>& state) {
+  Impl& m = *impl_;
+  if (!m.keyboard) return;  // no shader reads it
+  m.gl.BindTexture(GL_TEXTURE_2D, m.keyboard->handle.get());
+  m.gl.TexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 256, 3, GL_RED, GL_UNSIGNED_BYTE, state.data());
+}
+
+Status Renderer::present(int width, int height) {
+  Impl& m = *impl_;
+  if (!m.have_target) return make_error(ErrorKind::kRender, "present() before a draw");
+  m.gl.BindFramebuffer(GL_READ_FRAMEBUFFER, m.fbo.get());
+  m.gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+  m.gl.BlitFramebuffer(0, 0, m.target.width, m.target.height, 0, 0, width, height,
+                       GL_COLOR_BUFFER_BIT, GL_LINEAR);
+  m.gl.BindFramebuffer(GL_FRAMEBUFFER, m.fbo.get());
+  if (GLenum e = m.gl.GetError(); e != GL_NO_ERROR) {
+    char msg[64];
+    std::snprintf(msg, sizeof msg, "GL error 0x%x while presenting", e);
+    return make_error(ErrorKind::kRender, msg);
+  }
+  return {};
+}
 
 Result<CompileReport> Renderer::load(const Scene& scene) {
   Impl& m = *impl_;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -39,7 +40,11 @@ struct FrameInput {
   Mouse mouse;
   Date date;
   std::array<float, kChannelCount> channel_time{};
+  // Added to fragCoord (pixels); zero except for stability tests that jitter the sample point.
+  std::array<float, 2> frag_offset{};
 };
+
+inline constexpr int kKeyboardBytes = 256 * 3;  // rows: down, pressed this frame, toggled
 
 struct TargetOptions {
   int width = 800;
@@ -84,6 +89,16 @@ class Renderer {
 
   // The GL name of the framebuffer holding the output (for a viewer's blit).
   unsigned output_framebuffer() const;
+
+  // What the loaded Image pass reads (empty before a successful load).
+  const ShaderUsage& usage() const;
+
+  // The keyboard texture's bytes (one per key code and row), uploaded for shaders that read it.
+  void set_keyboard(const std::array<uint8_t, kKeyboardBytes>& state);
+
+  // Copies the last frame into the context's default framebuffer (a window), scaled to
+  // width x height. For windowed contexts; the core still renders into its own framebuffer.
+  Status present(int width, int height);
 
  private:
   struct Impl;
