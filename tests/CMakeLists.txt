@@ -17,3 +17,7 @@ add_executable(cli_tests ${cli_tests})
 target_link_libraries(cli_tests PRIVATE test_support GTest::gtest_main)
 add_dependencies(cli_tests toyrun)
 gtest_discover_tests(cli_tests PROPERTIES LABELS "cli;gl" TIMEOUT 120 DISCOVERY_TIMEOUT 30)
+
+add_subdirectory(golden)
+add_subdirectory(viewer)
+add_subdirectory(bench)

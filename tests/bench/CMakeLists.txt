@@ -1,0 +1,1 @@
+# bench tests (owned by the bench work).

@@ -1,0 +1,1 @@
+# golden tests (owned by the golden work).

@@ -1,0 +1,1 @@
+# viewer tests (owned by the viewer work).
