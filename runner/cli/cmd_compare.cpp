@@ -1,17 +1,151 @@
-// toyrun compare: placeholder until the subcommand lands.
+// toyrun compare: the golden metrics and per-image statistics for any two images.
+#include <cmath>
+#include <cstdio>
 #include <iostream>
+#include <memory>
 
 #include "cli_common.hpp"
+#include "toyrun/golden_check.hpp"
+#include "toyrun/image_io.hpp"
+#include "toyrun/metrics.hpp"
 
 namespace toyrun::cli {
+namespace {
+
+struct CompareFlags {
+  std::string actual, golden, heatmap;
+  std::vector<std::string> checks;
+  double threshold = kDefaultDiffThreshold;
+  double heatmap_scale = 0;
+  bool json = false, alpha = false;
+};
+
+nlohmann::json number(double v) {
+  if (std::isfinite(v)) return v;
+  return std::isnan(v) ? nlohmann::json("nan") : nlohmann::json(v > 0 ? "inf" : "-inf");
+}
+
+nlohmann::json stats_json(const ImageStats& s) {
+  nlohmann::json channels = nlohmann::json::array();
+  for (const ChannelStats& c : s.channels) {
+    channels.push_back({{"mean", c.mean}, {"stddev", c.stddev}, {"min", c.min},
+                        {"max", c.max}, {"histogram", c.histogram}});
+  }
+  return {{"width", s.width}, {"height", s.height}, {"channels", channels},
+          {"nan", s.non_finite.nan_count}, {"inf", s.non_finite.inf_count},
+          {"first_non_finite", {s.non_finite.first_x, s.non_finite.first_y}}};
+}
+
+void print_stats(const char* label, const std::string& path, const ImageStats& s) {
+  std::printf("%s %s (%dx%d)\n", label, path.c_str(), s.width, s.height);
+  const char* names = "RGBA";
+  for (int c = 0; c < 4; ++c) {
+    const ChannelStats& ch = s.channels[c];
+    std::printf("  %c  mean %.5f  stddev %.5f  min %.5f  max %.5f\n", names[c], ch.mean,
+                ch.stddev, ch.min, ch.max);
+  }
+  if (s.non_finite.nan_count + s.non_finite.inf_count > 0) {
+    std::printf("  %llu NaN, %llu Inf; first at (%d, %d) from the top left\n",
+                static_cast<unsigned long long>(s.non_finite.nan_count),
+                static_cast<unsigned long long>(s.non_finite.inf_count), s.non_finite.first_x,
+                s.non_finite.first_y);
+  }
+}
+
+int run(const CompareFlags& f) {
+  std::vector<Check> checks;
+  for (const std::string& spec : f.checks) {
+    auto c = parse_check_spec(spec);
+    if (!c) return report_error(c.error(), f.json);
+    checks.push_back(*c);
+  }
+  auto a = read_image(f.actual);
+  if (!a) return report_error(a.error(), f.json);
+  auto b = read_image(f.golden);
+  if (!b) return report_error(b.error(), f.json);
+  const ImageStats sa = compute_stats(*a), sb = compute_stats(*b);
+  CompareOptions options;
+  options.threshold = f.threshold;
+  options.include_alpha = f.alpha;
+  auto cmp = compare_images(*a, *b, options);
+  if (!cmp) {
+    // Images of different sizes differ: a failed comparison, not a broken input.
+    if (f.json) {
+      std::cout << nlohmann::json({{"ok", false}, {"error", cmp.error().message}}).dump(2) << "\n";
+    }
+    std::cerr << "toyrun: " << cmp.error().message << "\n";
+    return static_cast<int>(ExitCode::kTestFailed);
+  }
+  auto outcomes = evaluate_checks(*a, *b, checks);
+  if (!outcomes) return report_error(outcomes.error(), f.json);
+  bool ok = true;
+  for (const CheckOutcome& o : *outcomes) ok = ok && o.ok;
+  if (!f.heatmap.empty()) {
+    const double scale = f.heatmap_scale > 0 ? f.heatmap_scale
+                                             : std::max(1.0 / 255.0, cmp->max_abs);
+    if (Status s = write_image(f.heatmap, difference_heatmap(*a, *b, std::isfinite(scale) ? scale : 1.0));
+        !s) {
+      return report_error(s.error(), f.json);
+    }
+  }
+  const Comparison& m = *cmp;
+  if (f.json) {
+    nlohmann::json checks_json = nlohmann::json::array();
+    for (const CheckOutcome& o : *outcomes) {
+      checks_json.push_back({{"check", o.check.describe()}, {"value", number(o.value)},
+                             {"ok", o.ok}});
+    }
+    nlohmann::json j = {
+        {"ok", ok},
+        {"metrics",
+         {{"max_abs", number(m.max_abs)}, {"rmse", number(m.rmse)}, {"psnr", number(m.psnr)},
+          {"ssim", number(m.ssim)}, {"fraction_over", number(m.fraction_over)},
+          {"threshold", f.threshold},
+          {"mean_diff", {number(m.mean_diff[0]), number(m.mean_diff[1]), number(m.mean_diff[2]),
+                         number(m.mean_diff[3])}},
+          {"stddev_diff", {number(m.stddev_diff[0]), number(m.stddev_diff[1]),
+                           number(m.stddev_diff[2]), number(m.stddev_diff[3])}},
+          {"worst_pixel", {m.worst_x, m.worst_y}}}},
+        {"checks", checks_json},
+        {"actual", stats_json(sa)},
+        {"golden", stats_json(sb)}};
+    std::cout << j.dump(2) << "\n";
+  } else {
+    print_stats("actual", f.actual, sa);
+    print_stats("golden", f.golden, sb);
+    std::printf("max_abs        %.6f at (%d, %d)\nrmse           %.6f\npsnr           %.3f dB\n"
+                "ssim           %.6f\nfraction_over  %.6f (> %.5f)\n",
+                m.max_abs, m.worst_x, m.worst_y, m.rmse, m.psnr, m.ssim, m.fraction_over,
+                f.threshold);
+    std::printf("mean_diff      %+.6f %+.6f %+.6f %+.6f\nstddev_diff    %+.6f %+.6f %+.6f %+.6f\n",
+                m.mean_diff[0], m.mean_diff[1], m.mean_diff[2], m.mean_diff[3],
+                m.stddev_diff[0], m.stddev_diff[1], m.stddev_diff[2], m.stddev_diff[3]);
+    for (const CheckOutcome& o : *outcomes) {
+      std::printf("%s  %s\n", o.ok ? "ok  " : "FAIL", o.message().c_str());
+    }
+  }
+  return ok ? 0 : static_cast<int>(ExitCode::kTestFailed);
+}
+
+}  // namespace
 
 void register_compare(CLI::App& app, int& exit_code) {
-  CLI::App* cmd = app.add_subcommand("compare", "Compare two images with the golden metrics (not implemented yet)");
-  cmd->allow_extras();
-  cmd->callback([&exit_code] {
-    std::cerr << "toyrun compare: not implemented yet\n";
-    exit_code = static_cast<int>(ExitCode::kUsage);
-  });
+  auto flags = std::make_shared<CompareFlags>();
+  CLI::App* cmd = app.add_subcommand("compare", "Compare two images with the golden metrics");
+  cmd->add_option("actual", flags->actual, "Image (PNG, EXR, ...)")->required();
+  cmd->add_option("golden", flags->golden, "Reference image of the same size")->required();
+  cmd->add_option("--check", flags->checks,
+                  "Require a bound: METRIC[.CHANNEL][@THRESHOLD]<=VALUE or >=VALUE, e.g. "
+                  "ssim>=0.99, fraction_over@0.05<=0.001 (repeatable; exit 1 if one fails)");
+  cmd->add_option("--threshold", flags->threshold,
+                  "A pixel differs when a channel differs by more than this (fraction_over)")
+      ->capture_default_str();
+  cmd->add_flag("--alpha", flags->alpha, "Include alpha in max_abs, rmse and fraction_over");
+  cmd->add_option("--heatmap", flags->heatmap, "Write a difference heatmap (PNG) here");
+  cmd->add_option("--heatmap-scale", flags->heatmap_scale,
+                  "Difference shown as white (default: the largest difference)");
+  cmd->add_flag("--json", flags->json, "Print the result as JSON");
+  cmd->callback([flags, &exit_code] { exit_code = run(*flags); });
 }
 
 }  // namespace toyrun::cli

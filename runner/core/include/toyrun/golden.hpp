@@ -1,0 +1,66 @@
+// `toyrun test` as a library call: render golden cases in one process (one GL context per
+// backend, compiled programs and decoded textures reused through the Renderer's caches) and check
+// each render against its golden image. Only `update` ever writes goldens.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "toyrun/golden_check.hpp"
+#include "toyrun/golden_manifest.hpp"
+#include "toyrun/metrics.hpp"
+#include "toyrun/renderer.hpp"
+
+namespace toyrun {
+
+enum class CaseResult { kPass, kFail, kError, kUpdated };
+const char* to_string(CaseResult result);
+
+struct CaseReport {
+  std::string name, manifest, golden;
+  std::string backend;   // "egl" / "osmesa"
+  std::string renderer;  // GL_RENDERER of the context that drew it
+  CaseResult result = CaseResult::kError;
+  std::vector<std::string> messages;  // one line each: failed checks, errors, notes
+  std::vector<CheckOutcome> checks;
+  std::optional<Comparison> comparison;  // when the golden was compared
+  std::vector<std::string> artifacts;    // files written for a failure
+  bool reused = false;  // the image of an earlier case was reused (the shader is not animated)
+  double time_ms = 0;
+
+  // The check that used most of its tolerance (the failed one first); nullptr without checks.
+  const CheckOutcome* worst() const;
+};
+
+struct SuiteOptions {
+  bool update = false;
+  std::string artifacts_dir = "artifacts/golden";  // per failed case: DIR/<case name>/
+  // When set, a context whose GL_RENDERER does not contain this fails its cases (guards
+  // calibration runs, e.g. "softpipe" under GALLIUM_DRIVER=softpipe).
+  std::string require_renderer;
+  std::string version = "";  // toyrun version for records; empty: the core's
+  std::function<void(const CaseReport&)> on_case;  // called after each case
+};
+
+struct SuiteReport {
+  std::vector<CaseReport> cases;
+  std::map<std::string, DeviceInfo> devices;  // by backend name
+  std::vector<std::string> manifest_errors;   // unusable manifest files
+  double wall_ms = 0;
+
+  int count(CaseResult result) const;
+  // 3 when a manifest file was unusable, else 1 when a case failed or errored, else 0.
+  int exit_code() const;
+};
+
+SuiteReport run_golden_suite(const std::vector<GoldenCase>& cases, const SuiteOptions& options);
+
+// Reports (golden_report.cpp).
+std::string summary_table(const SuiteReport& report);
+std::string report_json(const SuiteReport& report);  // the --json file
+std::string junit_xml(const SuiteReport& report);    // the --junit file
+
+}  // namespace toyrun

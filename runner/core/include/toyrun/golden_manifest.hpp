@@ -1,0 +1,83 @@
+// The golden manifest (JSON, schema in docs/golden.md): which shaders to render with which
+// parameters, and the checks each render must pass against its golden image. A manifest entry
+// may list several sizes, times (or frames) and backends; it expands into one case per
+// combination, named BASE/WxH/tTIME/BACKEND (or .../fFRAME/...).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "toyrun/gl_context.hpp"
+#include "toyrun/golden_check.hpp"
+#include "toyrun/renderer.hpp"
+#include "toyrun/result.hpp"
+#include "toyrun/scene.hpp"
+#include "toyrun/uniforms.hpp"
+
+namespace toyrun {
+
+// Manifests in a folder are the files whose names end in this.
+inline constexpr const char* kManifestSuffix = ".golden.json";
+
+struct GoldenCase {
+  std::string name;         // BASE/WxH/tTIME/BACKEND
+  std::string base;         // the entry's "name"
+  std::string manifest;     // the file it came from
+  std::string shader;       // resolved path
+  std::string shader_text;  // as written in the manifest (for records)
+  std::string golden_dir;   // resolved
+  std::string golden_base;  // path under golden_dir (the entry's "golden", default its name)
+  SceneOptions scene;
+  std::vector<std::string> define_flags;   // as written, for records
+  std::vector<std::string> channel_flags;  // "N:SPEC" as written, for records
+  Backend backend = Backend::kEgl;
+  TargetOptions target;
+  std::optional<double> time;
+  std::optional<int> frame;
+  double fps = 60.0;
+  Mouse mouse;
+  std::optional<Date> date;
+  double timeout_s = 10.0;
+  bool allow_non_finite = false;
+  std::vector<Check> checks;
+  // Set when the entry could not be read: the case is reported as errored with this message
+  // (which names the file, the entry and the field) and not rendered.
+  std::string error;
+
+  std::string size_tag() const;  // "800x450"
+  std::string time_tag() const;  // "t1.5", "t0" or "f12"
+  // golden_dir/golden_base/WxH/TIME.png (.exr for float targets); the backend is not part of
+  // it, so every backend of an entry is checked against the same golden.
+  std::string golden_path() const;
+  std::string record_path() const;  // the golden's path with .json
+};
+
+struct Manifest {
+  std::string path;
+  std::string golden_dir;
+  std::vector<GoldenCase> cases;
+};
+
+// ErrorKind::kInput for an unusable file (syntax error, top-level field); an entry with a bad
+// field becomes one errored case named after the entry (or its index).
+Result<Manifest> parse_manifest(const std::string& text, const std::string& path);
+Result<Manifest> load_manifest(const std::string& path);
+
+// Files named directly, and every *.golden.json directly inside a named folder (sorted).
+Result<std::vector<std::string>> find_manifests(const std::vector<std::string>& paths);
+
+struct CaseSelection {
+  std::vector<std::string> filters;  // substring, or a glob when it holds * ? [; any may match
+  std::vector<std::string> exact;    // exact case names; any may match
+  int shard_index = 1;               // 1-based K of --shard K/N
+  int shard_count = 1;
+};
+// "K/N" with 1 <= K <= N.
+Result<std::pair<int, int>> parse_shard(const std::string& text);
+// FNV-1a of the name: the shard of a case never changes when others are added or removed.
+uint64_t case_hash(const std::string& name);
+bool is_selected(const GoldenCase& c, const CaseSelection& selection);
+
+}  // namespace toyrun

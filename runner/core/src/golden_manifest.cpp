@@ -1,0 +1,465 @@
+#include "toyrun/golden_manifest.hpp"
+
+#include <fnmatch.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "toyrun/render_job.hpp"
+
+namespace toyrun {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+// Fields of an entry; all but name and golden may also stand in "defaults".
+const std::set<std::string> kCaseFields = {
+    "name",   "shader", "golden",  "size",     "sizes",   "time",  "times",
+    "frame",  "frames", "fps",     "mouse",    "date",    "channels", "defines",
+    "backend", "backends", "float", "timeout", "allow_non_finite", "checks", "comment"};
+const std::set<std::string> kTopFields = {"golden_dir", "defaults", "cases", "comment"};
+const std::set<std::string> kCheckFields = {"metric", "max", "min", "threshold", "channel",
+                                            "comment"};
+
+bool valid_name(const std::string& name);
+
+// A field error inside an entry; `what` names the field.
+struct FieldError {
+  std::string field, message;
+};
+
+std::string format_time(double t) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", t);
+  return buf;
+}
+
+// Returns the array form of a field that may be given once (`one`) or as a list (`many`).
+std::optional<FieldError> list_of(const json& entry, const char* one, const char* many,
+                                  std::vector<json>& out) {
+  const bool has_one = entry.contains(one), has_many = entry.contains(many);
+  if (has_one && has_many) {
+    return FieldError{many, std::string("give either '") + one + "' or '" + many + "', not both"};
+  }
+  if (has_one) out = {entry[one]};
+  if (has_many) {
+    if (!entry[many].is_array() || entry[many].empty()) {
+      return FieldError{many, "expected a non-empty array"};
+    }
+    out.assign(entry[many].begin(), entry[many].end());
+  }
+  return std::nullopt;
+}
+
+std::optional<FieldError> parse_checks(const json& value, std::vector<Check>& out) {
+  if (!value.is_array()) return FieldError{"checks", "expected an array of {metric, max|min}"};
+  for (size_t i = 0; i < value.size(); ++i) {
+    const json& c = value[i];
+    const std::string field = "checks[" + std::to_string(i) + "]";
+    if (!c.is_object()) return FieldError{field, "expected an object {metric, max|min}"};
+    for (const auto& [key, v] : c.items()) {
+      if (!kCheckFields.count(key)) {
+        return FieldError{field + "." + key, "unknown field (expected metric, max, min, "
+                                             "threshold, channel or comment)"};
+      }
+    }
+    if (!c.contains("metric") || !c["metric"].is_string()) {
+      return FieldError{field + ".metric", "missing or not a string"};
+    }
+    auto metric = parse_metric(c["metric"].get<std::string>());
+    if (!metric) return FieldError{field + ".metric", metric.error().message};
+    Check check;
+    check.metric = *metric;
+    const char* bound = is_lower_bound(check.metric) ? "min" : "max";
+    const char* wrong = is_lower_bound(check.metric) ? "max" : "min";
+    if (c.contains(wrong)) {
+      return FieldError{field + "." + wrong, std::string(to_string(check.metric)) + " takes '" +
+                                                 bound + "', not '" + wrong + "'"};
+    }
+    if (!c.contains(bound) || !c[bound].is_number()) {
+      return FieldError{field + "." + bound, "missing or not a number"};
+    }
+    check.bound = c[bound].get<double>();
+    if (c.contains("threshold")) {
+      if (check.metric != Metric::kFractionOver) {
+        return FieldError{field + ".threshold", "only fraction_over takes a threshold"};
+      }
+      if (!c["threshold"].is_number() || !(c["threshold"].get<double>() >= 0)) {
+        return FieldError{field + ".threshold", "expected a number >= 0"};
+      }
+      check.threshold = c["threshold"].get<double>();
+    }
+    if (c.contains("channel")) {
+      if (!c["channel"].is_string()) return FieldError{field + ".channel", "expected a string"};
+      auto ch = parse_check_channel(c["channel"].get<std::string>());
+      if (!ch) return FieldError{field + ".channel", ch.error().message};
+      check.channel = *ch;
+    }
+    out.push_back(check);
+  }
+  return std::nullopt;
+}
+
+// Fills everything but the expanded dimensions (size, time/frame, backend).
+std::optional<FieldError> parse_common(const json& e, const fs::path& dir, GoldenCase& c) {
+  if (!e.contains("shader") || !e["shader"].is_string()) {
+    return FieldError{"shader", "missing or not a string (a path relative to the manifest)"};
+  }
+  c.shader_text = e["shader"].get<std::string>();
+  c.shader = (dir / c.shader_text).lexically_normal().string();
+  if (e.contains("golden")) {
+    if (!e["golden"].is_string() || !valid_name(e["golden"].get<std::string>())) {
+      return FieldError{"golden", "expected a relative path of letters, digits, _ - . /"};
+    }
+    c.golden_base = e["golden"].get<std::string>();
+  }
+  if (e.contains("fps")) {
+    if (!e["fps"].is_number() || !(e["fps"].get<double>() > 0)) {
+      return FieldError{"fps", "expected a positive number"};
+    }
+    c.fps = e["fps"].get<double>();
+  }
+  if (e.contains("timeout")) {
+    if (!e["timeout"].is_number() || !(e["timeout"].get<double>() >= 0)) {
+      return FieldError{"timeout", "expected a number of seconds >= 0"};
+    }
+    c.timeout_s = e["timeout"].get<double>();
+  }
+  for (const char* flag : {"float", "allow_non_finite"}) {
+    if (!e.contains(flag)) continue;
+    if (!e[flag].is_boolean()) return FieldError{flag, "expected true or false"};
+    (std::string(flag) == "float" ? c.target.float_target : c.allow_non_finite) = e[flag];
+  }
+  if (e.contains("mouse")) {
+    if (!e["mouse"].is_string()) return FieldError{"mouse", "expected a string \"x,y,z,w\""};
+    auto m = parse_mouse(e["mouse"].get<std::string>());
+    if (!m) return FieldError{"mouse", m.error().message};
+    c.mouse = *m;
+  }
+  if (e.contains("date")) {
+    if (!e["date"].is_string()) return FieldError{"date", "expected \"YYYY-MM-DD[THH:MM:SS]\""};
+    auto d = parse_date(e["date"].get<std::string>());
+    if (!d) return FieldError{"date", d.error().message};
+    c.date = *d;
+  }
+  if (e.contains("defines")) {
+    if (!e["defines"].is_array()) return FieldError{"defines", "expected an array of strings"};
+    for (const json& d : e["defines"]) {
+      if (!d.is_string()) return FieldError{"defines", "expected \"NAME\" or \"NAME=VALUE\""};
+      auto def = parse_define(d.get<std::string>());
+      if (!def) return FieldError{"defines", def.error().message};
+      c.scene.defines.push_back(*def);
+      c.define_flags.push_back(d.get<std::string>());
+    }
+  }
+  if (e.contains("channels")) {
+    if (!e["channels"].is_object()) {
+      return FieldError{"channels", "expected an object {\"0\": SPEC, ..., \"3\": SPEC}"};
+    }
+    for (const auto& [key, v] : e["channels"].items()) {
+      const std::string field = "channels." + key;
+      if (key.size() != 1 || key[0] < '0' || key[0] >= '0' + kChannelCount) {
+        return FieldError{field, "channel keys are \"0\" to \"3\""};
+      }
+      if (!v.is_string()) return FieldError{field, "expected a --channelN style string"};
+      auto spec = parse_channel_flag(v.get<std::string>(), dir.string(), c.manifest + ": " + field);
+      if (!spec) return FieldError{field, spec.error().message};
+      c.scene.channel_overrides[key[0] - '0'] = *spec;
+      c.channel_flags.push_back(key + ":" + v.get<std::string>());
+    }
+  }
+  if (e.contains("checks")) {
+    if (auto err = parse_checks(e["checks"], c.checks)) return err;
+  }
+  if (c.checks.empty()) return FieldError{"checks", "a case needs at least one check"};
+  return std::nullopt;
+}
+
+std::optional<FieldError> expand(const json& e, const GoldenCase& proto, std::vector<GoldenCase>& out) {
+  std::vector<json> sizes = {json("800x450")}, times, frames, backends = {json("egl")};
+  if (auto err = list_of(e, "size", "sizes", sizes)) return err;
+  if (auto err = list_of(e, "time", "times", times)) return err;
+  if (auto err = list_of(e, "frame", "frames", frames)) return err;
+  if (auto err = list_of(e, "backend", "backends", backends)) return err;
+  if (!times.empty() && !frames.empty()) {
+    return FieldError{"frames", "give times or frames, not both"};
+  }
+  struct When {
+    std::optional<double> time;
+    std::optional<int> frame;
+  };
+  std::vector<When> whens;
+  for (const json& t : times) {
+    if (!t.is_number() || !(t.get<double>() >= 0)) return FieldError{"times", "expected numbers >= 0"};
+    whens.push_back({t.get<double>(), std::nullopt});
+  }
+  for (const json& f : frames) {
+    if (!f.is_number_integer() || f.get<int>() < 0) return FieldError{"frames", "expected integers >= 0"};
+    whens.push_back({std::nullopt, f.get<int>()});
+  }
+  if (whens.empty()) whens.push_back({0.0, std::nullopt});
+  for (const json& s : sizes) {
+    int w = 0, h = 0;
+    char extra = 0;
+    if (!s.is_string() ||
+        std::sscanf(s.get<std::string>().c_str(), "%dx%d%c", &w, &h, &extra) != 2 || w < 1 ||
+        h < 1) {
+      return FieldError{"sizes", "expected \"WxH\" strings such as \"800x450\""};
+    }
+    for (const When& when : whens) {
+      for (const json& b : backends) {
+        if (!b.is_string()) return FieldError{"backends", "expected \"egl\" or \"osmesa\""};
+        auto backend = parse_backend(b.get<std::string>());
+        if (!backend) return FieldError{"backends", backend.error().message};
+        GoldenCase c = proto;
+        c.target.width = w;
+        c.target.height = h;
+        c.time = when.time;
+        c.frame = when.frame;
+        c.backend = *backend;
+        c.name = c.base + "/" + c.size_tag() + "/" + c.time_tag() + "/" + to_string(*backend);
+        out.push_back(std::move(c));
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+// Names become folders (goldens, artifacts): keep them portable and inside their folder.
+bool valid_name(const std::string& name) {
+  if (name.empty() || name.front() == '/' || name.back() == '/') return false;
+  for (char ch : name) {
+    if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '_' && ch != '-' && ch != '.' &&
+        ch != '/') {
+      return false;
+    }
+  }
+  size_t start = 0;
+  while (start <= name.size()) {
+    size_t end = name.find('/', start);
+    if (end == std::string::npos) end = name.size();
+    const std::string part = name.substr(start, end - start);
+    if (part.empty() || part == "." || part == "..") return false;
+    start = end + 1;
+  }
+  return true;
+}
+
+Error file_error(const std::string& path, const std::string& message) {
+  return make_error(ErrorKind::kInput, path + ": " + message);
+}
+
+}  // namespace
+
+std::string GoldenCase::size_tag() const {
+  return std::to_string(target.width) + "x" + std::to_string(target.height);
+}
+
+std::string GoldenCase::time_tag() const {
+  if (frame) return "f" + std::to_string(*frame);
+  return "t" + format_time(time.value_or(0.0));
+}
+
+std::string GoldenCase::golden_path() const {
+  return (fs::path(golden_dir) / golden_base / size_tag() /
+          (time_tag() + (target.float_target ? ".exr" : ".png")))
+      .string();
+}
+
+std::string GoldenCase::record_path() const {
+  return fs::path(golden_path()).replace_extension(".json").string();
+}
+
+Result<Manifest> parse_manifest(const std::string& text, const std::string& path) {
+  json doc = json::parse(text, nullptr, false);
+  if (doc.is_discarded()) {
+    // Parse again with exceptions enabled to get the position of the error.
+    try {
+      json again = json::parse(text);
+      (void)again;
+    } catch (const json::parse_error& e) {
+      return file_error(path, std::string("JSON syntax error: ") + e.what());
+    }
+    return file_error(path, "JSON syntax error");
+  }
+  if (!doc.is_object()) return file_error(path, "expected an object with \"cases\"");
+  for (const auto& [key, v] : doc.items()) {
+    if (!kTopFields.count(key)) {
+      return file_error(path, "unknown top-level field '" + key +
+                                  "' (expected golden_dir, defaults, cases or comment)");
+    }
+  }
+  if (!doc.contains("cases") || !doc["cases"].is_array()) {
+    return file_error(path, "field 'cases': missing or not an array");
+  }
+  const fs::path dir = fs::path(path).parent_path();
+  Manifest m;
+  m.path = path;
+  std::string golden_dir = "golden";
+  if (doc.contains("golden_dir")) {
+    if (!doc["golden_dir"].is_string()) return file_error(path, "field 'golden_dir': not a string");
+    golden_dir = doc["golden_dir"].get<std::string>();
+  }
+  m.golden_dir = (dir / golden_dir).lexically_normal().string();
+  json defaults = json::object();
+  if (doc.contains("defaults")) {
+    defaults = doc["defaults"];
+    if (!defaults.is_object()) return file_error(path, "field 'defaults': not an object");
+    for (const auto& [key, v] : defaults.items()) {
+      if (!kCaseFields.count(key) || key == "name" || key == "golden") {
+        return file_error(path, "defaults: unknown field '" + key + "'");
+      }
+    }
+  }
+  std::set<std::string> names;
+  const json& cases = doc["cases"];
+  for (size_t i = 0; i < cases.size(); ++i) {
+    const json& entry = cases[i];
+    GoldenCase proto;
+    proto.manifest = path;
+    proto.golden_dir = m.golden_dir;
+    proto.base = "case#" + std::to_string(i);
+    auto fail = [&](const FieldError& err) {
+      GoldenCase bad = proto;
+      bad.name = proto.base;
+      bad.error = path + ": case '" + proto.base + "': field '" + err.field + "': " + err.message;
+      m.cases.push_back(std::move(bad));
+    };
+    if (!entry.is_object()) {
+      fail({"cases[" + std::to_string(i) + "]", "expected an object"});
+      continue;
+    }
+    if (entry.contains("name") && entry["name"].is_string()) {
+      proto.base = entry["name"].get<std::string>();
+    }
+    std::optional<FieldError> err;
+    for (const auto& [key, v] : entry.items()) {
+      if (!kCaseFields.count(key)) {
+        err = FieldError{key, "unknown field"};
+        break;
+      }
+    }
+    if (!err && (!entry.contains("name") || !entry["name"].is_string() || proto.base.empty())) {
+      err = FieldError{"name", "missing or not a non-empty string"};
+    }
+    if (!err && !valid_name(proto.base)) {
+      err = FieldError{"name", "use letters, digits, '_', '-', '.' and '/' (no empty or '..' parts)"};
+    }
+    if (!err && !names.insert(proto.base).second) err = FieldError{"name", "duplicate name"};
+    if (err) {
+      fail(*err);
+      continue;
+    }
+    // The entry's fields replace the defaults' (a group such as size/sizes as a whole).
+    json merged = defaults;
+    const std::vector<std::vector<std::string>> groups = {
+        {"size", "sizes"}, {"time", "times", "frame", "frames"}, {"backend", "backends"}};
+    for (const auto& group : groups) {
+      bool given = std::any_of(group.begin(), group.end(),
+                               [&](const std::string& k) { return entry.contains(k); });
+      if (given) {
+        for (const std::string& k : group) merged.erase(k);
+      }
+    }
+    for (const auto& [key, v] : entry.items()) merged[key] = v;
+    proto.golden_base = proto.base;
+    if (auto e = parse_common(merged, dir, proto)) {
+      fail(*e);
+      continue;
+    }
+    std::vector<GoldenCase> expanded;
+    if (auto e = expand(merged, proto, expanded)) {
+      fail(*e);
+      continue;
+    }
+    for (GoldenCase& c : expanded) m.cases.push_back(std::move(c));
+  }
+  return m;
+}
+
+Result<Manifest> load_manifest(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return file_error(path, "cannot read the manifest");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_manifest(text.str(), path);
+}
+
+Result<std::vector<std::string>> find_manifests(const std::vector<std::string>& paths) {
+  std::vector<std::string> out;
+  for (const std::string& p : paths) {
+    std::error_code ec;
+    if (fs::is_directory(p, ec)) {
+      std::vector<std::string> found;
+      for (const auto& entry : fs::directory_iterator(p, ec)) {
+        const std::string name = entry.path().filename().string();
+        const std::string suffix = kManifestSuffix;
+        if (name.size() > suffix.size() &&
+            name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0) {
+          found.push_back(entry.path().string());
+        }
+      }
+      if (found.empty()) {
+        return make_error(ErrorKind::kInput,
+                          p + ": no manifest (*" + std::string(kManifestSuffix) + ") in this folder");
+      }
+      std::sort(found.begin(), found.end());
+      out.insert(out.end(), found.begin(), found.end());
+    } else if (fs::exists(p, ec)) {
+      out.push_back(p);
+    } else {
+      return make_error(ErrorKind::kInput, p + ": no such manifest file or folder");
+    }
+  }
+  return out;
+}
+
+Result<std::pair<int, int>> parse_shard(const std::string& text) {
+  int k = 0, n = 0;
+  char extra = 0;
+  if (std::sscanf(text.c_str(), "%d/%d%c", &k, &n, &extra) != 2 || n < 1 || k < 1 || k > n) {
+    return make_error(ErrorKind::kUsage, "--shard " + text + ": expected K/N with 1 <= K <= N");
+  }
+  return std::pair{k, n};
+}
+
+uint64_t case_hash(const std::string& name) {
+  uint64_t h = 1469598103934665603ull;
+  for (unsigned char ch : name) {
+    h ^= ch;
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+bool is_selected(const GoldenCase& c, const CaseSelection& s) {
+  // An entry that could not be read is named by its base only: it matches any case name below it.
+  auto names_match = [&](const std::string& wanted) {
+    return wanted == c.name || (!c.error.empty() && wanted.rfind(c.base + "/", 0) == 0);
+  };
+  if (!s.exact.empty() && std::none_of(s.exact.begin(), s.exact.end(), names_match)) return false;
+  if (!s.filters.empty()) {
+    bool any = false;
+    for (const std::string& f : s.filters) {
+      const bool glob = f.find_first_of("*?[") != std::string::npos;
+      any = any || (glob ? fnmatch(f.c_str(), c.name.c_str(), 0) == 0
+                         : c.name.find(f) != std::string::npos);
+    }
+    if (!any) return false;
+  }
+  if (s.shard_count > 1) {
+    return static_cast<int>(case_hash(c.name) % static_cast<uint64_t>(s.shard_count)) ==
+           s.shard_index - 1;
+  }
+  return true;
+}
+
+}  // namespace toyrun

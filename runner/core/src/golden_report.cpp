@@ -1,0 +1,182 @@
+// Reports of a golden run: the summary table printed at the end, the JSON report and JUnit XML.
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "toyrun/golden.hpp"
+
+#ifndef TOYRUN_VERSION
+#define TOYRUN_VERSION "unknown"
+#endif
+
+namespace toyrun {
+namespace {
+
+using nlohmann::json;
+
+// JSON has no Inf/NaN: they are written as strings.
+json number(double v) {
+  if (std::isfinite(v)) return v;
+  if (std::isnan(v)) return "nan";
+  return v > 0 ? "inf" : "-inf";
+}
+
+json four(const std::array<double, 4>& v) {
+  return json::array({number(v[0]), number(v[1]), number(v[2]), number(v[3])});
+}
+
+std::string xml_escape(const std::string& s) {
+  std::string out;
+  for (char ch : s) {
+    switch (ch) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&apos;"; break;
+      default:
+        // Control characters other than tab/newline are not allowed in XML 1.0.
+        if (static_cast<unsigned char>(ch) < 0x20 && ch != '\n' && ch != '\t') {
+          out += ' ';
+        } else {
+          out += ch;
+        }
+    }
+  }
+  return out;
+}
+
+std::string worst_text(const CaseReport& c) {
+  if (c.result == CaseResult::kError) return c.messages.empty() ? "error" : "error (see above)";
+  if (c.result == CaseResult::kUpdated) return "golden written";
+  if (const CheckOutcome* w = c.worst()) return w->message();
+  return c.messages.empty() ? "-" : c.messages.front();
+}
+
+}  // namespace
+
+std::string summary_table(const SuiteReport& report) {
+  size_t name_width = 4;
+  for (const CaseReport& c : report.cases) name_width = std::max(name_width, c.name.size());
+  std::string out;
+  char buf[512];
+  std::snprintf(buf, sizeof buf, "%-*s  %-7s  %9s  %s\n", static_cast<int>(name_width), "case",
+                "result", "time", "worst metric");
+  out += buf;
+  for (const CaseReport& c : report.cases) {
+    std::snprintf(buf, sizeof buf, "%-*s  %-7s  %6.0f ms  %s%s\n", static_cast<int>(name_width),
+                  c.name.c_str(), to_string(c.result), c.time_ms, worst_text(c).c_str(),
+                  c.reused ? " (render reused)" : "");
+    out += buf;
+  }
+  std::snprintf(buf, sizeof buf,
+                "%zu cases: %d passed, %d failed, %d errors, %d goldens written; %.2f s\n",
+                report.cases.size(), report.count(CaseResult::kPass),
+                report.count(CaseResult::kFail), report.count(CaseResult::kError),
+                report.count(CaseResult::kUpdated), report.wall_ms / 1000.0);
+  out += buf;
+  for (const std::string& e : report.manifest_errors) out += "manifest error: " + e + "\n";
+  return out;
+}
+
+std::string report_json(const SuiteReport& report) {
+  json cases = json::array();
+  for (const CaseReport& c : report.cases) {
+    json checks = json::array();
+    for (const CheckOutcome& o : c.checks) {
+      checks.push_back({{"metric", to_string(o.check.metric)},
+                        {"channel", to_string(o.check.channel)},
+                        {is_lower_bound(o.check.metric) ? "min" : "max", number(o.check.bound)},
+                        {"threshold", number(o.check.threshold)},
+                        {"value", number(o.value)},
+                        {"ok", o.ok},
+                        {"budget_used", number(o.budget_used())}});
+    }
+    json j = {{"name", c.name},         {"result", to_string(c.result)},
+              {"manifest", c.manifest}, {"golden", c.golden},
+              {"backend", c.backend},   {"renderer", c.renderer},
+              {"time_ms", c.time_ms},   {"reused_render", c.reused},
+              {"messages", c.messages}, {"checks", checks},
+              {"artifacts", c.artifacts}};
+    if (c.comparison) {
+      const Comparison& m = *c.comparison;
+      j["metrics"] = {{"max_abs", number(m.max_abs)},
+                      {"rmse", number(m.rmse)},
+                      {"psnr", number(m.psnr)},
+                      {"ssim", number(m.ssim)},
+                      {"fraction_over_1_255", number(m.fraction_over)},
+                      {"mean_diff", four(m.mean_diff)},
+                      {"stddev_diff", four(m.stddev_diff)},
+                      {"worst_pixel", {m.worst_x, m.worst_y}}};
+    }
+    cases.push_back(std::move(j));
+  }
+  json devices = json::object();
+  for (const auto& [name, d] : report.devices) {
+    devices[name] = {{"backend", d.backend},
+                     {"vendor", d.vendor},
+                     {"renderer", d.renderer},
+                     {"version", d.version}};
+  }
+  json out = {{"toyrun_version", TOYRUN_VERSION},
+              {"exit_code", report.exit_code()},
+              {"summary",
+               {{"cases", report.cases.size()},
+                {"passed", report.count(CaseResult::kPass)},
+                {"failed", report.count(CaseResult::kFail)},
+                {"errors", report.count(CaseResult::kError)},
+                {"updated", report.count(CaseResult::kUpdated)},
+                {"wall_ms", report.wall_ms}}},
+              {"manifest_errors", report.manifest_errors},
+              {"devices", devices},
+              {"cases", cases}};
+  return out.dump(2) + "\n";
+}
+
+std::string junit_xml(const SuiteReport& report) {
+  char buf[256];
+  std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  const int failures = report.count(CaseResult::kFail);
+  const int errors = report.count(CaseResult::kError) +
+                     static_cast<int>(report.manifest_errors.size());
+  std::snprintf(buf, sizeof buf,
+                "<testsuites name=\"toyrun golden\" tests=\"%zu\" failures=\"%d\" errors=\"%d\" "
+                "time=\"%.3f\">\n",
+                report.cases.size() + report.manifest_errors.size(), failures, errors,
+                report.wall_ms / 1000.0);
+  out += buf;
+  std::snprintf(buf, sizeof buf,
+                "  <testsuite name=\"golden\" tests=\"%zu\" failures=\"%d\" errors=\"%d\" "
+                "time=\"%.3f\">\n",
+                report.cases.size() + report.manifest_errors.size(), failures, errors,
+                report.wall_ms / 1000.0);
+  out += buf;
+  for (const CaseReport& c : report.cases) {
+    // classname: the entry (the part before the first '/'), so CI tools group the expansions.
+    const std::string classname = "golden." + c.name.substr(0, c.name.find('/'));
+    std::snprintf(buf, sizeof buf, "%.3f", c.time_ms / 1000.0);
+    out += "    <testcase classname=\"" + xml_escape(classname) + "\" name=\"" +
+           xml_escape(c.name) + "\" time=\"" + buf + "\"";
+    std::string body;
+    for (const std::string& m : c.messages) body += m + "\n";
+    if (c.result == CaseResult::kFail || c.result == CaseResult::kError) {
+      const char* tag = c.result == CaseResult::kFail ? "failure" : "error";
+      const std::string first = c.messages.empty() ? to_string(c.result) : c.messages.front();
+      out += ">\n      <" + std::string(tag) + " message=\"" + xml_escape(first) + "\">" +
+             xml_escape(body) + "</" + tag + ">\n    </testcase>\n";
+    } else if (!body.empty()) {
+      out += ">\n      <system-out>" + xml_escape(body) + "</system-out>\n    </testcase>\n";
+    } else {
+      out += "/>\n";
+    }
+  }
+  for (const std::string& e : report.manifest_errors) {
+    out += "    <testcase classname=\"golden.manifest\" name=\"manifest\" time=\"0\">\n"
+           "      <error message=\"" + xml_escape(e) + "\">" + xml_escape(e) +
+           "</error>\n    </testcase>\n";
+  }
+  out += "  </testsuite>\n</testsuites>\n";
+  return out;
+}
+
+}  // namespace toyrun

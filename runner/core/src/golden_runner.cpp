@@ -1,0 +1,337 @@
+// The golden suite runner: one context and renderer per backend, created on first use; each case
+// is loaded (the renderer reuses compiled programs and textures), drawn, checked and, on failure,
+// leaves its actual image, the golden and a heatmap under the artifacts folder.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "toyrun/golden.hpp"
+#include "toyrun/image_io.hpp"
+#include "toyrun/render_job.hpp"
+
+#ifndef TOYRUN_VERSION
+#define TOYRUN_VERSION "unknown"
+#endif
+
+namespace toyrun {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+std::string quote(const std::string& s) {
+  return s.find_first_of(" '\"*?[]$") == std::string::npos ? s : "'" + s + "'";
+}
+
+struct BackendState {
+  std::unique_ptr<GlContext> context;
+  std::unique_ptr<Renderer> renderer;
+  std::string error;
+};
+
+class SuiteRunner {
+ public:
+  explicit SuiteRunner(const SuiteOptions& options) : options_(options) {}
+
+  CaseReport run(const GoldenCase& c, SuiteReport& suite) {
+    const auto t0 = Clock::now();
+    CaseReport r;
+    r.name = c.name;
+    r.manifest = c.manifest;
+    r.golden = c.error.empty() ? c.golden_path() : "";
+    r.backend = to_string(c.backend);
+    run_case(c, r, suite);
+    r.time_ms = ms_since(t0);
+    return r;
+  }
+
+ private:
+  void error(CaseReport& r, const std::string& message) {
+    r.result = CaseResult::kError;
+    r.messages.push_back(message);
+  }
+
+  BackendState* backend(Backend b, SuiteReport& suite) {
+    auto it = states_.find(b);
+    if (it != states_.end()) return &it->second;
+    BackendState& s = states_[b];
+    ContextOptions options;
+    options.backend = b;
+    auto context = create_context(options);
+    if (!context) {
+      s.error = context.error().format();
+      return &s;
+    }
+    s.context = std::move(context).value();
+    auto renderer = Renderer::create(*s.context);
+    if (!renderer) {
+      s.error = renderer.error().format();
+      return &s;
+    }
+    s.renderer = std::move(renderer).value();
+    current_ = s.context.get();
+    suite.devices[to_string(b)] = s.renderer->device();
+    return &s;
+  }
+
+  std::string artifact_dir(const GoldenCase& c) const {
+    return (fs::path(options_.artifacts_dir) / c.name).string();
+  }
+
+  void write_artifact(const GoldenCase& c, CaseReport& r, const std::string& file,
+                      const Image& image) {
+    const fs::path dir = artifact_dir(c);
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    const std::string path = (dir / file).string();
+    if (Status s = write_image(path, image); !s) {
+      r.messages.push_back("could not write artifact " + path + ": " + s.error().message);
+    } else {
+      r.artifacts.push_back(path);
+    }
+  }
+
+  Status write_golden(const GoldenCase& c, const Image& image, const DeviceInfo& device) {
+    std::error_code ec;
+    fs::create_directories(fs::path(c.golden_path()).parent_path(), ec);
+    if (Status s = write_image(c.golden_path(), image); !s) return s;
+    nlohmann::json record = {
+        {"toyrun_version", options_.version.empty() ? TOYRUN_VERSION : options_.version},
+        {"written_by", "toyrun test --update"},
+        {"case", c.name},
+        {"manifest", fs::path(c.manifest).filename().string()},
+        {"shader", c.shader_text},
+        {"backend", to_string(c.backend)},
+        {"gl_backend", device.backend},
+        {"gl_vendor", device.vendor},
+        {"gl_renderer", device.renderer},
+        {"gl_version", device.version},
+        {"size", c.size_tag()},
+        {"fps", c.fps},
+        {"float", c.target.float_target},
+        {"defines", c.define_flags},
+        {"channels", c.channel_flags},
+        {"mouse", {c.mouse.x, c.mouse.y, c.mouse.z, c.mouse.w}}};
+    if (c.time) record["time"] = *c.time;
+    if (c.frame) record["frame"] = *c.frame;
+    return write_file_atomic(c.record_path(), record.dump(2) + "\n");
+  }
+
+  // The identity of a render: two cases with equal keys draw the same pixels.
+  static std::string render_key(const GoldenCase& c, const ShaderUsage& usage) {
+    std::string key = std::string(to_string(c.backend)) + "|" + c.shader + "|" + c.size_tag() +
+                      (c.target.float_target ? "|f" : "|8");
+    for (const std::string& d : c.define_flags) key += "|D" + d;
+    for (const std::string& ch : c.channel_flags) key += "|C" + ch;
+    if (usage.animated()) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "|%s|%.9g|%g,%g,%g,%g|%d", c.time_tag().c_str(), c.fps,
+                    c.mouse.x, c.mouse.y, c.mouse.z, c.mouse.w, c.date ? 1 : 0);
+      key += buf;
+      if (c.date) key += "|" + std::to_string(c.date->year) + std::to_string(c.date->seconds);
+    }
+    return key;
+  }
+
+  std::optional<Image> render(const GoldenCase& c, CaseReport& r, SuiteReport& suite) {
+    BackendState* state = backend(c.backend, suite);
+    if (!state->error.empty()) {
+      error(r, "no " + std::string(to_string(c.backend)) + " context: " + state->error);
+      return std::nullopt;
+    }
+    Renderer& renderer = *state->renderer;
+    r.renderer = renderer.device().renderer;
+    if (!options_.require_renderer.empty() &&
+        r.renderer.find(options_.require_renderer) == std::string::npos) {
+      error(r, "GL_RENDERER is '" + r.renderer + "', not " + options_.require_renderer +
+                   " (--require-renderer)");
+      return std::nullopt;
+    }
+    if (current_ != state->context.get()) {
+      if (Status s = state->context->make_current(); !s) {
+        error(r, s.error().format());
+        return std::nullopt;
+      }
+      current_ = state->context.get();
+    }
+    auto scene = load_scene(c.shader, c.scene);
+    if (!scene) {
+      error(r, scene.error().format());
+      return std::nullopt;
+    }
+    auto report = renderer.load(*scene);
+    if (!report) {
+      error(r, report.error().format());
+      return std::nullopt;
+    }
+    const std::string key = render_key(c, report->usage);
+    if (auto it = images_.find(key); it != images_.end()) {
+      r.reused = true;
+      return it->second;
+    }
+    const TargetOptions& t = renderer.target();
+    if (t.width != c.target.width || t.height != c.target.height ||
+        t.float_target != c.target.float_target) {
+      if (Status s = renderer.set_target(c.target); !s) {
+        error(r, s.error().format());
+        return std::nullopt;
+      }
+    }
+    RenderJob job;
+    job.time = c.time;
+    job.frame = c.frame;
+    job.fps = c.fps;
+    job.mouse = c.mouse;
+    job.date = c.date;
+    if (Status s = renderer.draw(frame_input(job, std::nullopt), c.timeout_s); !s) {
+      error(r, s.error().format());
+      return std::nullopt;
+    }
+    auto pixels = renderer.read_pixels(c.target.float_target ? PixelFormat::kRGBA32F
+                                                             : PixelFormat::kRGBA8);
+    if (!pixels) {
+      error(r, pixels.error().format());
+      return std::nullopt;
+    }
+    images_[key] = *pixels;
+    return std::move(pixels).value();
+  }
+
+  void fail(CaseReport& r, const std::string& message) {
+    if (r.result != CaseResult::kError) r.result = CaseResult::kFail;
+    r.messages.push_back(message);
+  }
+
+  void run_case(const GoldenCase& c, CaseReport& r, SuiteReport& suite) {
+    if (!c.error.empty()) return error(r, c.error);
+    std::error_code ec;
+    fs::remove_all(artifact_dir(c), ec);  // a stale failure must not outlive a pass
+    std::optional<Image> actual = render(c, r, suite);
+    if (!actual) return;
+    r.result = CaseResult::kPass;
+    const std::string ext = c.target.float_target ? ".exr" : ".png";
+    if (c.target.float_target && !c.allow_non_finite) {
+      const NonFinite nf = compute_stats(*actual).non_finite;
+      if (nf.nan_count + nf.inf_count > 0) {
+        fail(r, "the render holds " + std::to_string(nf.nan_count) + " NaN and " +
+                    std::to_string(nf.inf_count) + " Inf values; the first at pixel (" +
+                    std::to_string(nf.first_x) + ", " + std::to_string(nf.first_y) +
+                    ") counted from the top left, i.e. fragCoord (" +
+                    std::to_string(nf.first_x) + ".5, " +
+                    std::to_string(actual->height - 1 - nf.first_y) +
+                    ".5) (set allow_non_finite to accept them)");
+      }
+    }
+    const std::string golden = c.golden_path();
+    if (options_.update && !written_.count(golden)) {
+      if (r.result == CaseResult::kFail) {
+        write_artifact(c, r, "actual" + ext, *actual);
+        r.messages.push_back("golden not written");
+        return;
+      }
+      const DeviceInfo& device = suite.devices[to_string(c.backend)];
+      if (Status s = write_golden(c, *actual, device); !s) return error(r, s.error().format());
+      written_.insert(golden);
+      r.result = CaseResult::kUpdated;
+      r.messages.push_back("wrote " + golden);
+      return;
+    }
+    if (!fs::exists(golden, ec)) {
+      write_artifact(c, r, "actual" + ext, *actual);
+      return fail(r, "missing golden " + golden + "; create it with: toyrun test " +
+                         quote(c.manifest) + " --update --case " + quote(c.name));
+    }
+    auto expected = read_image(golden, c.target.float_target ? ReadAs::kRGBA32F : ReadAs::kRGBA8);
+    if (!expected) {
+      write_artifact(c, r, "actual" + ext, *actual);
+      return fail(r, "unreadable golden: " + expected.error().message);
+    }
+    if (expected->width != actual->width || expected->height != actual->height) {
+      write_artifact(c, r, "actual" + ext, *actual);
+      return fail(r, "golden " + golden + " is " + std::to_string(expected->width) + "x" +
+                         std::to_string(expected->height) + ", the render " + c.size_tag() +
+                         "; rewrite it with --update --case " + quote(c.name));
+    }
+    Comparison all;
+    auto outcomes = evaluate_checks(*actual, *expected, c.checks, &all);
+    if (!outcomes) return error(r, outcomes.error().message);
+    r.comparison = all;
+    r.checks = *outcomes;
+    for (const CheckOutcome& o : r.checks) {
+      if (!o.ok) fail(r, o.message());
+    }
+    if (r.result == CaseResult::kFail) {
+      write_artifact(c, r, "actual" + ext, *actual);
+      write_artifact(c, r, "golden" + ext, *expected);
+      const double scale = std::max(all.max_abs, 1.0 / 255.0);
+      write_artifact(c, r, "diff.png",
+                     difference_heatmap(*actual, *expected, std::isfinite(scale) ? scale : 1.0));
+    }
+  }
+
+  const SuiteOptions& options_;
+  std::map<Backend, BackendState> states_;
+  GlContext* current_ = nullptr;
+  std::map<std::string, Image> images_;
+  std::set<std::string> written_;  // goldens written by this run (--update)
+};
+
+}  // namespace
+
+const char* to_string(CaseResult result) {
+  switch (result) {
+    case CaseResult::kPass: return "pass";
+    case CaseResult::kFail: return "fail";
+    case CaseResult::kError: return "error";
+    case CaseResult::kUpdated: return "updated";
+  }
+  return "?";
+}
+
+const CheckOutcome* CaseReport::worst() const {
+  const CheckOutcome* worst = nullptr;
+  for (const CheckOutcome& o : checks) {
+    if (!worst || (!o.ok && worst->ok) ||
+        (o.ok == worst->ok && o.budget_used() > worst->budget_used())) {
+      worst = &o;
+    }
+  }
+  return worst;
+}
+
+int SuiteReport::count(CaseResult result) const {
+  return static_cast<int>(std::count_if(cases.begin(), cases.end(),
+                                        [&](const CaseReport& c) { return c.result == result; }));
+}
+
+int SuiteReport::exit_code() const {
+  if (!manifest_errors.empty()) return static_cast<int>(ExitCode::kInput);
+  if (count(CaseResult::kFail) + count(CaseResult::kError) > 0) {
+    return static_cast<int>(ExitCode::kTestFailed);
+  }
+  return 0;
+}
+
+SuiteReport run_golden_suite(const std::vector<GoldenCase>& cases, const SuiteOptions& options) {
+  const auto t0 = Clock::now();
+  SuiteReport suite;
+  // Images are cached per render key and not needed after the run; the runner lives only here.
+  SuiteRunner runner(options);
+  for (const GoldenCase& c : cases) {
+    suite.cases.push_back(runner.run(c, suite));
+    if (options.on_case) options.on_case(suite.cases.back());
+  }
+  suite.wall_ms = ms_since(t0);
+  return suite;
+}
+
+}  // namespace toyrun
