@@ -1,17 +1,82 @@
-// toyrun view: placeholder until the subcommand lands.
+// toyrun view: the live-reload window (runner/viewer); this file only maps flags to options.
 #include <iostream>
+#include <memory>
 
 #include "cli_common.hpp"
+#ifdef TOYRUN_HAVE_VIEWER
+#include "toyrun_viewer/controls.hpp"
+#include "toyrun_viewer/viewer.hpp"
+#endif
 
 namespace toyrun::cli {
+namespace {
+
+#ifdef TOYRUN_HAVE_VIEWER
+struct ViewFlags {
+  std::string shader;
+  SceneFlags scene;
+  viewer::ViewerOptions options;
+};
+
+int run(ViewFlags& f) {
+  auto scene = resolve_scene_options(f.scene);
+  if (!scene) return report_error(scene.error(), false);
+  auto backend = parse_backend(f.scene.backend);
+  if (!backend) return report_error(backend.error(), false);
+  auto size = parse_size(f.scene.size);
+  if (!size) return report_error(size.error(), false);
+  if (!(f.options.scale > 0)) {
+    return report_error(make_error(ErrorKind::kUsage, "--scale must be positive"), false);
+  }
+  if (!(f.options.timeout_s >= 0)) {
+    return report_error(make_error(ErrorKind::kUsage, "--timeout must be >= 0"), false);
+  }
+  viewer::ViewerOptions o = f.options;
+  o.shader = f.shader;
+  o.scene = *scene;
+  o.width = size->first;
+  o.height = size->second;
+  o.prefer_es = *backend == Backend::kEgl;
+  return viewer::run_viewer(o);
+}
+#endif
+
+}  // namespace
 
 void register_view(CLI::App& app, int& exit_code) {
-  CLI::App* cmd = app.add_subcommand("view", "Open a live-reload viewer window (not implemented yet)");
+#ifdef TOYRUN_HAVE_VIEWER
+  auto flags = std::make_shared<ViewFlags>();
+  CLI::App* cmd = app.add_subcommand(
+      "view", "Open a live-reload window: the shader, its includes and channel images are "
+              "reloaded when saved");
+  cmd->footer(viewer::controls_help());
+  cmd->add_option("shader", flags->shader, "Shadertoy-style shader (mainImage)")->required();
+  add_scene_flags(*cmd, flags->scene);
+  viewer::ViewerOptions& o = flags->options;
+  cmd->add_option("--scale", o.scale, "Resolution scale: the render target is the window x S")
+      ->capture_default_str();
+  cmd->add_option("--timeout", o.timeout_s,
+                  "Seconds a frame may take before the viewer is stopped (exit 6; 0: no limit)")
+      ->capture_default_str();
+  cmd->add_option("--event-log", o.event_log,
+                  "Write machine-readable events (load, frame, screenshot...) as JSON lines");
+  cmd->add_option("--screenshot-dir", o.screenshot_dir, "Folder for screenshots")
+      ->capture_default_str();
+  cmd->add_flag("--screenshot-on-reload", o.screenshot_on_reload,
+                "Also write a screenshot of the first frame after every reload attempt");
+  cmd->add_flag("--paused", o.start_paused, "Start paused (time stands still at 0)");
+  cmd->add_flag("!--no-vsync", o.vsync, "Do not wait for the display's refresh");
+  cmd->add_option("--exit-after", o.exit_after_s, "Quit after S seconds (for scripts and tests)");
+  cmd->add_option("--max-frames", o.max_frames, "Quit after drawing N frames");
+  cmd->callback([flags, &exit_code] { exit_code = run(*flags); });
+#else
+  CLI::App* cmd = app.add_subcommand("view", "Live-reload viewer (not built: TOYRUN_BUILD_VIEWER=OFF)");
   cmd->allow_extras();
   cmd->callback([&exit_code] {
-    std::cerr << "toyrun view: not implemented yet\n";
+    std::cerr << "toyrun view: this build has no viewer (configure with -DTOYRUN_BUILD_VIEWER=ON)\n";
     exit_code = static_cast<int>(ExitCode::kUsage);
   });
+#endif
 }
 
 }  // namespace toyrun::cli

@@ -1,1 +1,15 @@
-# viewer tests (owned by the viewer work).
+# Viewer tests. viewer_unit_tests (label viewer;unit): controls, keyboard texture, cursor mapping
+# and the inotify watcher, no window. viewer_tests (label viewer;gl): `toyrun view` for real,
+# each test under its own Xvfb (started by the test on a free display number).
+if(TOYRUN_BUILD_VIEWER)
+  add_executable(viewer_unit_tests viewer_unit_test.cpp)
+  target_link_libraries(viewer_unit_tests PRIVATE toyrun_viewer test_support GTest::gtest_main)
+  gtest_discover_tests(viewer_unit_tests PROPERTIES LABELS "viewer;unit" TIMEOUT 60
+                       DISCOVERY_TIMEOUT 30)
+
+  add_executable(viewer_tests live_reload_test.cpp viewer_process.cpp)
+  target_link_libraries(viewer_tests PRIVATE test_support GTest::gtest_main)
+  add_dependencies(viewer_tests toyrun)
+  gtest_discover_tests(viewer_tests PROPERTIES LABELS "viewer;gl" TIMEOUT 180
+                       DISCOVERY_TIMEOUT 30)
+endif()

@@ -1,0 +1,246 @@
+// `toyrun view` for real: each test starts its own Xvfb, runs the viewer on a temporary shader,
+// edits files the way editors do and checks the viewer's own output (its --event-log and the
+// screenshots --screenshot-on-reload writes) for what it runs.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include "test_support.hpp"
+#include "toyrun/image_io.hpp"
+#include "viewer_process.hpp"
+
+namespace toyrun::testing {
+namespace {
+
+using nlohmann::json;
+
+std::string solid(const char* rgb) {
+  return std::string("void mainImage(out vec4 c, in vec2 f) {\n  c = vec4(") + rgb +
+         ", 1.0);\n}\n";
+}
+
+void write_in_place(const std::string& path, const std::string& text) {
+  std::ofstream(path, std::ios::trunc) << text;
+}
+
+struct Rgba {
+  int r, g, b, a;
+  bool operator==(const Rgba&) const = default;
+};
+std::ostream& operator<<(std::ostream& os, const Rgba& c) {
+  return os << "(" << c.r << "," << c.g << "," << c.b << "," << c.a << ")";
+}
+
+Rgba pixel(const Image& img, int x, int y) {
+  const uint8_t* p = img.row(y) + 4 * x;
+  return {p[0], p[1], p[2], p[3]};
+}
+
+// One viewer under its own X server, with its event log and screenshots in a temp folder.
+class ViewerRun {
+ public:
+  ViewerRun(const TempDir& tmp, const std::string& shader, const std::string& extra = "")
+      : tmp_(tmp) {
+    std::filesystem::create_directories(tmp.file("shots"));
+    std::vector<std::string> argv = {TOYRUN_BINARY, "view", shader, "--size", "64x48",
+                                     "--event-log", log(), "--screenshot-on-reload",
+                                     "--screenshot-dir", tmp.file("shots"), "--no-vsync",
+                                     "--exit-after", "150"};
+    std::istringstream words(extra);
+    for (std::string w; words >> w;) argv.push_back(w);
+    if (xvfb_.ok()) {
+      process_ = std::make_unique<ChildProcess>(argv, tmp.path(), xvfb_.display(),
+                                                tmp.file("out.txt"), tmp.file("err.txt"));
+    }
+  }
+  bool started() const { return process_ != nullptr; }
+  std::string setup_error() const { return xvfb_.error(); }
+  std::string log() const { return tmp_.file("events.jsonl"); }
+  std::string err() const { return read_file(tmp_.file("err.txt")); }
+  ChildProcess& process() { return *process_; }
+  const Xvfb& xvfb() const { return xvfb_; }
+
+  // The next event (after the last one found) that matches; null json on a timeout.
+  json next(const std::function<bool(const json&)>& match) {
+    int i = wait_for_event(log(), next_, match, [this] { return process_->running(); });
+    if (i < 0) return json();
+    next_ = static_cast<size_t>(i) + 1;
+    return read_events(log())[static_cast<size_t>(i)];
+  }
+  json next_event(const std::string& name) {
+    return next([&](const json& e) { return e["event"] == name; });
+  }
+  // The next screenshot of program generation `generation`, read back.
+  Result<Image> next_screenshot(int generation, json* event = nullptr) {
+    json e = next([&](const json& j) {
+      return j["event"] == "screenshot" && j["generation"] == generation;
+    });
+    if (e.is_null()) {
+      return make_error(ErrorKind::kInput, "no screenshot of generation " +
+                                               std::to_string(generation) + "; stderr:\n" + err());
+    }
+    if (event) *event = e;
+    return read_image(e["path"].get<std::string>(), ReadAs::kRGBA8);
+  }
+
+ private:
+  const TempDir& tmp_;
+  Xvfb xvfb_;
+  std::unique_ptr<ChildProcess> process_;
+  size_t next_ = 0;
+};
+
+#define ASSERT_STARTED(run) ASSERT_TRUE((run).started()) << (run).setup_error()
+
+// Expect every pixel of the screenshot to be `want` (the shaders below are solid colours).
+void expect_solid(const Result<Image>& img, Rgba want) {
+  ASSERT_TRUE(img) << img.error().message;
+  ASSERT_EQ(img->width, 64);
+  ASSERT_EQ(img->height, 48);
+  EXPECT_EQ(pixel(*img, 0, 0), want);
+  EXPECT_EQ(pixel(*img, 63, 47), want);
+  EXPECT_EQ(pixel(*img, 31, 20), want);
+}
+
+TEST(ViewerLiveReload, RewriteBreakFixAndEditorStyleSaves) {
+  TempDir tmp;
+  std::string shader = tmp.write("live.glsl", solid("1.0, 0.0, 0.0"));
+  ViewerRun run(tmp, shader);
+  ASSERT_STARTED(run);
+
+  json start = run.next_event("start");
+  ASSERT_FALSE(start.is_null()) << run.err();
+  expect_solid(run.next_screenshot(1), {255, 0, 0, 255});
+
+  // 1. A plain rewrite of the file: the new program runs.
+  write_in_place(shader, solid("0.0, 1.0, 0.0"));
+  expect_solid(run.next_screenshot(2), {0, 255, 0, 255});
+
+  // 2. A broken save: `nope` is undeclared on line 3.
+  write_in_place(shader,
+                 "void mainImage(out vec4 c, in vec2 f) {\n"
+                 "  // line 2\n"
+                 "  c = vec4(0.0, 0.0, 1.0, 1.0) + nope;\n"
+                 "}\n");
+  json failed = run.next([](const json& e) { return e["event"] == "load" && e["ok"] == false; });
+  ASSERT_FALSE(failed.is_null()) << run.err();
+  EXPECT_EQ(failed["kind"], "compile error");
+  ASSERT_GE(failed["diagnostics"].size(), 1u) << failed.dump();
+  const json& d = failed["diagnostics"][0];
+  EXPECT_EQ(std::filesystem::path(d["file"].get<std::string>()).filename(), "live.glsl");
+  EXPECT_EQ(d["line"], 3) << failed.dump();
+  EXPECT_NE(d["message"].get<std::string>().find("nope"), std::string::npos) << failed.dump();
+  // The old (green) program keeps running: the next frame is still generation 2 and green.
+  expect_solid(run.next_screenshot(2), {0, 255, 0, 255});
+  // The same diagnostic on stderr, in the CLI's file:line:col form.
+  EXPECT_NE(run.err().find("live.glsl:3:"), std::string::npos) << run.err();
+
+  // 3. The next good save recovers.
+  write_in_place(shader, solid("0.0, 0.0, 1.0"));
+  expect_solid(run.next_screenshot(3), {0, 0, 255, 255});
+
+  // 4. Editor style: delete the file, then create it again. The directory watch survives.
+  std::filesystem::remove(shader);
+  write_in_place(shader, solid("1.0, 1.0, 0.0"));
+  expect_solid(run.next_screenshot(4), {255, 255, 0, 255});
+
+  // 5. Editor style: write a temporary file and rename it over the shader.
+  write_in_place(tmp.file(".live.glsl.tmp"), solid("1.0, 0.0, 1.0"));
+  std::filesystem::rename(tmp.file(".live.glsl.tmp"), shader);
+  expect_solid(run.next_screenshot(5), {255, 0, 255, 255});
+
+  EXPECT_TRUE(run.process().running()) << run.err();
+}
+
+TEST(ViewerLiveReload, IncludesAndChannelImagesAreWatched) {
+  TempDir tmp;
+  auto write_texture = [&](uint8_t green) {
+    Image img = Image::make(1, 1, PixelFormat::kRGBA8);
+    img.bytes = {0, green, 0, 255};
+    return write_image(tmp.file("tex/green.png"), img);
+  };
+  std::filesystem::create_directories(tmp.file("tex"));
+  ASSERT_TRUE(write_texture(128));
+  tmp.write("lib/tint.glsl", "float tint() { return 1.0; }\n");
+  std::string shader = tmp.write("main.glsl",
+                                 "#include \"lib/tint.glsl\"\n"
+                                 "#iChannel0 \"file://tex/green.png\"\n"
+                                 "void mainImage(out vec4 c, in vec2 f) {\n"
+                                 "  c = vec4(tint(), texture(iChannel0, vec2(0.5)).g, 0.0, 1.0);\n"
+                                 "}\n");
+  ViewerRun run(tmp, shader);
+  ASSERT_STARTED(run);
+  // A 1x1 texture samples as its one texel: green 128 passes through unchanged.
+  expect_solid(run.next_screenshot(1), {255, 128, 0, 255});
+
+  tmp.write("lib/tint.glsl", "float tint() { return 0.0; }\n");  // the include changes
+  expect_solid(run.next_screenshot(2), {0, 128, 0, 255});
+
+  ASSERT_TRUE(write_texture(255));  // the image changes (write_image renames a temp file over it)
+  json e;
+  expect_solid(run.next_screenshot(3, &e), {0, 255, 0, 255});
+}
+
+TEST(ViewerLiveReload, StaticShaderIsDrawnOnceAnimatedOneKeepsDrawing) {
+  // With --exit-after the viewer quits by itself; a shader that reads no time input is drawn for
+  // its load only, while one that reads iTime is drawn frame after frame in the same window time.
+  auto frames_of = [](const std::string& text) {
+    TempDir tmp;
+    std::string shader = tmp.write("s.glsl", text);
+    Xvfb xvfb;
+    EXPECT_TRUE(xvfb.ok()) << xvfb.error();
+    ChildProcess p({TOYRUN_BINARY, "view", shader, "--size", "32x24", "--event-log",
+                    tmp.file("ev.jsonl"), "--no-vsync", "--exit-after", "1.5"},
+                   tmp.path(), xvfb.display(), tmp.file("out.txt"), tmp.file("err.txt"));
+    EXPECT_EQ(p.wait(std::chrono::seconds(60)), 0) << read_file(tmp.file("err.txt"));
+    int frames = 0;
+    for (const json& ev : read_events(tmp.file("ev.jsonl"))) frames += ev["event"] == "frame";
+    return frames;
+  };
+  EXPECT_EQ(frames_of(solid("0.2, 0.4, 0.6")), 1);
+  EXPECT_GT(frames_of("void mainImage(out vec4 c, in vec2 f) { c = vec4(fract(iTime)); }\n"), 2);
+}
+
+TEST(ViewerLiveReload, ScreenshotHasTheSamePixelsAsRenderAtThatTime) {
+  TempDir tmp;
+  std::string shader = tmp.write(
+      "anim.glsl",
+      "void mainImage(out vec4 c, in vec2 f) {\n"
+      "  vec2 uv = f / iResolution.xy;\n"
+      "  c = vec4(uv, 0.5 + 0.5 * sin(iTime * 3.0 + uv.x * 6.0), 1.0);\n"
+      "}\n");
+  ViewerRun run(tmp, shader);
+  ASSERT_STARTED(run);
+  json shot;
+  auto img = run.next_screenshot(1, &shot);
+  ASSERT_TRUE(img) << img.error().message;
+  // The event's time is the float iTime the frame used; %.9g gives the same float back.
+  char time_text[64];
+  std::snprintf(time_text, sizeof time_text, "%.9g", shot["time"].get<double>());
+  CommandResult r = run_toyrun("render anim.glsl -o r.png --size 64x48 --time " +
+                                   std::string(time_text),
+                               tmp.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto want = read_image(tmp.file("r.png"), ReadAs::kRGBA8);
+  ASSERT_TRUE(want);
+  ASSERT_EQ(img->bytes.size(), want->bytes.size());
+  EXPECT_TRUE(img->bytes == want->bytes) << "screenshot at iTime " << time_text
+                                         << " differs from toyrun render";
+}
+
+TEST(ViewerLiveReload, NoDisplayIsAClearErrorSuggestingRender) {
+  TempDir tmp;
+  std::string shader = tmp.write("s.glsl", solid("1.0, 0.0, 0.0"));
+  ChildProcess p({TOYRUN_BINARY, "view", shader}, tmp.path(), "", tmp.file("out.txt"),
+                 tmp.file("err.txt"));
+  EXPECT_EQ(p.wait(std::chrono::seconds(30)), 5);
+  std::string err = read_file(tmp.file("err.txt"));
+  EXPECT_NE(err.find("no display"), std::string::npos) << err;
+  EXPECT_NE(err.find("toyrun render"), std::string::npos) << err;
+}
+
+}  // namespace
+}  // namespace toyrun::testing
