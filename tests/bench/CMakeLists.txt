@@ -1,1 +1,18 @@
-# bench tests (owned by the bench work).
+# bench tests (owned by the bench work): `toyrun info`, the skips, `toyrun bench` and
+# `toyrun stress`, through the binary and the core. GL tests: they render.
+file(GLOB bench_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench_test.cpp
+                                        ${CMAKE_CURRENT_SOURCE_DIR}/info_*_test.cpp)
+add_executable(bench_tests ${bench_tests})
+target_link_libraries(bench_tests PRIVATE test_support GTest::gtest_main)
+add_dependencies(bench_tests toyrun)
+gtest_discover_tests(bench_tests PROPERTIES LABELS "gl;bench;cli" TIMEOUT 300 DISCOVERY_TIMEOUT 30)
+
+file(GLOB stress_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_stress_test.cpp)
+if(stress_tests)
+add_executable(stress_tests ${stress_tests})
+target_link_libraries(stress_tests PRIVATE test_support GTest::gtest_main)
+add_dependencies(stress_tests toyrun)
+target_compile_definitions(stress_tests PRIVATE
+  TOYRUN_BENCH_SHADERS="${CMAKE_CURRENT_SOURCE_DIR}/shaders")
+gtest_discover_tests(stress_tests PROPERTIES LABELS "gl;stress;cli" TIMEOUT 300 DISCOVERY_TIMEOUT 30)
+endif()

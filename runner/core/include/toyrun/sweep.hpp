@@ -1,0 +1,82 @@
+// The pieces `toyrun bench` and `toyrun stress` share: a shader's quality knobs (`#ifndef X` /
+// `#define X value`), -D sweeps and their cartesian product, timing summaries, the Pareto front
+// and box downsampling of supersampled renders. All pure CPU code.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "toyrun/image.hpp"
+#include "toyrun/prelude.hpp"
+#include "toyrun/result.hpp"
+#include "toyrun/source.hpp"
+
+namespace toyrun {
+
+// A macro the shader lets the user override: `#ifndef NAME` directly followed by
+// `#define NAME VALUE` (blank lines and comments between them allowed).
+struct Knob {
+  std::string name;
+  std::string value;     // the default, comments stripped ("255", "0.001", "vec3(-2, 2, 1.0)")
+  bool numeric = false;  // VALUE is one number
+  bool integer = false;  // ... without a '.' or exponent
+  SourceLocation where;  // the #define line
+};
+
+// In order of appearance; a name defined twice is listed once (the first).
+std::vector<Knob> find_knobs(const std::string& code, const LineMap* line_map = nullptr);
+std::vector<Knob> find_knobs(const LoadedSource& source);
+
+// Splits at commas outside parentheses: "vec3(0,1,0),2" -> {"vec3(0,1,0)", "2"}. Trims spaces.
+std::vector<std::string> split_top_level(const std::string& text);
+
+// One -D axis: "NAME=V1,V2,...".
+struct SweepAxis {
+  std::string name;
+  std::vector<std::string> values;
+};
+Result<SweepAxis> parse_sweep(const std::string& flag);
+
+// "A=1,B=vec3(0,1,0)" -> defines (a bare "A" defines A empty). Empty text: none.
+Result<std::vector<Define>> parse_define_list(const std::string& text);
+
+// Replaces the value of a define of the same name or appends it.
+void set_define(std::vector<Define>& defines, const Define& d);
+
+// One configuration of a bench: the defines (base defines with the sweep's values set), the
+// output size and the supersampling factor (rendered at factor x size, box-downsampled).
+struct BenchConfig {
+  std::vector<Define> defines;
+  int width = 0, height = 0;
+  int supersample = 1;
+  // "MAX_STEPS=16 SHADOW_STEPS=32 800x450 ss2": the swept values, then size and factor where
+  // they vary (`axes` names the swept macros; size/ss are shown when `show_size`/`show_ss`).
+  std::string label(const std::vector<std::string>& axes, bool show_size, bool show_ss) const;
+  std::string value_of(const std::string& name) const;  // "" when not defined
+};
+
+// The cartesian product: sizes outermost, then supersampling factors, then the axes in order
+// with the last axis varying fastest.
+std::vector<BenchConfig> expand_configs(const std::vector<Define>& base,
+                                        const std::vector<SweepAxis>& axes,
+                                        const std::vector<std::pair<int, int>>& sizes,
+                                        const std::vector<int>& supersample);
+
+// Median and spread of repeated measurements (milliseconds).
+struct TimingStats {
+  int repeats = 0;
+  double median = 0, p10 = 0, p90 = 0, mad = 0, min = 0, max = 0, mean = 0;
+};
+// Percentiles interpolate linearly between order statistics; MAD is the median of |x - median|.
+TimingStats summarize_times(std::vector<double> samples);
+
+// points[i] = (time, error). front[i] is true when no other point is at least as fast and at
+// least as accurate and strictly better in one of the two.
+std::vector<bool> pareto_front(const std::vector<std::pair<double, double>>& points);
+
+// Averages factor x factor blocks (in float, then back to the input's format, RGBA8 rounded).
+// The image's size must be a multiple of the factor.
+Image box_downsample(const Image& image, int factor);
+
+}  // namespace toyrun

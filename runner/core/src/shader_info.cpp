@@ -1,0 +1,63 @@
+#include "toyrun/shader_info.hpp"
+
+#include "toyrun/validate.hpp"
+
+namespace toyrun {
+
+ShaderInfo describe_loaded(const Scene& scene, const CompileReport& report,
+                           const DeviceInfo& device) {
+  ShaderInfo info;
+  const PassDesc& image = scene.passes.back();
+  info.shader = image.source.files.empty() ? image.name : image.source.files[0];
+  info.usage = report.usage;
+  info.device = device;
+  info.warnings = scene.warnings;
+  for (const Diagnostic& d : report.warnings) info.warnings.push_back(d);
+  info.compile_ms = report.compile_ms;
+  for (int i = 0; i < kChannelCount; ++i) {
+    const ChannelSpec& spec = image.channels[i];
+    ChannelInfo& c = info.channels[i];
+    c.configured = !spec.empty();
+    c.read = info.usage.channels[i];
+    c.type = spec.type;
+    c.sampler_type = spec.type == ChannelType::kCubeMap ? "samplerCube" : "sampler2D";
+    c.source = spec.source;
+    c.origin = spec.origin;
+    c.sampler = spec.sampler();
+    // The renderer's rule (renderer.cpp, Renderer::load): a configured channel is loaded when the
+    // program samples it or reads iChannelResolution.
+    c.loaded = c.configured && (c.read || info.usage.channel_resolution);
+    c.mipmapped = c.loaded && spec.type != ChannelType::kKeyboard &&
+                  spec.type != ChannelType::kBuffer && c.sampler.filter == Filter::kMipmap;
+  }
+  info.knobs = find_knobs(image.source);
+
+  PreludeOptions opt;
+  opt.pass = image.kind;
+  for (int i = 0; i < kChannelCount; ++i) opt.channel_types[i] = image.channels[i].type;
+  opt.defines = scene.defines;
+  const LoadedSource* common = scene.common ? &*scene.common : nullptr;
+  ValidationResult vr = validate_fragment(wrap_source(image.source, common, opt).text);
+  info.reflection_ok = vr.ok;
+  if (vr.ok) {
+    for (const std::string& u : vr.reflection.uniforms) {
+      if (u.rfind("toyrun_", 0) != 0) info.reflection.insert(u);
+    }
+  }
+  return info;
+}
+
+Result<ShaderInfo> inspect_shader(const std::string& path, const SceneOptions& options,
+                                  const ContextOptions& context_options) {
+  auto scene = load_scene(path, options);
+  if (!scene) return std::move(scene).error();
+  auto context = create_context(context_options);
+  if (!context) return std::move(context).error();
+  auto renderer = Renderer::create(**context);
+  if (!renderer) return std::move(renderer).error();
+  auto report = (*renderer)->load(*scene);
+  if (!report) return std::move(report).error();
+  return describe_loaded(*scene, *report, (*renderer)->device());
+}
+
+}  // namespace toyrun

@@ -1,0 +1,262 @@
+#include "toyrun/sweep.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+namespace toyrun {
+namespace {
+
+std::string trim(const std::string& s) {
+  size_t b = 0, e = s.size();
+  while (b < e && std::isspace(static_cast<unsigned char>(s[b]))) ++b;
+  while (e > b && std::isspace(static_cast<unsigned char>(s[e - 1]))) --e;
+  return s.substr(b, e - b);
+}
+
+// Removes a trailing `// ...` or `/* ... */` comment.
+std::string strip_comment(const std::string& s) {
+  size_t c = std::min(s.find("//"), s.find("/*"));
+  return trim(c == std::string::npos ? s : s.substr(0, c));
+}
+
+// "#  define NAME rest" -> ("define", "NAME rest"); not a directive: empty keyword.
+std::pair<std::string, std::string> directive(const std::string& line) {
+  std::string t = trim(line);
+  if (t.empty() || t[0] != '#') return {};
+  t = trim(t.substr(1));
+  size_t i = 0;
+  while (i < t.size() && std::isalpha(static_cast<unsigned char>(t[i]))) ++i;
+  return {t.substr(0, i), trim(t.substr(i))};
+}
+
+std::pair<std::string, std::string> split_name(const std::string& rest) {
+  size_t i = 0;
+  while (i < rest.size() && (std::isalnum(static_cast<unsigned char>(rest[i])) || rest[i] == '_')) {
+    ++i;
+  }
+  return {rest.substr(0, i), strip_comment(rest.substr(i))};
+}
+
+bool is_comment_or_blank(const std::string& line) {
+  std::string t = trim(line);
+  return t.empty() || t.rfind("//", 0) == 0;
+}
+
+void classify(Knob& k) {
+  std::string v = k.value;
+  if (!v.empty() && (v.back() == 'f' || v.back() == 'F') && v.size() > 1) v.pop_back();
+  if (v.empty()) return;
+  char* end = nullptr;
+  std::strtod(v.c_str(), &end);
+  k.numeric = end && *end == '\0' && std::isfinite(std::strtod(v.c_str(), nullptr));
+  k.integer = k.numeric && v.find_first_of(".eE") == std::string::npos;
+}
+
+double percentile(const std::vector<double>& sorted, double q) {
+  if (sorted.empty()) return 0;
+  double pos = q * static_cast<double>(sorted.size() - 1);
+  size_t lo = static_cast<size_t>(std::floor(pos));
+  size_t hi = std::min(lo + 1, sorted.size() - 1);
+  double f = pos - static_cast<double>(lo);
+  return sorted[lo] * (1 - f) + sorted[hi] * f;
+}
+
+}  // namespace
+
+std::vector<Knob> find_knobs(const std::string& code, const LineMap* line_map) {
+  std::vector<std::string> lines;
+  std::istringstream in(code);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  std::vector<Knob> knobs;
+  for (size_t i = 0; i < lines.size(); ++i) {
+    auto [kw, rest] = directive(lines[i]);
+    if (kw != "ifndef") continue;
+    std::string name = split_name(rest).first;
+    size_t j = i + 1;
+    while (j < lines.size() && is_comment_or_blank(lines[j])) ++j;
+    if (j >= lines.size()) break;
+    auto [kw2, rest2] = directive(lines[j]);
+    auto [name2, value] = split_name(rest2);
+    if (kw2 != "define" || name2 != name || name.empty()) continue;
+    // A function-like macro (NAME(x)) is not a knob.
+    if (!rest2.empty() && rest2.size() > name2.size() && rest2[name2.size()] == '(') continue;
+    bool seen = std::any_of(knobs.begin(), knobs.end(), [&](const Knob& k) { return k.name == name; });
+    if (seen) continue;
+    Knob k;
+    k.name = name;
+    k.value = value;
+    classify(k);
+    int line = static_cast<int>(j) + 1;
+    const SourceLocation* loc = line_map ? line_map->lookup(line) : nullptr;
+    k.where = loc ? *loc : SourceLocation{"", line};
+    knobs.push_back(std::move(k));
+  }
+  return knobs;
+}
+
+std::vector<Knob> find_knobs(const LoadedSource& source) {
+  return find_knobs(source.code, &source.line_map);
+}
+
+std::vector<std::string> split_top_level(const std::string& text) {
+  std::vector<std::string> parts;
+  std::string cur;
+  int depth = 0;
+  for (char c : text) {
+    if (c == '(') ++depth;
+    if (c == ')') --depth;
+    if (c == ',' && depth == 0) {
+      parts.push_back(trim(cur));
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  parts.push_back(trim(cur));
+  return parts;
+}
+
+Result<SweepAxis> parse_sweep(const std::string& flag) {
+  auto eq = flag.find('=');
+  auto name = parse_define(flag.substr(0, eq));
+  if (!name || eq == std::string::npos) {
+    return make_error(ErrorKind::kUsage,
+                      "--sweep " + flag + ": expected NAME=V1,V2,... (e.g. MAX_STEPS=16,32,64)");
+  }
+  SweepAxis axis{name->name, split_top_level(flag.substr(eq + 1))};
+  for (const std::string& v : axis.values) {
+    if (v.empty()) return make_error(ErrorKind::kUsage, "--sweep " + flag + ": an empty value");
+  }
+  return axis;
+}
+
+Result<std::vector<Define>> parse_define_list(const std::string& text) {
+  std::vector<Define> out;
+  if (trim(text).empty()) return out;
+  for (const std::string& part : split_top_level(text)) {
+    auto d = parse_define(part);
+    if (!d) return std::move(d).error();
+    out.push_back(*d);
+  }
+  return out;
+}
+
+void set_define(std::vector<Define>& defines, const Define& d) {
+  for (Define& e : defines) {
+    if (e.name == d.name) {
+      e.value = d.value;
+      return;
+    }
+  }
+  defines.push_back(d);
+}
+
+std::string BenchConfig::value_of(const std::string& name) const {
+  for (const Define& d : defines) {
+    if (d.name == name) return d.value;
+  }
+  return "";
+}
+
+std::string BenchConfig::label(const std::vector<std::string>& axes, bool show_size,
+                               bool show_ss) const {
+  std::string s;
+  auto add = [&](const std::string& part) { s += (s.empty() ? "" : " ") + part; };
+  for (const std::string& a : axes) add(a + "=" + value_of(a));
+  if (show_size) add(std::to_string(width) + "x" + std::to_string(height));
+  if (show_ss) add("ss" + std::to_string(supersample));
+  return s.empty() ? "default" : s;
+}
+
+std::vector<BenchConfig> expand_configs(const std::vector<Define>& base,
+                                        const std::vector<SweepAxis>& axes,
+                                        const std::vector<std::pair<int, int>>& sizes,
+                                        const std::vector<int>& supersample) {
+  std::vector<BenchConfig> out;
+  for (const auto& [w, h] : sizes) {
+    for (int ss : supersample) {
+      std::vector<size_t> index(axes.size(), 0);
+      while (true) {
+        BenchConfig c;
+        c.defines = base;
+        c.width = w;
+        c.height = h;
+        c.supersample = ss;
+        for (size_t a = 0; a < axes.size(); ++a) {
+          set_define(c.defines, {axes[a].name, axes[a].values[index[a]]});
+        }
+        out.push_back(std::move(c));
+        // Odometer, last axis fastest.
+        bool done = true;
+        for (size_t a = axes.size(); a > 0 && done; --a) {
+          if (++index[a - 1] < axes[a - 1].values.size()) {
+            done = false;
+          } else {
+            index[a - 1] = 0;
+          }
+        }
+        if (done) break;
+      }
+    }
+  }
+  return out;
+}
+
+TimingStats summarize_times(std::vector<double> samples) {
+  TimingStats t;
+  t.repeats = static_cast<int>(samples.size());
+  if (samples.empty()) return t;
+  std::sort(samples.begin(), samples.end());
+  t.median = percentile(samples, 0.5);
+  t.p10 = percentile(samples, 0.1);
+  t.p90 = percentile(samples, 0.9);
+  t.min = samples.front();
+  t.max = samples.back();
+  double sum = 0;
+  for (double s : samples) sum += s;
+  t.mean = sum / static_cast<double>(samples.size());
+  std::vector<double> dev;
+  for (double s : samples) dev.push_back(std::fabs(s - t.median));
+  std::sort(dev.begin(), dev.end());
+  t.mad = percentile(dev, 0.5);
+  return t;
+}
+
+std::vector<bool> pareto_front(const std::vector<std::pair<double, double>>& points) {
+  std::vector<bool> front(points.size(), true);
+  for (size_t i = 0; i < points.size(); ++i) {
+    for (size_t j = 0; j < points.size() && front[i]; ++j) {
+      if (i == j) continue;
+      const auto& [ti, ei] = points[i];
+      const auto& [tj, ej] = points[j];
+      bool dominates = tj <= ti && ej <= ei && (tj < ti || ej < ei);
+      if (dominates) front[i] = false;
+    }
+  }
+  return front;
+}
+
+Image box_downsample(const Image& image, int factor) {
+  if (factor <= 1) return image;
+  int w = image.width / factor, h = image.height / factor;
+  Image out = Image::make(w, h, PixelFormat::kRGBA32F);
+  float* dst = out.floats();
+  const double inv = 1.0 / (static_cast<double>(factor) * factor);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      for (int c = 0; c < 4; ++c) {
+        double sum = 0;
+        for (int dy = 0; dy < factor; ++dy) {
+          for (int dx = 0; dx < factor; ++dx) sum += image.at(x * factor + dx, y * factor + dy, c);
+        }
+        dst[(static_cast<size_t>(y) * w + x) * 4 + c] = static_cast<float>(sum * inv);
+      }
+    }
+  }
+  return image.format == PixelFormat::kRGBA8 ? out.to_rgba8() : out;
+}
+
+}  // namespace toyrun

@@ -1,0 +1,150 @@
+#include "toyrun/sweep.hpp"
+
+#include <gtest/gtest.h>
+
+namespace toyrun {
+namespace {
+
+TEST(FindKnobs, ReadsIfndefDefinePairsWithTheirDefaults) {
+  const std::string code =
+      "#ifndef MAX_STEPS\n"
+      "#define MAX_STEPS 255      // ray-march iterations\n"
+      "#endif\n"
+      "#ifndef HIT_EPS\n"
+      "\n"
+      "  #  define HIT_EPS 0.001 /* hit */\n"
+      "#endif\n"
+      "#ifndef LIGHT_POS\n"
+      "#define LIGHT_POS vec3(-2, 2, 1.0)\n"
+      "#endif\n";
+  std::vector<Knob> k = find_knobs(code);
+  ASSERT_EQ(k.size(), 3u);
+  EXPECT_EQ(k[0].name, "MAX_STEPS");
+  EXPECT_EQ(k[0].value, "255");
+  EXPECT_TRUE(k[0].numeric);
+  EXPECT_TRUE(k[0].integer);
+  EXPECT_EQ(k[0].where.line, 2);
+  EXPECT_EQ(k[1].name, "HIT_EPS");
+  EXPECT_EQ(k[1].value, "0.001");
+  EXPECT_TRUE(k[1].numeric);
+  EXPECT_FALSE(k[1].integer);
+  EXPECT_EQ(k[1].where.line, 6);
+  EXPECT_EQ(k[2].value, "vec3(-2, 2, 1.0)");
+  EXPECT_FALSE(k[2].numeric);
+}
+
+TEST(FindKnobs, IgnoresGuardsFunctionMacrosAndMismatchedNames) {
+  const std::string code =
+      "#ifndef COMMON_GLSL\n#define COMMON_GLSL\n#endif\n"    // include guard: empty value
+      "#ifndef SQ\n#define SQ(x) ((x)*(x))\n#endif\n"          // function-like
+      "#ifndef A\n#define B 3\n#endif\n"                       // different name
+      "#define C 4\n"                                          // no #ifndef
+      "#ifndef K\n#define K 2.5e-3\n#endif\n";
+  std::vector<Knob> k = find_knobs(code);
+  ASSERT_EQ(k.size(), 2u);
+  EXPECT_EQ(k[0].name, "COMMON_GLSL");
+  EXPECT_FALSE(k[0].numeric);
+  EXPECT_EQ(k[1].name, "K");
+  EXPECT_TRUE(k[1].numeric);
+  EXPECT_FALSE(k[1].integer);
+}
+
+TEST(SplitTopLevel, KeepsCommasInsideParentheses) {
+  auto parts = split_top_level("vec3(0, 1, 0), 2 ,f(a,(b,c))");
+  ASSERT_EQ(parts.size(), 3u);
+  EXPECT_EQ(parts[0], "vec3(0, 1, 0)");
+  EXPECT_EQ(parts[1], "2");
+  EXPECT_EQ(parts[2], "f(a,(b,c))");
+}
+
+TEST(ParseSweep, NameAndValues) {
+  auto a = parse_sweep("MAX_STEPS=16,32,64");
+  ASSERT_TRUE(a.ok());
+  EXPECT_EQ(a->name, "MAX_STEPS");
+  EXPECT_EQ(a->values, (std::vector<std::string>{"16", "32", "64"}));
+  EXPECT_FALSE(parse_sweep("MAX_STEPS").ok());
+  EXPECT_FALSE(parse_sweep("1X=3").ok());
+  EXPECT_FALSE(parse_sweep("X=1,,2").ok());
+}
+
+TEST(ParseDefineList, SplitsAtTopLevelCommas) {
+  auto d = parse_define_list("MAX_STEPS=1024,LIGHT_POS=vec3(0,1,0),FAST");
+  ASSERT_TRUE(d.ok());
+  ASSERT_EQ(d->size(), 3u);
+  EXPECT_EQ((*d)[1].value, "vec3(0,1,0)");
+  EXPECT_EQ((*d)[2].name, "FAST");
+  EXPECT_EQ((*d)[2].value, "");
+  EXPECT_TRUE(parse_define_list("").value().empty());
+  EXPECT_FALSE(parse_define_list("A=1,2B=3").ok());
+}
+
+TEST(ExpandConfigs, CartesianProductLastAxisFastest) {
+  std::vector<SweepAxis> axes = {{"A", {"1", "2"}}, {"B", {"x", "y", "z"}}};
+  auto c = expand_configs({{"A", "0"}, {"K", "7"}}, axes, {{8, 4}, {16, 8}}, {1, 2});
+  ASSERT_EQ(c.size(), 2u * 2u * 2u * 3u);
+  EXPECT_EQ(c[0].value_of("A"), "1");
+  EXPECT_EQ(c[0].value_of("B"), "x");
+  EXPECT_EQ(c[1].value_of("B"), "y");
+  EXPECT_EQ(c[3].value_of("A"), "2");
+  EXPECT_EQ(c[3].value_of("K"), "7");  // base defines kept
+  EXPECT_EQ(c[0].defines.size(), 3u);  // A replaced, not duplicated
+  EXPECT_EQ(c[6].supersample, 2);
+  EXPECT_EQ(c[12].width, 16);
+  EXPECT_EQ(c[0].label({"A", "B"}, false, false), "A=1 B=x");
+  EXPECT_EQ(c[12].label({"A"}, true, true), "A=1 16x8 ss1");
+}
+
+TEST(ExpandConfigs, NoAxesGivesOneConfigPerSizeAndFactor) {
+  auto c = expand_configs({}, {}, {{8, 4}}, {1});
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_EQ(c[0].label({}, false, false), "default");
+}
+
+TEST(SummarizeTimes, MedianPercentilesAndMad) {
+  // Sorted: 1 2 3 4 100. Median 3; |x-3| = 2 1 0 1 97 -> sorted 0 1 1 2 97 -> MAD 1.
+  TimingStats t = summarize_times({4, 100, 1, 3, 2});
+  EXPECT_EQ(t.repeats, 5);
+  EXPECT_DOUBLE_EQ(t.median, 3);
+  EXPECT_DOUBLE_EQ(t.mad, 1);
+  EXPECT_DOUBLE_EQ(t.min, 1);
+  EXPECT_DOUBLE_EQ(t.max, 100);
+  EXPECT_DOUBLE_EQ(t.mean, 22);
+  // p10 at position 0.4 between 1 and 2; p90 at position 3.6 between 4 and 100.
+  EXPECT_DOUBLE_EQ(t.p10, 1.4);
+  EXPECT_NEAR(t.p90, 4 + 0.6 * 96, 1e-9);
+  EXPECT_DOUBLE_EQ(summarize_times({7, 9}).median, 8);
+}
+
+TEST(ParetoFront, KeepsOnlyUndominatedPoints) {
+  // (time, error)
+  std::vector<std::pair<double, double>> p = {
+      {1, 0.5},   // fastest: front
+      {2, 0.1},   // front
+      {3, 0.2},   // slower and worse than (2, 0.1): dominated
+      {4, 0.0},   // most accurate: front
+      {2, 0.1},   // a tie with point 1: neither dominates the other
+      {5, 0.0},   // as accurate as (4, 0) but slower: dominated
+  };
+  auto f = pareto_front(p);
+  EXPECT_EQ(f, (std::vector<bool>{true, true, false, true, true, false}));
+}
+
+TEST(BoxDownsample, AveragesBlocksAndRounds) {
+  Image img = Image::make(4, 2, PixelFormat::kRGBA8);
+  // Left 2x2 block: red 0, 255, 255, 255 -> mean 191.25 -> 191. Right block: 10, 11, 11, 11 ->
+  // 10.75 -> 11.
+  const uint8_t reds[2][4] = {{0, 255, 10, 11}, {255, 255, 11, 11}};
+  for (int y = 0; y < 2; ++y) {
+    for (int x = 0; x < 4; ++x) img.row(y)[x * 4] = reds[y][x];
+  }
+  Image d = box_downsample(img, 2);
+  ASSERT_EQ(d.width, 2);
+  ASSERT_EQ(d.height, 1);
+  EXPECT_EQ(d.format, PixelFormat::kRGBA8);
+  EXPECT_EQ(d.bytes[0], 191);
+  EXPECT_EQ(d.bytes[4], 11);
+  EXPECT_EQ(box_downsample(img, 1).bytes, img.bytes);
+}
+
+}  // namespace
+}  // namespace toyrun
