@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <future>
 
 #include "toyrun/image_io.hpp"
 
@@ -100,6 +101,12 @@ Result<RenderStats> run_render_job(const RenderJob& job, const ProgressFn& progr
   stats.load_ms = ms_since(t0);
   stats.warnings = scene->warnings;
 
+  // The output image's memory is touched on the other core while this one starts the context:
+  // first-touching fresh memory is slow here (~2.5 ms per MB), and context creation is serial.
+  PixelFormat format = job.target.float_target ? PixelFormat::kRGBA32F : PixelFormat::kRGBA8;
+  auto prefaulted = std::async(std::launch::async, [&job, format] {
+    return Image::make(job.target.width, job.target.height, format);
+  });
   t0 = Clock::now();
   auto context = create_context(job.context);
   if (!context) return std::move(context).error();
@@ -116,13 +123,13 @@ Result<RenderStats> run_render_job(const RenderJob& job, const ProgressFn& progr
   for (const Diagnostic& d : report->warnings) stats.warnings.push_back(d);
   if (Status s = (*renderer)->set_target(job.target); !s) return std::move(s).error();
 
-  PixelFormat format = job.target.float_target ? PixelFormat::kRGBA32F : PixelFormat::kRGBA8;
   FrameRange range = sequence ? *job.frames : FrameRange{0, 0};
   // A shader that depends on nothing that changes between frames is drawn once.
   bool draw_once = !report->usage.animated();
-  std::optional<Image> image;
+  Image image = prefaulted.get();
+  bool have_image = false;
   for (int f = range.first; f <= range.last; ++f) {
-    if (!image || !draw_once) {
+    if (!have_image || !draw_once) {
       t0 = Clock::now();
       if (Status s = (*renderer)->draw(frame_input(job, sequence ? std::optional<int>(f)
                                                                  : std::nullopt),
@@ -133,9 +140,8 @@ Result<RenderStats> run_render_job(const RenderJob& job, const ProgressFn& progr
       stats.draw_ms += ms_since(t0);
       ++stats.frames_drawn;
       t0 = Clock::now();
-      auto pixels = (*renderer)->read_pixels(format);
-      if (!pixels) return std::move(pixels).error();
-      image = std::move(pixels).value();
+      if (Status s = (*renderer)->read_pixels_into(format, image); !s) return std::move(s).error();
+      have_image = true;
       stats.readback_ms += ms_since(t0);
     }
     t0 = Clock::now();
@@ -146,7 +152,7 @@ Result<RenderStats> run_render_job(const RenderJob& job, const ProgressFn& progr
       std::error_code ec;
       std::filesystem::create_directories(parent, ec);
     }
-    if (Status s = write_image(*path, *image); !s) return std::move(s).error();
+    if (Status s = write_image(*path, image); !s) return std::move(s).error();
     stats.encode_ms += ms_since(t0);
     ++stats.frames_written;
     if (progress) progress(f - range.first + 1, range.count());

@@ -10,6 +10,7 @@
 
 #include "channel_loader.hpp"
 #include "gl_api.hpp"
+#include "mipmap.hpp"
 #include "toyrun/diagnostics.hpp"
 #include "toyrun/validate.hpp"
 #include "toyrun/watchdog.hpp"
@@ -266,8 +267,15 @@ std::shared_ptr<Texture> Renderer::Impl::upload(const ChannelData& data, const S
     if (sampler.vflip) img.flip_vertically();
     GLenum face = cube ? GL_TEXTURE_CUBE_MAP_POSITIVE_X + static_cast<GLenum>(f) : GL_TEXTURE_2D;
     bool is_float = img.format == PixelFormat::kRGBA32F;
-    gl.TexImage2D(face, 0, is_float ? GL_RGBA16F : GL_RGBA8, img.width, img.height, 0, GL_RGBA,
-                  is_float ? GL_FLOAT : GL_UNSIGNED_BYTE, img.bytes.data());
+    auto upload_level = [&](GLint level, const Image& l) {
+      gl.TexImage2D(face, level, is_float ? GL_RGBA16F : GL_RGBA8, l.width, l.height, 0, GL_RGBA,
+                    is_float ? GL_FLOAT : GL_UNSIGNED_BYTE, l.bytes.data());
+    };
+    upload_level(0, img);
+    if (sampler.filter == Filter::kMipmap) {
+      GLint level = 1;
+      for (const Image& l : build_mip_chain(img)) upload_level(level++, l);
+    }
   }
   GLint min = sampler.filter == Filter::kNearest  ? GL_NEAREST
               : sampler.filter == Filter::kLinear ? GL_LINEAR
@@ -279,7 +287,6 @@ std::shared_ptr<Texture> Renderer::Impl::upload(const ChannelData& data, const S
   gl.TexParameteri(t->target, GL_TEXTURE_WRAP_S, wrap);
   gl.TexParameteri(t->target, GL_TEXTURE_WRAP_T, wrap);
   if (cube) gl.TexParameteri(t->target, GL_TEXTURE_WRAP_R, wrap);
-  if (sampler.filter == Filter::kMipmap) gl.GenerateMipmap(t->target);
   t->resolution = channel_resolution(data.type, data.faces[0].width, data.faces[0].height);
   return t;
 }
@@ -508,26 +515,39 @@ Status Renderer::draw(const FrameInput& input, double timeout_s) {
 }
 
 Result<Image> Renderer::read_pixels(PixelFormat format) {
+  Image img;
+  if (Status s = read_pixels_into(format, img); !s) return std::move(s).error();
+  return img;
+}
+
+Status Renderer::read_pixels_into(PixelFormat format, Image& out) {
   Impl& m = *impl_;
   if (!m.have_target) return make_error(ErrorKind::kRender, "read_pixels() before a draw");
-  bool want_float = format == PixelFormat::kRGBA32F;
-  if (want_float && !m.target.float_target) {
+  if (format == PixelFormat::kRGBA32F && !m.target.float_target) {
     return make_error(ErrorKind::kRender, "a float read-back needs a float target (--float)");
   }
   const int w = m.target.width, h = m.target.height;
-  PixelFormat read_format = m.target.float_target ? PixelFormat::kRGBA32F : PixelFormat::kRGBA8;
-  Image img = Image::make(w, h, read_format);
+  PixelFormat target_format = m.target.float_target ? PixelFormat::kRGBA32F : PixelFormat::kRGBA8;
+  // GL returns the bottom row first: read into `out` (reusing its storage when it already has
+  // this size: on this machine first-touching fresh memory costs ~2.5 ms per MB, far more than
+  // the read itself), then flip in place while the rows are warm.
+  if (out.width != w || out.height != h || out.format != target_format) {
+    out.width = w;
+    out.height = h;
+    out.format = target_format;
+    out.bytes.resize(static_cast<size_t>(w) * h * (target_format == PixelFormat::kRGBA8 ? 4 : 16));
+  }
   m.gl.BindFramebuffer(GL_FRAMEBUFFER, m.fbo.get());
   m.gl.ReadPixels(0, 0, w, h, GL_RGBA, m.target.float_target ? GL_FLOAT : GL_UNSIGNED_BYTE,
-                  img.bytes.data());
+                  out.bytes.data());
   if (GLenum e = m.gl.GetError(); e != GL_NO_ERROR) {
     char msg[64];
     std::snprintf(msg, sizeof msg, "GL error 0x%x in glReadPixels", e);
     return make_error(ErrorKind::kRender, msg);
   }
-  img.flip_vertically();  // GL's first row is the bottom one
-  if (read_format != format) return img.to_rgba8();
-  return img;
+  out.flip_vertically();
+  if (format != target_format) out = out.to_rgba8();  // a float target read as RGBA8
+  return {};
 }
 
 }  // namespace toyrun

@@ -86,6 +86,9 @@ class Renderer {
 
   // The output of the last draw, top row first. RGBA32F reads need a float target.
   Result<Image> read_pixels(PixelFormat format);
+  // The same into `out`, reusing its storage when the size and format match (sequences and
+  // benchmarks read every frame into one image).
+  Status read_pixels_into(PixelFormat format, Image& out);
 
   // The GL name of the framebuffer holding the output (for a viewer's blit).
   unsigned output_framebuffer() const;
