@@ -21,3 +21,4 @@ gtest_discover_tests(cli_tests PROPERTIES LABELS "cli;gl" TIMEOUT 120 DISCOVERY_
 add_subdirectory(golden)
 add_subdirectory(viewer)
 add_subdirectory(bench)
+add_subdirectory(perf)
