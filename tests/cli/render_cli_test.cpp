@@ -58,6 +58,21 @@ TEST(RenderCli, ValidateNeedsNoContextAndReportsJson) {
   EXPECT_EQ(j["diagnostics"][0]["severity"], "error");
 }
 
+TEST(RenderCli, GlslangAloneNeverBlocksAShaderTheDriverRuns) {
+  // glslang rejects transpose() in a const initializer; WebGL2 and Mesa accept it.
+  TempDir tmp;
+  tmp.write("t.glsl",
+            "const mat2 m = transpose(mat2(1.0, 2.0, 3.0, 4.0));\n"
+            "void mainImage(out vec4 c, in vec2 f) { c = vec4(m[0][1] / 4.0, 0.0, 0.0, 1.0); }\n");
+  CommandResult r = run_toyrun("render t.glsl -o t.png --size 2x2", tmp.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("t.glsl:1:14: warning: glslang:"), std::string::npos) << r.err;
+  // transpose of columns (1,2),(3,4) has m[0] = (1,3): 3 / 4 = 0.75 -> 191
+  auto img = read_image(tmp.file("t.png"));
+  ASSERT_TRUE(img.ok());
+  EXPECT_EQ(img->bytes[0], 191);
+}
+
 TEST(RenderCli, SameCommandTwiceGivesIdenticalBytes) {
   TempDir tmp;
   std::string shader = source_path("shaders/soft_shadow.glsl");
