@@ -121,6 +121,29 @@ TEST(RenderCli, ExitCodesForBadInput) {
   EXPECT_NE(tex2.err.find("nope.png"), std::string::npos) << tex2.err;
 }
 
+TEST(RenderCli, AMissingDriverIsNamed) {
+  TempDir tmp;
+  tmp.write("ok.glsl", "void mainImage(out vec4 c, in vec2 f) { c = vec4(1); }\n");
+  // Mesa's EGL cannot find its software driver in an empty folder.
+  auto r = run_toyrun("render ok.glsl -o x.png --size 2x2", tmp.path(),
+                      "LIBGL_DRIVERS_PATH=" + tmp.path() + "/none");
+  EXPECT_EQ(r.exit_code, 5) << r.err;
+  EXPECT_NE(r.err.find("libgl1-mesa-dri"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--backend osmesa"), std::string::npos) << r.err;
+}
+
+TEST(RenderCli, OsmesaBackendRendersTheSameBytes) {
+  TempDir tmp;
+  std::string shader = source_path("shaders/hard_shadow.glsl");
+  auto a = run_toyrun("render '" + shader + "' -o a.png --size 64x36", tmp.path());
+  auto b = run_toyrun("render '" + shader + "' -o b.png --size 64x36 --backend osmesa", tmp.path());
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  auto ia = read_image(tmp.file("a.png")), ib = read_image(tmp.file("b.png"));
+  ASSERT_TRUE(ia.ok() && ib.ok());
+  EXPECT_EQ(ia->bytes, ib->bytes);
+}
+
 TEST(RenderCli, SequenceWritesEveryFrameOfThePattern) {
   TempDir tmp;
   tmp.write("t.glsl", "void mainImage(out vec4 c, in vec2 f) { c = vec4(fract(iTime)); }\n");

@@ -71,10 +71,11 @@ std::string source_path(const std::string& relative) {
   return std::string(TOYRUN_SOURCE_DIR) + "/" + relative;
 }
 
-CommandResult run_toyrun(const std::string& args, const std::string& cwd) {
+CommandResult run_toyrun(const std::string& args, const std::string& cwd, const std::string& env) {
   TempDir tmp;
   std::string out = tmp.file("stdout"), err = tmp.file("stderr");
-  std::string cmd = "cd '" + cwd + "' && '" + std::string(TOYRUN_BINARY) + "' " + args + " >'" +
+  std::string cmd = "cd '" + cwd + "' && " + (env.empty() ? "" : "env " + env + " ") + "'" +
+                    std::string(TOYRUN_BINARY) + "' " + args + " >'" +
                     out + "' 2>'" + err + "' </dev/null";
   int status = std::system(cmd.c_str());
   CommandResult r;

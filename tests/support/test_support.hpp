@@ -44,7 +44,8 @@ struct CommandResult {
   std::string err;  // stderr
 };
 // Runs the toyrun binary with `args` (a shell-quoted string) in `cwd`.
-CommandResult run_toyrun(const std::string& args, const std::string& cwd = ".");
+CommandResult run_toyrun(const std::string& args, const std::string& cwd = ".",
+                         const std::string& env = "");  // env: "NAME=value ..." prefix
 
 std::string read_file(const std::string& path);
 std::string source_path(const std::string& relative);  // under the repository
