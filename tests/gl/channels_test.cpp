@@ -2,6 +2,8 @@
 // GL's cube-map rules demand.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "test_support.hpp"
 #include "toyrun/builtin_assets.hpp"
 #include "toyrun/image_io.hpp"
@@ -117,7 +119,11 @@ TEST_P(Channels, CubeFaceFilesAreOrientedAsGlDefines) {
       }
     }
     const char* names[6] = {"px", "nx", "py", "ny", "pz", "nz"};
+    const char* folder_names[6] = {"right", "left", "top", "bottom", "front", "back"};
     ASSERT_TRUE(write_image(tmp_.file(std::string("cube_") + names[f] + ".png"), face).ok());
+    std::filesystem::create_directories(tmp_.file("cubedir"));
+    ASSERT_TRUE(
+        write_image(tmp_.file(std::string("cubedir/") + folder_names[f] + ".png"), face).ok());
   }
   // By hand from the GL spec's table: +X has sc = -z, tc = -y, so the direction (1, 0.5, 0.5)
   // has sc = tc = -0.5: column 0 and row 0, the top-left texel of the +X image.
@@ -125,6 +131,9 @@ TEST_P(Channels, CubeFaceFilesAreOrientedAsGlDefines) {
             (Rgb{0, 0, 0}));
   // -Y has sc = x, tc = -z: (0.5, -1, -0.5) is column 1, row 1.
   EXPECT_EQ(sample("cube_{}.png,filter=nearest", "texture(iChannel0, vec3(0.5, -1.0, -0.5))"),
+            (Rgb{120, 255, 255}));
+  // A folder of six faces named right..back is the same cube map.
+  EXPECT_EQ(sample("cubedir,filter=nearest", "texture(iChannel0, vec3(0.5, -1.0, -0.5))"),
             (Rgb{120, 255, 255}));
   // Every face and quadrant through cube_face_direction (the same table, as code).
   for (int f = 0; f < 6; ++f) {
