@@ -1,0 +1,77 @@
+// Private: the Renderer's state, shared by renderer.cpp (frames), renderer_compile.cpp
+// (programs) and renderer_textures.cpp (channel inputs).
+#pragma once
+
+#include <array>
+#include <chrono>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "channel_loader.hpp"
+#include "gl_api.hpp"
+#include "toyrun/renderer.hpp"
+#include "toyrun/watchdog.hpp"
+
+namespace toyrun {
+
+using Clock = std::chrono::steady_clock;
+inline double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+struct Texture {
+  GlHandle handle;
+  GLenum target = GL_TEXTURE_2D;
+  std::array<float, 3> resolution{};
+};
+
+struct Locations {
+  GLint resolution = -1, time = -1, channel_time = -1, mouse = -1, date = -1, sample_rate = -1,
+        channel_resolution = -1, frame = -1, time_delta = -1, frame_rate = -1, frag_offset = -1;
+  std::array<GLint, kChannelCount> channel{-1, -1, -1, -1};
+};
+
+// A linked program and what it reads. Shared between loads of the same source (toyrun test
+// renders many cases of one shader).
+struct Program {
+  GlHandle handle;
+  Locations loc;
+  ShaderUsage usage;
+  std::vector<Diagnostic> warnings;
+};
+
+struct Pass {
+  PassKind kind = PassKind::kImage;
+  std::shared_ptr<Program> program;
+  std::array<std::shared_ptr<Texture>, kChannelCount> inputs;
+};
+
+struct Renderer::Impl {
+  explicit Impl(GlContext& c) : context(c) {}
+  ~Impl() { (void)context.make_current(); }  // handles below are destroyed with it current
+
+  GlContext& context;
+  GlApi gl;
+  DeviceInfo device;
+  std::optional<Watchdog> watchdog;  // started on the first draw with a time limit
+  TargetOptions target;
+  bool have_target = false;
+  // GL objects: declared after `gl`, so destroyed before it.
+  GlHandle vao, vertex_shader, fbo, color;
+  std::map<std::string, std::shared_ptr<Program>> programs;   // by wrapped source
+  std::map<std::string, std::shared_ptr<Texture>> textures;   // by texture_key
+  std::shared_ptr<Texture> keyboard;
+  std::vector<Pass> passes;
+  std::string label;  // the Image pass's file, for messages
+
+  Status init();
+  Result<std::shared_ptr<Program>> compile(const PassDesc& pass, const Scene& scene);
+  Result<std::shared_ptr<Texture>> texture_for(const ChannelSpec& spec);
+  std::shared_ptr<Texture> upload(const ChannelData& data, const Sampler& sampler);
+  void set_uniforms(const Pass& pass, const FrameInput& in);
+};
+
+}  // namespace toyrun
