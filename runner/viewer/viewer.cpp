@@ -190,6 +190,7 @@ Status Viewer::draw_frame() {
                        {"time", in.timing.time},
                        {"generation", session_.generation()},
                        {"size", {t.width, t.height}},
+                       {"mouse", {in.mouse.x, in.mouse.y, in.mouse.z, in.mouse.w}},
                        {"draw_ms", last_draw_ms_}});
   // Inputs that change the next frame by themselves: iMouse's click sign, the keyboard's
   // pressed-this-frame row.
@@ -249,7 +250,10 @@ void Viewer::do_action(Action action) {
   switch (action) {
     case Action::kNone: return;
     case Action::kQuit: window_.request_close(); break;
-    case Action::kTogglePause: paused_ = !paused_; break;
+    case Action::kTogglePause:
+      paused_ = !paused_;
+      if (!paused_) dirty_ = true;  // input that arrived while paused shows now
+      break;
     case Action::kRestart:
       time_ = 0;
       last_frame_time_ = 0;
@@ -282,7 +286,7 @@ void Viewer::handle_key(const InputEvent& e) {
     }
   }
   if (e.repeat) return;
-  if (keyboard_.key(e.key, e.down) && session_.reads_keyboard()) dirty_ = true;
+  if (keyboard_.key(e.key, e.down) && session_.reads_keyboard() && !paused_) dirty_ = true;
 }
 
 void Viewer::handle_events() {
@@ -300,7 +304,7 @@ void Viewer::handle_events() {
           mouse_.release();
         }
         mouse_held_ = e.down;
-        if (session_.reads_mouse()) dirty_ = true;
+        if (session_.reads_mouse() && !paused_) dirty_ = true;
         break;
       }
       case EventType::kCursor: {
@@ -309,7 +313,7 @@ void Viewer::handle_events() {
         const TargetOptions& t = session_.target();
         TargetPoint p = cursor_to_target(e.x, e.y, ww, wh, t.width, t.height);
         mouse_.move(p.x, p.y);
-        if (session_.reads_mouse()) dirty_ = true;
+        if (session_.reads_mouse() && !paused_) dirty_ = true;
         break;
       }
       case EventType::kResize: need_present_ = true; break;  // update_target() redraws

@@ -10,90 +10,12 @@
 
 #include "test_support.hpp"
 #include "toyrun/image_io.hpp"
-#include "viewer_process.hpp"
+#include "viewer_run.hpp"
 
 namespace toyrun::testing {
 namespace {
 
 using nlohmann::json;
-
-std::string solid(const char* rgb) {
-  return std::string("void mainImage(out vec4 c, in vec2 f) {\n  c = vec4(") + rgb +
-         ", 1.0);\n}\n";
-}
-
-void write_in_place(const std::string& path, const std::string& text) {
-  std::ofstream(path, std::ios::trunc) << text;
-}
-
-struct Rgba {
-  int r, g, b, a;
-  bool operator==(const Rgba&) const = default;
-};
-std::ostream& operator<<(std::ostream& os, const Rgba& c) {
-  return os << "(" << c.r << "," << c.g << "," << c.b << "," << c.a << ")";
-}
-
-Rgba pixel(const Image& img, int x, int y) {
-  const uint8_t* p = img.row(y) + 4 * x;
-  return {p[0], p[1], p[2], p[3]};
-}
-
-// One viewer under its own X server, with its event log and screenshots in a temp folder.
-class ViewerRun {
- public:
-  ViewerRun(const TempDir& tmp, const std::string& shader, const std::string& extra = "")
-      : tmp_(tmp) {
-    std::filesystem::create_directories(tmp.file("shots"));
-    std::vector<std::string> argv = {TOYRUN_BINARY, "view", shader, "--size", "64x48",
-                                     "--event-log", log(), "--screenshot-on-reload",
-                                     "--screenshot-dir", tmp.file("shots"), "--no-vsync",
-                                     "--exit-after", "150"};
-    std::istringstream words(extra);
-    for (std::string w; words >> w;) argv.push_back(w);
-    if (xvfb_.ok()) {
-      process_ = std::make_unique<ChildProcess>(argv, tmp.path(), xvfb_.display(),
-                                                tmp.file("out.txt"), tmp.file("err.txt"));
-    }
-  }
-  bool started() const { return process_ != nullptr; }
-  std::string setup_error() const { return xvfb_.error(); }
-  std::string log() const { return tmp_.file("events.jsonl"); }
-  std::string err() const { return read_file(tmp_.file("err.txt")); }
-  ChildProcess& process() { return *process_; }
-  const Xvfb& xvfb() const { return xvfb_; }
-
-  // The next event (after the last one found) that matches; null json on a timeout.
-  json next(const std::function<bool(const json&)>& match) {
-    int i = wait_for_event(log(), next_, match, [this] { return process_->running(); });
-    if (i < 0) return json();
-    next_ = static_cast<size_t>(i) + 1;
-    return read_events(log())[static_cast<size_t>(i)];
-  }
-  json next_event(const std::string& name) {
-    return next([&](const json& e) { return e["event"] == name; });
-  }
-  // The next screenshot of program generation `generation`, read back.
-  Result<Image> next_screenshot(int generation, json* event = nullptr) {
-    json e = next([&](const json& j) {
-      return j["event"] == "screenshot" && j["generation"] == generation;
-    });
-    if (e.is_null()) {
-      return make_error(ErrorKind::kInput, "no screenshot of generation " +
-                                               std::to_string(generation) + "; stderr:\n" + err());
-    }
-    if (event) *event = e;
-    return read_image(e["path"].get<std::string>(), ReadAs::kRGBA8);
-  }
-
- private:
-  const TempDir& tmp_;
-  Xvfb xvfb_;
-  std::unique_ptr<ChildProcess> process_;
-  size_t next_ = 0;
-};
-
-#define ASSERT_STARTED(run) ASSERT_TRUE((run).started()) << (run).setup_error()
 
 // Expect every pixel of the screenshot to be `want` (the shaders below are solid colours).
 void expect_solid(const Result<Image>& img, Rgba want) {
