@@ -1,0 +1,74 @@
+#include <gtest/gtest.h>
+
+#include <limits>
+#include <nlohmann/json.hpp>
+
+#include "toyrun/golden.hpp"
+
+namespace toyrun {
+namespace {
+
+SuiteReport sample() {
+  SuiteReport r;
+  CaseReport pass;
+  pass.name = "a/8x8/t0/egl";
+  pass.result = CaseResult::kPass;
+  pass.checks = {{{Metric::kPsnr, CheckChannel::kAll, 40},
+                  std::numeric_limits<double>::infinity(), true}};
+  CaseReport fail;
+  fail.name = "b<&>/8x8/t0/egl";
+  fail.result = CaseResult::kFail;
+  fail.checks = {{{Metric::kRmse, CheckChannel::kAll, 0.01}, 0.02, false},
+                 {{Metric::kSsim, CheckChannel::kAll, 0.9}, 0.95, true}};
+  fail.messages = {"rmse 0.02 > max 0.01"};
+  CaseReport error;
+  error.name = "c";
+  error.result = CaseResult::kError;
+  error.messages = {"c.glsl:3:1: error: x"};
+  r.cases = {pass, fail, error};
+  return r;
+}
+
+TEST(GoldenReport, ExitCodes) {
+  SuiteReport r = sample();
+  EXPECT_EQ(r.exit_code(), 1);
+  r.manifest_errors.push_back("m.golden.json: JSON syntax error");
+  EXPECT_EQ(r.exit_code(), 3);
+  SuiteReport ok;
+  ok.cases = {sample().cases[0]};
+  EXPECT_EQ(ok.exit_code(), 0);
+}
+
+TEST(GoldenReport, WorstIsTheFailedCheck) {
+  SuiteReport r = sample();
+  ASSERT_NE(r.cases[1].worst(), nullptr);
+  EXPECT_EQ(r.cases[1].worst()->check.metric, Metric::kRmse);
+  EXPECT_EQ(r.cases[2].worst(), nullptr);
+}
+
+TEST(GoldenReport, JsonKeepsInfinityAsText) {
+  auto j = nlohmann::json::parse(report_json(sample()));
+  EXPECT_EQ(j["summary"]["failed"], 1);
+  EXPECT_EQ(j["summary"]["errors"], 1);
+  EXPECT_EQ(j["cases"][0]["checks"][0]["value"], "inf");
+  EXPECT_EQ(j["exit_code"], 1);
+}
+
+TEST(GoldenReport, JunitCountsAndEscapes) {
+  const std::string xml = junit_xml(sample());
+  EXPECT_NE(xml.find("tests=\"3\" failures=\"1\" errors=\"1\""), std::string::npos) << xml;
+  EXPECT_NE(xml.find("name=\"b&lt;&amp;&gt;/8x8/t0/egl\""), std::string::npos) << xml;
+  EXPECT_EQ(xml.find("b<&>"), std::string::npos);
+  EXPECT_NE(xml.find("<failure message=\"rmse 0.02 &gt; max 0.01\""), std::string::npos) << xml;
+  EXPECT_NE(xml.find("<error message=\"c.glsl:3:1: error: x\""), std::string::npos) << xml;
+}
+
+TEST(GoldenReport, SummaryListsEveryCase) {
+  const std::string table = summary_table(sample());
+  EXPECT_NE(table.find("a/8x8/t0/egl"), std::string::npos);
+  EXPECT_NE(table.find("rmse 0.02 > max 0.01"), std::string::npos) << table;
+  EXPECT_NE(table.find("3 cases: 1 passed, 1 failed, 1 errors"), std::string::npos) << table;
+}
+
+}  // namespace
+}  // namespace toyrun
