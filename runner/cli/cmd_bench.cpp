@@ -1,17 +1,171 @@
-// toyrun bench: placeholder until the subcommand lands.
+// toyrun bench: run time against error over -D sweeps, sizes and supersampling factors.
+#include <unistd.h>
+
+#include <cstdio>
 #include <iostream>
+#include <memory>
 
 #include "cli_common.hpp"
+#include "toyrun/bench.hpp"
 
 namespace toyrun::cli {
+namespace {
+
+struct BenchFlags {
+  std::string shader, sizes, supersample = "1", reference, reference_image, metric = "rmse", out;
+  std::vector<std::string> sweeps;
+  SceneFlags scene;
+  int reference_supersample = 1;
+  BenchOptions o;  // the numeric options, filled by CLI11 directly
+  bool json = false;
+};
+
+Result<std::vector<int>> parse_int_list(const std::string& text, const std::string& flag) {
+  std::vector<int> out;
+  for (const std::string& part : split_top_level(text)) {
+    char* end = nullptr;
+    long v = std::strtol(part.c_str(), &end, 10);
+    if (part.empty() || *end != '\0' || v < 1) {
+      return make_error(ErrorKind::kUsage, flag + " " + text + ": expected positive integers");
+    }
+    out.push_back(static_cast<int>(v));
+  }
+  return out;
+}
+
+Result<BenchOptions> make_options(const BenchFlags& f) {
+  BenchOptions o = f.o;
+  o.shader = f.shader;
+  auto scene = resolve_scene_options(f.scene);
+  if (!scene) return std::move(scene).error();
+  o.scene = *scene;
+  auto backend = parse_backend(f.scene.backend);
+  if (!backend) return std::move(backend).error();
+  o.context.backend = *backend;
+  o.sizes.clear();
+  for (const std::string& s : split_top_level(f.sizes.empty() ? f.scene.size : f.sizes)) {
+    auto size = parse_size(s);
+    if (!size) return std::move(size).error();
+    o.sizes.push_back(*size);
+  }
+  auto ss = parse_int_list(f.supersample, "--supersample");
+  if (!ss) return std::move(ss).error();
+  o.supersample = *ss;
+  o.reference_supersample = f.reference_supersample;
+  for (const std::string& s : f.sweeps) {
+    auto axis = parse_sweep(s);
+    if (!axis) return std::move(axis).error();
+    o.sweeps.push_back(*axis);
+  }
+  auto ref = parse_define_list(f.reference);
+  if (!ref) return std::move(ref).error();
+  o.reference_defines = *ref;
+  o.reference_image = f.reference_image;
+  if (!f.reference_image.empty() && !f.reference.empty()) {
+    return make_error(ErrorKind::kUsage, "--reference and --reference-image exclude each other");
+  }
+  if (f.reference_image.empty() && f.reference.empty() && o.reference_supersample == 1) {
+    return make_error(ErrorKind::kUsage,
+                      "bench needs a reference: --reference NAME=VALUE,..., "
+                      "--reference-supersample N or --reference-image FILE");
+  }
+  auto metric = parse_error_metric(f.metric);
+  if (!metric) return std::move(metric).error();
+  o.metric = *metric;
+  return o;
+}
+
+void print_table(const BenchResult& r) {
+  std::printf("reference: %s (%.1f ms)\n", r.reference_label.c_str(), r.reference_frame_ms);
+  std::printf("%-36s %9s %9s %9s %9s %9s %9s %8s %7s %5s  %s\n", "configuration", "compile",
+              "1st frame", "median", "p10", "p90", "rmse", "max_abs", "ssim", "over", "");
+  for (const BenchPoint& p : r.points) {
+    std::string nf;
+    if (p.non_finite.nan_count || p.non_finite.inf_count) {
+      nf = " NaN " + std::to_string(p.non_finite.nan_count) + " Inf " +
+           std::to_string(p.non_finite.inf_count);
+    }
+    std::printf("%-36s %7.1fms %7.1fms %7.2fms %7.2fms %7.2fms %9.5f %8.4f %7.4f %4.1f%%  %s%s\n",
+                p.label.c_str(), p.compile_ms, p.first_frame_ms, p.frame_ms.median, p.frame_ms.p10, p.frame_ms.p90,
+                p.error.rmse, p.error.max_abs, p.error.ssim, p.error.fraction_over * 100,
+                p.pareto ? "pareto" : "", nf.c_str());
+  }
+}
+
+int run(const BenchFlags& f) {
+  auto options = make_options(f);
+  if (!options) return report_error(options.error(), f.json);
+  BenchProgress progress;
+  if (isatty(STDERR_FILENO)) {
+    progress.start = [](int i, int n, const std::string& label) {
+      std::fprintf(stderr, "\r\033[K[%d/%d] %s ...", i + 1, n, label.c_str());
+      std::fflush(stderr);
+    };
+    progress.done = [](int i, int n, const BenchPoint& p) {
+      std::fprintf(stderr, "\r\033[K[%d/%d] %s %.2f ms rmse %.5f", i + 1, n, p.label.c_str(),
+                   p.frame_ms.median, p.error.rmse);
+      if (i + 1 == n) std::fputc('\n', stderr);
+      std::fflush(stderr);
+    };
+  }
+  auto result = run_bench(*options, progress);
+  if (!result) return report_error(result.error(), f.json);
+  print_warnings(result->warnings);
+  if (!f.out.empty()) {
+    if (Status s = write_bench_reports(*result, f.out); !s) return report_error(s.error(), f.json);
+  }
+  if (f.json) {
+    std::cout << bench_json(*result);
+  } else {
+    print_table(*result);
+    if (!f.out.empty()) {
+      std::printf("wrote %s.csv, %s.json, %s.svg\n", f.out.c_str(), f.out.c_str(), f.out.c_str());
+    }
+  }
+  return 0;
+}
+
+}  // namespace
 
 void register_bench(CLI::App& app, int& exit_code) {
-  CLI::App* cmd = app.add_subcommand("bench", "Benchmark run time against error over -D sweeps (not implemented yet)");
-  cmd->allow_extras();
-  cmd->callback([&exit_code] {
-    std::cerr << "toyrun bench: not implemented yet\n";
-    exit_code = static_cast<int>(ExitCode::kUsage);
-  });
+  auto f = std::make_shared<BenchFlags>();
+  CLI::App* cmd = app.add_subcommand(
+      "bench", "Benchmark run time against error over -D sweeps, sizes and supersampling");
+  cmd->add_option("shader", f->shader, "Shadertoy-style shader (mainImage)")->required();
+  add_scene_flags(*cmd, f->scene);
+  cmd->add_option("--sweep", f->sweeps,
+                  "NAME=V1,V2,... a macro's values (repeatable; the cartesian product is run)");
+  cmd->add_option("--sizes", f->sizes, "Several output sizes: WxH,WxH,... (instead of --size)");
+  cmd->add_option("--supersample", f->supersample,
+                  "Supersampling factors N,...: render at N x size, box-downsample on the CPU")
+      ->capture_default_str();
+  cmd->add_option("--reference", f->reference,
+                  "The reference configuration: NAME=VALUE,... over the base defines");
+  cmd->add_option("--reference-supersample", f->reference_supersample,
+                  "Supersampling factor of the reference configuration")
+      ->capture_default_str();
+  cmd->add_option("--reference-image", f->reference_image, "A reference image instead");
+  cmd->add_option("--metric", f->metric,
+                  "Error for the Pareto front and plot: rmse, max_abs, ssim (1-SSIM), "
+                  "fraction_over")
+      ->capture_default_str();
+  cmd->add_option("--threshold", f->o.threshold,
+                  "A pixel counts in fraction_over when a channel differs by more")
+      ->capture_default_str();
+  cmd->add_option("--time", f->o.time, "iTime of the benchmarked frame")->capture_default_str();
+  cmd->add_option("--warmup", f->o.warmup_frames, "Untimed frames per configuration")
+      ->capture_default_str();
+  cmd->add_option("--budget", f->o.budget_s, "Seconds of timed frames per configuration")
+      ->capture_default_str();
+  cmd->add_option("--min-repeats", f->o.min_repeats, "At least this many timed frames")
+      ->capture_default_str();
+  cmd->add_option("--max-repeats", f->o.max_repeats, "At most this many timed frames")
+      ->capture_default_str();
+  cmd->add_option("--timeout", f->o.timeout_s, "Seconds a frame may take (0: no limit)")
+      ->capture_default_str();
+  cmd->add_option("--out", f->out, "Write PREFIX.csv, PREFIX.json and PREFIX.svg");
+  cmd->add_flag("--json", f->json, "Print the full result as JSON");
+  cmd->callback([f, &exit_code] { exit_code = run(*f); });
 }
 
 }  // namespace toyrun::cli

@@ -1,0 +1,94 @@
+// `toyrun bench`: run time against error. Every configuration (a -D sweep's cartesian product,
+// sizes, supersampling factors) is compiled once and timed over repeated frames in one context,
+// then compared with a reference configuration or image. The Pareto front marks the
+// configurations no other one beats on both time and error.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "toyrun/gl_context.hpp"
+#include "toyrun/metrics.hpp"
+#include "toyrun/renderer.hpp"
+#include "toyrun/scene.hpp"
+#include "toyrun/sweep.hpp"
+
+namespace toyrun {
+
+// Which error the Pareto front and the plot use.
+enum class ErrorMetric { kRmse, kMaxAbs, kSsim, kFractionOver };
+const char* to_string(ErrorMetric metric);
+Result<ErrorMetric> parse_error_metric(const std::string& name);
+// The metric as an error (0 = identical): 1 - SSIM for kSsim.
+double error_value(const Comparison& c, ErrorMetric metric);
+
+struct BenchOptions {
+  std::string shader;
+  SceneOptions scene;  // its defines are the base of every configuration
+  ContextOptions context;
+  std::vector<SweepAxis> sweeps;
+  std::vector<std::pair<int, int>> sizes{{800, 450}};
+  std::vector<int> supersample{1};
+  // The reference: these defines over the base at `reference_supersample`, rendered at each
+  // output size; or an image file (then every configuration must have the image's size).
+  std::vector<Define> reference_defines;
+  int reference_supersample = 1;
+  std::string reference_image;
+  double time = 0;              // iTime of the benchmarked frame
+  int warmup_frames = 2;        // drawn and not timed
+  double budget_s = 0.5;        // timed frames per configuration: until this much time...
+  int min_repeats = 5;          // ... but at least this many
+  int max_repeats = 200;        // ... and at most this many
+  double threshold = 1.0 / 255.0;  // for fraction_over
+  ErrorMetric metric = ErrorMetric::kRmse;
+  double timeout_s = 10.0;
+};
+
+struct BenchPoint {
+  BenchConfig config;
+  std::string label;
+  double compile_ms = 0;     // GL compile + link (llvmpipe defers code generation to the first draw)
+  double first_frame_ms = 0; // the first draw after compiling, code generation included
+  TimingStats frame_ms;  // draw + glFinish per frame, at width*ss x height*ss
+  Comparison error;      // against the reference, at the output size
+  NonFinite non_finite;  // from an RGBA32F render of the same configuration
+  bool pareto = false;
+};
+
+struct BenchResult {
+  std::string shader;
+  DeviceInfo device;
+  std::vector<std::string> axes;  // swept macro names
+  std::vector<BenchPoint> points;
+  std::string reference_label;    // "MAX_STEPS=1024 ..." or the image path
+  double reference_frame_ms = 0;  // one frame of the reference configuration (0 for an image)
+  ErrorMetric metric = ErrorMetric::kRmse;
+  double threshold = 1.0 / 255.0;
+  std::pair<int, int> size{0, 0};  // the first output size (for titles)
+  std::vector<Diagnostic> warnings;  // the scene's and the first compile's
+};
+
+// Called before each configuration is measured (index, count, label) and after (with the point).
+struct BenchProgress {
+  std::function<void(int, int, const std::string&)> start;
+  std::function<void(int, int, const BenchPoint&)> done;
+};
+
+Result<BenchResult> run_bench(const BenchOptions& options, const BenchProgress& progress = {});
+
+// Marks BenchPoint::pareto on (median frame time, error_value(metric)).
+void mark_pareto(std::vector<BenchPoint>& points, ErrorMetric metric);
+
+// Reports: one row per configuration; the JSON has everything; the SVG plots error against
+// median time on log axes with the front highlighted (bench_report.cpp, plot_svg.cpp).
+std::string bench_csv(const BenchResult& result);
+std::string bench_json(const BenchResult& result);
+std::string bench_svg(const BenchResult& result);
+
+// Writes PREFIX.csv, PREFIX.json and PREFIX.svg (creating PREFIX's folder).
+Status write_bench_reports(const BenchResult& result, const std::string& prefix);
+
+}  // namespace toyrun

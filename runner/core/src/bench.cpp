@@ -1,0 +1,230 @@
+#include "toyrun/bench.hpp"
+
+#include <chrono>
+#include <map>
+
+#include "toyrun/image_io.hpp"
+#include "toyrun/render_job.hpp"
+
+namespace toyrun {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+std::string size_text(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
+
+struct Session {
+  Renderer& renderer;
+  Scene scene;  // the base scene; defines replaced per configuration
+  FrameInput input;
+  double timeout_s;
+};
+
+Result<CompileReport> load_config(Session& s, const BenchConfig& c) {
+  s.scene.defines = c.defines;
+  return s.renderer.load(s.scene);
+}
+
+// One frame of the loaded program at the configuration's render size, read back and
+// box-downsampled to the output size.
+Result<Image> render_frame(Session& s, const BenchConfig& c, bool float_target) {
+  TargetOptions t{c.width * c.supersample, c.height * c.supersample, float_target};
+  if (Status st = s.renderer.set_target(t); !st) return std::move(st).error();
+  if (Status st = s.renderer.draw(s.input, s.timeout_s); !st) return std::move(st).error();
+  auto img = s.renderer.read_pixels(float_target ? PixelFormat::kRGBA32F : PixelFormat::kRGBA8);
+  if (!img) return img;
+  return box_downsample(*img, c.supersample);
+}
+
+struct Timed {
+  double first_ms = 0;  // the first draw after load: llvmpipe JIT-compiles the shader there
+  std::vector<double> samples;
+};
+
+Result<Timed> time_frames(Session& s, const BenchConfig& c, const BenchOptions& o) {
+  TargetOptions t{c.width * c.supersample, c.height * c.supersample, false};
+  if (Status st = s.renderer.set_target(t); !st) return std::move(st).error();
+  Timed timed;
+  for (int i = 0; i < o.warmup_frames; ++i) {
+    auto t0 = Clock::now();
+    if (Status st = s.renderer.draw(s.input, s.timeout_s); !st) return std::move(st).error();
+    if (i == 0) timed.first_ms = ms_since(t0);
+  }
+  std::vector<double>& samples = timed.samples;
+  auto start = Clock::now();
+  while (static_cast<int>(samples.size()) < o.min_repeats ||
+         (ms_since(start) < o.budget_s * 1000.0 &&
+          static_cast<int>(samples.size()) < o.max_repeats)) {
+    auto t0 = Clock::now();
+    if (Status st = s.renderer.draw(s.input, s.timeout_s); !st) return std::move(st).error();
+    samples.push_back(ms_since(t0));
+  }
+  if (o.warmup_frames == 0) timed.first_ms = samples.front();
+  return timed;
+}
+
+Status check_options(const BenchOptions& o) {
+  auto usage = [](const std::string& m) { return Status(make_error(ErrorKind::kUsage, m)); };
+  if (o.sizes.empty()) return usage("bench: no --size");
+  for (int ss : o.supersample) {
+    if (ss < 1 || ss > 16) return usage("--supersample: factors must be 1..16");
+  }
+  if (o.reference_supersample < 1 || o.reference_supersample > 16) {
+    return usage("--reference-supersample must be 1..16");
+  }
+  if (o.min_repeats < 1 || o.max_repeats < o.min_repeats) {
+    return usage("--min-repeats must be >= 1 and <= --max-repeats");
+  }
+  if (o.warmup_frames < 0 || !(o.budget_s >= 0)) {
+    return usage("--warmup and --budget must be >= 0");
+  }
+  return {};
+}
+
+}  // namespace
+
+const char* to_string(ErrorMetric metric) {
+  switch (metric) {
+    case ErrorMetric::kRmse: return "rmse";
+    case ErrorMetric::kMaxAbs: return "max_abs";
+    case ErrorMetric::kSsim: return "ssim";
+    case ErrorMetric::kFractionOver: return "fraction_over";
+  }
+  return "?";
+}
+
+Result<ErrorMetric> parse_error_metric(const std::string& name) {
+  for (ErrorMetric m : {ErrorMetric::kRmse, ErrorMetric::kMaxAbs, ErrorMetric::kSsim,
+                        ErrorMetric::kFractionOver}) {
+    if (name == to_string(m)) return m;
+  }
+  return make_error(ErrorKind::kUsage,
+                    "--metric " + name + ": expected rmse, max_abs, ssim or fraction_over");
+}
+
+double error_value(const Comparison& c, ErrorMetric metric) {
+  switch (metric) {
+    case ErrorMetric::kRmse: return c.rmse;
+    case ErrorMetric::kMaxAbs: return c.max_abs;
+    case ErrorMetric::kSsim: return 1.0 - c.ssim;
+    case ErrorMetric::kFractionOver: return c.fraction_over;
+  }
+  return 0;
+}
+
+void mark_pareto(std::vector<BenchPoint>& points, ErrorMetric metric) {
+  std::vector<std::pair<double, double>> xy;
+  for (const BenchPoint& p : points) xy.emplace_back(p.frame_ms.median, error_value(p.error, metric));
+  std::vector<bool> front = pareto_front(xy);
+  for (size_t i = 0; i < points.size(); ++i) points[i].pareto = front[i];
+}
+
+Result<BenchResult> run_bench(const BenchOptions& o, const BenchProgress& progress) {
+  if (Status st = check_options(o); !st) return std::move(st).error();
+  auto scene = load_scene(o.shader, o.scene);
+  if (!scene) return std::move(scene).error();
+  auto context = create_context(o.context);
+  if (!context) return std::move(context).error();
+  auto renderer = Renderer::create(**context);
+  if (!renderer) return std::move(renderer).error();
+
+  BenchResult result;
+  result.shader = o.shader;
+  result.device = (*renderer)->device();
+  result.metric = o.metric;
+  result.threshold = o.threshold;
+  result.size = o.sizes.front();
+  result.warnings = scene->warnings;
+  for (const SweepAxis& a : o.sweeps) result.axes.push_back(a.name);
+
+  Session s{**renderer, *scene, {}, o.timeout_s};
+  s.input.timing = fixed_timestep(std::nullopt, o.time, 60.0);
+  s.input.date = kDefaultOfflineDate;
+  s.input.date.seconds += static_cast<float>(o.time);
+
+  // The reference, per output size.
+  std::map<std::pair<int, int>, Image> references;
+  if (!o.reference_image.empty()) {
+    auto img = read_image(o.reference_image, ReadAs::kRGBA8);
+    if (!img) return std::move(img).error();
+    for (const auto& [w, h] : o.sizes) {
+      if (w != img->width || h != img->height) {
+        return make_error(ErrorKind::kUsage, "--reference-image " + o.reference_image + " is " +
+                                                 size_text(img->width, img->height) +
+                                                 " but a configuration is " + size_text(w, h));
+      }
+    }
+    references[o.sizes.front()] = *img;
+    result.reference_label = o.reference_image;
+  } else {
+    for (const auto& [w, h] : o.sizes) {
+      if (references.count({w, h})) continue;
+      BenchConfig ref;
+      ref.defines = o.scene.defines;
+      for (const Define& d : o.reference_defines) set_define(ref.defines, d);
+      ref.width = w;
+      ref.height = h;
+      ref.supersample = o.reference_supersample;
+      std::vector<std::string> names;
+      for (const Define& d : o.reference_defines) names.push_back(d.name);
+      result.reference_label = ref.label(names, false, ref.supersample > 1);
+      auto report = load_config(s, ref);
+      if (!report) return std::move(report).error();
+      auto t0 = Clock::now();
+      auto img = render_frame(s, ref, false);
+      if (!img) return std::move(img).error();
+      if (result.reference_frame_ms == 0) result.reference_frame_ms = ms_since(t0);
+      references[{w, h}] = std::move(img).value();
+    }
+  }
+
+  std::vector<BenchConfig> configs =
+      expand_configs(o.scene.defines, o.sweeps, o.sizes, o.supersample);
+  bool show_size = o.sizes.size() > 1, show_ss = o.supersample.size() > 1;
+  const int n = static_cast<int>(configs.size());
+  for (int i = 0; i < n; ++i) {
+    BenchPoint p;
+    p.config = configs[i];
+    p.label = p.config.label(result.axes, show_size, show_ss);
+    if (progress.start) progress.start(i, n, p.label);
+    auto report = load_config(s, p.config);
+    if (!report) return std::move(report).error();
+    if (i == 0) {
+      for (const Diagnostic& d : report->warnings) result.warnings.push_back(d);
+    }
+    p.compile_ms = report->compile_ms;
+    auto samples = time_frames(s, p.config, o);
+    if (!samples) return std::move(samples).error();
+    p.first_frame_ms = samples->first_ms;
+    p.frame_ms = summarize_times(std::move(samples->samples));
+    auto img = s.renderer.read_pixels(PixelFormat::kRGBA8);
+    if (!img) return std::move(img).error();
+    Image out = box_downsample(*img, p.config.supersample);
+    const Image& ref = references.count({p.config.width, p.config.height})
+                           ? references[{p.config.width, p.config.height}]
+                           : references.begin()->second;
+    CompareOptions co;
+    co.threshold = o.threshold;
+    auto cmp = compare_images(out, ref, co);
+    if (!cmp) return std::move(cmp).error();
+    p.error = *cmp;
+    auto fimg = render_frame(s, p.config, true);
+    if (!fimg) return std::move(fimg).error();
+    p.non_finite = compute_stats(*fimg).non_finite;
+    // The float render was downsampled: count over the full-resolution frame instead.
+    if (p.config.supersample > 1) {
+      auto full = s.renderer.read_pixels(PixelFormat::kRGBA32F);
+      if (!full) return std::move(full).error();
+      p.non_finite = compute_stats(*full).non_finite;
+    }
+    result.points.push_back(std::move(p));
+    if (progress.done) progress.done(i, n, result.points.back());
+  }
+  mark_pareto(result.points, o.metric);
+  return result;
+}
+
+}  // namespace toyrun
