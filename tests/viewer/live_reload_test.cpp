@@ -153,6 +153,47 @@ TEST(ViewerLiveReload, ScreenshotHasTheSamePixelsAsRenderAtThatTime) {
                                          << " differs from toyrun render";
 }
 
+TEST(ViewerLiveReload, ResizeAndResolutionScaleChangeTheTarget) {
+  TempDir tmp;
+  std::string shader = tmp.write("size.glsl", solid("0.0, 0.5, 1.0"));
+  ViewerRun run(tmp, shader);
+  ASSERT_STARTED(run);
+  auto is_frame = [](const json& e) { return e["event"] == "frame"; };
+  json first = run.next(is_frame);
+  ASSERT_FALSE(first.is_null()) << run.err();
+  EXPECT_EQ(first["size"], json({64, 48}));
+  // Ctrl+- steps the scale from 1 to 0.75: the target is 48x36 and the static shader is drawn
+  // again for the new size.
+  ASSERT_EQ(run.xdo("key --window %1 ctrl+minus"), 0);
+  json scaled = run.next(is_frame);
+  ASSERT_FALSE(scaled.is_null()) << run.err();
+  EXPECT_EQ(scaled["size"], json({48, 36}));
+  // A window resized to 40x20 (no window manager under Xvfb: it takes the size as asked).
+  ASSERT_EQ(run.xdo("windowsize %1 40 20"), 0);
+  json resized = run.next(is_frame);
+  ASSERT_FALSE(resized.is_null()) << run.err();
+  EXPECT_EQ(resized["size"], json({30, 15}));  // 40x20 at scale 0.75
+}
+
+TEST(ViewerLiveReload, HangingFrameIsStoppedByTheTimeout) {
+  TempDir tmp;
+  // As in the render CLI test: tens of seconds per frame at 512x512 on llvmpipe.
+  std::string shader = tmp.write(
+      "hang.glsl",
+      "void mainImage(out vec4 c, in vec2 f) {\n"
+      "  float x = f.x;\n"
+      "  for (;;) { x = sin(x) * 1.0001 + cos(x * 1.3); if (x > 1e30) break; }\n"
+      "  c = vec4(x);\n"
+      "}\n");
+  Xvfb xvfb;
+  ASSERT_TRUE(xvfb.ok()) << xvfb.error();
+  ChildProcess p({TOYRUN_BINARY, "view", shader, "--size", "512x512", "--timeout", "1"},
+                 tmp.path(), xvfb.display(), tmp.file("out.txt"), tmp.file("err.txt"));
+  EXPECT_EQ(p.wait(std::chrono::seconds(90)), 6);
+  std::string err = read_file(tmp.file("err.txt"));
+  EXPECT_NE(err.find("did not finish a frame within 1 s"), std::string::npos) << err;
+}
+
 TEST(ViewerLiveReload, NoDisplayIsAClearErrorSuggestingRender) {
   TempDir tmp;
   std::string shader = tmp.write("s.glsl", solid("1.0, 0.0, 0.0"));
