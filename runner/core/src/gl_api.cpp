@@ -43,4 +43,10 @@ GlHandle make_program(const GlApi& gl) {
   return GlHandle(&gl, gl.CreateProgram(), [](const GlApi& g, GLuint i) { g.DeleteProgram(i); });
 }
 
+GlHandle make_sampler(const GlApi& gl) {
+  GLuint id = 0;
+  gl.GenSamplers(1, &id);
+  return GlHandle(&gl, id, [](const GlApi& g, GLuint i) { g.DeleteSamplers(1, &i); });
+}
+
 }  // namespace toyrun

@@ -54,6 +54,10 @@ namespace toyrun {
   X(PFNGLTEXSUBIMAGE2DPROC, TexSubImage2D)                                       \
   X(PFNGLTEXPARAMETERIPROC, TexParameteri)                                       \
   X(PFNGLGENERATEMIPMAPPROC, GenerateMipmap)                                     \
+  X(PFNGLGENSAMPLERSPROC, GenSamplers)                                           \
+  X(PFNGLDELETESAMPLERSPROC, DeleteSamplers)                                     \
+  X(PFNGLBINDSAMPLERPROC, BindSampler)                                           \
+  X(PFNGLSAMPLERPARAMETERIPROC, SamplerParameteri)                               \
   X(PFNGLPIXELSTOREIPROC, PixelStorei)                                           \
   X(PFNGLGENFRAMEBUFFERSPROC, GenFramebuffers)                                   \
   X(PFNGLDELETEFRAMEBUFFERSPROC, DeleteFramebuffers)                             \
@@ -126,5 +130,6 @@ GlHandle make_buffer(const GlApi& gl);
 GlHandle make_vertex_array(const GlApi& gl);
 GlHandle make_shader(const GlApi& gl, GLenum type);
 GlHandle make_program(const GlApi& gl);
+GlHandle make_sampler(const GlApi& gl);
 
 }  // namespace toyrun

@@ -65,6 +65,11 @@ void Renderer::Impl::set_uniforms(const Pass& pass, const FrameInput& in) {
     float r[kChannelCount * 3] = {};
     for (int i = 0; i < kChannelCount; ++i) {
       if (pass.inputs[i]) std::copy_n(pass.inputs[i]->resolution.data(), 3, r + i * 3);
+      if (pass.buffer_inputs[i] >= 0) {
+        r[i * 3] = static_cast<float>(target.width);
+        r[i * 3 + 1] = static_cast<float>(target.height);
+        r[i * 3 + 2] = 1.0f;
+      }
     }
     gl.Uniform3fv(l.channel_resolution, kChannelCount, r);
   }
@@ -89,8 +94,7 @@ const TargetOptions& Renderer::target() const { return impl_->target; }
 unsigned Renderer::output_framebuffer() const { return impl_->fbo.get(); }
 
 const ShaderUsage& Renderer::usage() const {
-  static const ShaderUsage kNone;
-  return impl_->passes.empty() ? kNone : impl_->passes.back().program->usage;
+  return impl_->usage;
 }
 
 void Renderer::set_keyboard(const std::array<uint8_t, kKeyboardBytes>& state) {
@@ -148,7 +152,27 @@ Result<CompileReport> Renderer::load(const Scene& scene) {
         continue;
       }
       if (spec.type == ChannelType::kBuffer) {
-        return make_error(ErrorKind::kInput, spec.origin + ": buffer inputs are not supported yet");
+        int b = scene.pass_index(spec.source);
+        if (b < 0 || scene.passes[b].kind != PassKind::kBuffer) {
+          return make_error(ErrorKind::kInput,
+                            spec.origin + ": '" + spec.source + "' is not a buffer pass");
+        }
+        Sampler s = spec.sampler();
+        Pass& pass = passes[p];
+        pass.buffer_inputs[i] = b;
+        pass.buffer_filters[i] = s.filter;
+        pass.samplers[i] = make_sampler(m.gl);
+        GLuint id = pass.samplers[i].get();
+        GLint wrap = s.wrap == Wrap::kRepeat ? GL_REPEAT : GL_CLAMP_TO_EDGE;
+        m.gl.SamplerParameteri(id, GL_TEXTURE_MIN_FILTER,
+                               s.filter == Filter::kNearest  ? GL_NEAREST
+                               : s.filter == Filter::kLinear ? GL_LINEAR
+                                                             : GL_LINEAR_MIPMAP_LINEAR);
+        m.gl.SamplerParameteri(id, GL_TEXTURE_MAG_FILTER,
+                               s.filter == Filter::kNearest ? GL_NEAREST : GL_LINEAR);
+        m.gl.SamplerParameteri(id, GL_TEXTURE_WRAP_S, wrap);
+        m.gl.SamplerParameteri(id, GL_TEXTURE_WRAP_T, wrap);
+        continue;
       }
       auto tex = m.texture_for(spec);
       if (!tex) return std::move(tex).error();
@@ -157,7 +181,25 @@ Result<CompileReport> Renderer::load(const Scene& scene) {
   }
   report.upload_ms = ms_since(t1);
   report.usage = passes.back().program->usage;
+  for (const Pass& pass : passes) {
+    const ShaderUsage& u = pass.program->usage;
+    report.usage.time |= u.time;
+    report.usage.time_delta |= u.time_delta;
+    report.usage.frame |= u.frame;
+    report.usage.frame_rate |= u.frame_rate;
+    report.usage.mouse |= u.mouse;
+    report.usage.date |= u.date;
+    report.usage.channel_time |= u.channel_time;
+    report.usage.stateful |= pass.kind == PassKind::kBuffer;
+  }
+  for (Pass& pass : passes) {
+    if (pass.kind == PassKind::kBuffer) pass.targets.emplace();
+  }
   m.passes = std::move(passes);
+  m.usage = report.usage;
+  if (m.have_target) {
+    if (Status s = m.allocate_buffers(); !s) return std::move(s).error();
+  }
   const PassDesc& image = scene.passes.back();
   m.label = image.source.files.empty() ? image.name : image.source.files[0];
   return report;
@@ -199,6 +241,60 @@ Status Renderer::set_target(const TargetOptions& target) {
   }
   m.target = target;
   m.have_target = true;
+  return m.allocate_buffers();
+}
+
+void Renderer::Impl::bind_inputs(Pass& pass) {
+  for (int i = 0; i < kChannelCount; ++i) {
+    gl.ActiveTexture(GL_TEXTURE0 + i);
+    if (int b = pass.buffer_inputs[i]; b >= 0) {
+      // A buffer that already ran this frame shows this frame; itself or a later one, the last.
+      BufferTargets& t = *passes[b].targets;
+      GLuint tex = t.textures[t.current].get();
+      gl.BindTexture(GL_TEXTURE_2D, tex);
+      if (pass.buffer_filters[i] == Filter::kMipmap && t.mipmaps_stale) {
+        gl.GenerateMipmap(GL_TEXTURE_2D);  // only when some reader samples it with mipmaps
+        t.mipmaps_stale = false;
+      }
+      gl.BindSampler(i, pass.samplers[i].get());
+    } else if (pass.inputs[i]) {
+      gl.BindSampler(i, 0);
+      gl.BindTexture(pass.inputs[i]->target, pass.inputs[i]->handle.get());
+    } else {
+      gl.BindSampler(i, 0);
+      gl.BindTexture(GL_TEXTURE_2D, 0);
+      gl.BindTexture(GL_TEXTURE_CUBE_MAP, 0);
+    }
+  }
+}
+
+Status Renderer::Impl::allocate_buffers() {
+  for (Pass& pass : passes) {
+    if (!pass.targets) continue;
+    BufferTargets& t = *pass.targets;
+    for (int k = 0; k < 2; ++k) {
+      t.textures[k] = make_texture(gl);
+      gl.BindTexture(GL_TEXTURE_2D, t.textures[k].get());
+      gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, target.width, target.height, 0, GL_RGBA,
+                    GL_FLOAT, nullptr);
+      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+      t.framebuffers[k] = make_framebuffer(gl);
+      gl.BindFramebuffer(GL_FRAMEBUFFER, t.framebuffers[k].get());
+      gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D,
+                              t.textures[k].get(), 0);
+      if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+        return make_error(ErrorKind::kRender, "cannot render into an RGBA32F buffer of " +
+                                                  std::to_string(target.width) + "x" +
+                                                  std::to_string(target.height));
+      }
+      gl.ClearColor(0, 0, 0, 0);  // frame 0 reads zeros
+      gl.Clear(GL_COLOR_BUFFER_BIT);
+    }
+    t.current = 0;
+    t.mipmaps_stale = true;
+  }
+  gl.BindFramebuffer(GL_FRAMEBUFFER, fbo.get());
   return {};
 }
 
@@ -211,19 +307,21 @@ Status Renderer::draw(const FrameInput& input, double timeout_s) {
   m.gl.BindFramebuffer(GL_FRAMEBUFFER, m.fbo.get());
   m.gl.Viewport(0, 0, m.target.width, m.target.height);
   m.gl.BindVertexArray(m.vao.get());
-  for (const Pass& pass : m.passes) {
+  for (Pass& pass : m.passes) {
+    if (pass.targets) {
+      BufferTargets& t = *pass.targets;
+      m.gl.BindFramebuffer(GL_FRAMEBUFFER, t.framebuffers[1 - t.current].get());
+    } else {
+      m.gl.BindFramebuffer(GL_FRAMEBUFFER, m.fbo.get());
+    }
     m.gl.UseProgram(pass.program->handle.get());
     m.set_uniforms(pass, input);
-    for (int i = 0; i < kChannelCount; ++i) {
-      m.gl.ActiveTexture(GL_TEXTURE0 + i);
-      if (pass.inputs[i]) {
-        m.gl.BindTexture(pass.inputs[i]->target, pass.inputs[i]->handle.get());
-      } else {
-        m.gl.BindTexture(GL_TEXTURE_2D, 0);
-        m.gl.BindTexture(GL_TEXTURE_CUBE_MAP, 0);
-      }
-    }
+    m.bind_inputs(pass);
     m.gl.DrawArrays(GL_TRIANGLES, 0, 3);
+    if (pass.targets) {  // this frame's output becomes what later passes (and next frame) read
+      pass.targets->current = 1 - pass.targets->current;
+      pass.targets->mipmaps_stale = true;
+    }
   }
   if (timeout_s > 0) {
     if (!m.watchdog) m.watchdog.emplace();

@@ -43,10 +43,24 @@ struct Program {
   std::vector<Diagnostic> warnings;
 };
 
+// A buffer pass's output: two RGBA32F textures of the viewport's size, written in turn.
+// `current` holds the latest frame; a pass drawing writes the other one, then they swap.
+struct BufferTargets {
+  std::array<GlHandle, 2> textures, framebuffers;
+  int current = 0;
+  bool mipmaps_stale = true;
+};
+
 struct Pass {
   PassKind kind = PassKind::kImage;
   std::shared_ptr<Program> program;
   std::array<std::shared_ptr<Texture>, kChannelCount> inputs;
+  // kBuffer channels: the index of the pass read, and a sampler object (a buffer can be read
+  // with different filters by different readers).
+  std::array<int, kChannelCount> buffer_inputs{-1, -1, -1, -1};
+  std::array<GlHandle, kChannelCount> samplers;
+  std::array<Filter, kChannelCount> buffer_filters{};
+  std::optional<BufferTargets> targets;  // buffer passes only, allocated by set_target
 };
 
 struct Renderer::Impl {
@@ -66,8 +80,11 @@ struct Renderer::Impl {
   std::shared_ptr<Texture> keyboard;
   std::vector<Pass> passes;
   std::string label;  // the Image pass's file, for messages
+  ShaderUsage usage;  // of the loaded scene
 
   Status init();
+  Status allocate_buffers();  // (re)creates and clears every buffer pass's targets
+  void bind_inputs(Pass& pass);
   Result<std::shared_ptr<Program>> compile(const PassDesc& pass, const Scene& scene);
   Result<std::shared_ptr<Texture>> texture_for(const ChannelSpec& spec);
   std::shared_ptr<Texture> upload(const ChannelData& data, const Sampler& sampler);

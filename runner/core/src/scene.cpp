@@ -1,6 +1,8 @@
 #include "toyrun/scene.hpp"
 
 #include <algorithm>
+#include <deque>
+#include <filesystem>
 
 namespace toyrun {
 
@@ -16,7 +18,67 @@ std::vector<std::string> Scene::source_files() const {
   return files;
 }
 
+int Scene::pass_index(const std::string& name) const {
+  for (size_t i = 0; i < passes.size(); ++i) {
+    if (passes[i].name == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
 namespace {
+
+inline constexpr int kMaxBuffers = 4;
+
+// Depth-first from the Image pass: every channel of type kBuffer names another shader file (or
+// "self"); each file becomes one buffer pass, in the order first met (Shadertoy's A, B, C, D).
+class PassCollector {
+ public:
+  explicit PassCollector(Scene& scene) : scene_(scene) {}
+
+  Status visit_channels(PassDesc& pass) {
+    for (ChannelSpec& spec : pass.channels) {
+      if (spec.type != ChannelType::kBuffer) continue;
+      if (spec.source == "self") {
+        if (pass.kind == PassKind::kImage) {
+          return make_error(ErrorKind::kInput, spec.origin +
+                                                   ": the Image pass cannot read itself (\"self\" "
+                                                   "is for buffer passes)");
+        }
+        spec.source = pass.name;
+        continue;
+      }
+      spec.source = std::filesystem::path(spec.source).lexically_normal().string();
+      if (Status s = add_buffer(spec); !s) return s;
+    }
+    return {};
+  }
+
+  std::deque<PassDesc> buffers;
+
+ private:
+  Status add_buffer(const ChannelSpec& spec) {
+    const std::string& key = spec.source;
+    for (const PassDesc& b : buffers) {
+      if (b.name == key) return {};
+    }
+    if (static_cast<int>(buffers.size()) == kMaxBuffers) {
+      return make_error(ErrorKind::kInput,
+                        spec.origin + ": more than four buffer passes (Shadertoy has A-D)");
+    }
+    auto loaded = load_source(spec.source);
+    if (!loaded) return std::move(loaded).error();
+    PassDesc pass;
+    pass.kind = PassKind::kBuffer;
+    pass.name = key;
+    pass.source = std::move(loaded).value();
+    pass.channels = pass.source.channels;
+    for (const Diagnostic& w : pass.source.warnings) scene_.warnings.push_back(w);
+    buffers.push_back(std::move(pass));
+    return visit_channels(buffers.back());  // a deque: the reference survives more push_backs
+  }
+
+  Scene& scene_;
+};
 
 Result<Scene> scene_from_loaded(Result<LoadedSource> loaded, const SceneOptions& options) {
   if (!loaded) return std::move(loaded).error();
@@ -24,11 +86,16 @@ Result<Scene> scene_from_loaded(Result<LoadedSource> loaded, const SceneOptions&
   PassDesc image;
   image.kind = PassKind::kImage;
   image.source = std::move(loaded).value();
+  image.name = image.source.files.empty() ? "Image" : image.source.files[0];
   image.channels = image.source.channels;
   for (int i = 0; i < kChannelCount; ++i) {
     if (options.channel_overrides[i]) image.channels[i] = *options.channel_overrides[i];
   }
   scene.warnings = image.source.warnings;
+  PassCollector collector(scene);
+  if (Status s = collector.visit_channels(image); !s) return std::move(s).error();
+  scene.passes.assign(std::make_move_iterator(collector.buffers.begin()),
+                      std::make_move_iterator(collector.buffers.end()));
   scene.passes.push_back(std::move(image));
   scene.defines = options.defines;
   return scene;
@@ -37,6 +104,8 @@ Result<Scene> scene_from_loaded(Result<LoadedSource> loaded, const SceneOptions&
 }  // namespace
 
 Result<Scene> load_scene(const std::string& path, const SceneOptions& options) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  if (ext == ".json") return load_shadertoy_json(path, options);
   return scene_from_loaded(load_source(path), options);
 }
 

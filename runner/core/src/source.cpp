@@ -322,6 +322,9 @@ Status Loader::apply(const Directive& d, const Place& place) {
     if (v == "keyboard") {
       p.source = "keyboard";
       p.implied = ChannelType::kKeyboard;
+    } else if (v == "self") {  // a buffer pass reading its own previous frame
+      p.source = "self";
+      p.implied = ChannelType::kBuffer;
     } else if (is_builtin_source(v)) {
       const std::optional<ChannelType> type = builtin_channel_type(v);
       if (!type) return bad("unknown built-in", known_builtin_names());
@@ -334,7 +337,11 @@ Status Loader::apply(const Directive& d, const Place& place) {
       p.source = join_relative(place.file, path);
       std::error_code ec;
       const bool cube = p.source.find("{}") != std::string::npos || fs::is_directory(p.source, ec);
-      p.implied = cube ? ChannelType::kCubeMap : ChannelType::kTexture2D;
+      const std::string ext = lower(fs::path(p.source).extension().string());
+      const bool shader = ext == ".glsl" || ext == ".frag" || ext == ".fs";
+      p.implied = cube     ? ChannelType::kCubeMap
+                  : shader ? ChannelType::kBuffer  // another pass: a buffer drawn from that file
+                           : ChannelType::kTexture2D;
     }
     p.source_place = place;
     return Status::success();

@@ -30,9 +30,10 @@ struct ShaderUsage {
   std::array<bool, kChannelCount> channels{};  // iChannelN sampled
   bool time = false, time_delta = false, frame = false, frame_rate = false, mouse = false,
        date = false, channel_time = false, channel_resolution = false, resolution = false;
+  bool stateful = false;  // buffer passes carry state from frame to frame
   // The image can change between two frames of the same size.
   bool animated() const { return time || time_delta || frame || frame_rate || mouse || date ||
-                                 channel_time; }
+                                 channel_time || stateful; }
 };
 
 struct FrameInput {
@@ -54,7 +55,7 @@ struct TargetOptions {
 
 struct CompileReport {
   std::vector<Diagnostic> warnings;  // driver warnings and glslang-only objections
-  ShaderUsage usage;                 // of the Image pass
+  ShaderUsage usage;                 // of the Image pass; time/mouse/... flags of every pass
   double validate_ms = 0;            // glslang
   double compile_ms = 0;             // GL compile + link
   double upload_ms = 0;              // channel decode + upload

@@ -15,7 +15,7 @@ namespace toyrun {
 
 struct PassDesc {
   PassKind kind = PassKind::kImage;
-  std::string name = "Image";
+  std::string name = "Image";  // unique in the scene; kBuffer channels name the pass they read
   LoadedSource source;
   ChannelSpecs channels;
 };
@@ -28,6 +28,8 @@ struct Scene {
 
   // Every file the scene was read from (shaders and includes), for live reload.
   std::vector<std::string> source_files() const;
+  // The index of the pass called `name`, or -1.
+  int pass_index(const std::string& name) const;
 };
 
 struct SceneOptions {
@@ -36,8 +38,17 @@ struct SceneOptions {
   std::array<std::optional<ChannelSpec>, kChannelCount> channel_overrides;
 };
 
-// A single-file Shadertoy shader: one Image pass whose channels come from its directives.
+// A shader file: the Image pass, whose channels come from its directives. A channel naming
+// another shader file ("file://bufferA.glsl") is a buffer pass drawn from that file, and "self"
+// in a buffer's file is that buffer's previous frame (the VS Code Shader Toy convention). A
+// ".json" path is a shadertoy.com export (see load_shadertoy_json).
 Result<Scene> load_scene(const std::string& path, const SceneOptions& options = {});
+
+// The site's JSON export ({"Shader": {"renderpass": [...]}}) or its save format (a top-level
+// array of passes): Image, Buffers A-D and Common. Media inputs ("/media/a/<hash>.png") are
+// looked up beside the JSON file (as media/a/<hash>.png or <hash>.png); --channelN overrides
+// apply to the Image pass.
+Result<Scene> load_shadertoy_json(const std::string& path, const SceneOptions& options = {});
 Result<Scene> scene_from_string(const std::string& text, const std::string& virtual_path,
                                 const SceneOptions& options = {});
 

@@ -1,0 +1,118 @@
+// Buffers A-D: ping-pong, the site's read order, cleared at frame 0, alpha kept; the JSON export.
+#include <gtest/gtest.h>
+
+#include "test_support.hpp"
+
+namespace toyrun::testing {
+namespace {
+
+class Multipass : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    gl_ = make_gl(Backend::kEgl);
+    ASSERT_TRUE(gl_.renderer) << gl_.error;
+  }
+  // Loads `path`, draws `frames` frames of 2x2 and returns the last, as floats.
+  Image run(const std::string& path, int frames) {
+    auto scene = load_scene(path);
+    EXPECT_TRUE(scene.ok()) << (scene.ok() ? "" : scene.error().format());
+    if (!scene.ok()) return {};
+    auto report = gl_.renderer->load(*scene);
+    EXPECT_TRUE(report.ok()) << (report.ok() ? "" : report.error().format());
+    if (!report.ok()) return {};
+    EXPECT_TRUE(report->usage.animated());  // buffers carry state
+    EXPECT_TRUE(gl_.renderer->set_target({2, 2, true}).ok());
+    FrameInput in;
+    for (int f = 0; f < frames; ++f) {
+      in.timing = fixed_timestep(f, std::nullopt, 60.0);
+      EXPECT_TRUE(gl_.renderer->draw(in, 30.0).ok());
+    }
+    auto img = gl_.renderer->read_pixels(PixelFormat::kRGBA32F);
+    return img.ok() ? std::move(img).value() : Image{};
+  }
+  GlFixture gl_;
+  TempDir tmp_;
+};
+
+TEST_F(Multipass, ABufferReadingItselfAccumulatesFromZero) {
+  tmp_.write("a.glsl",
+             "#iChannel0 \"self\"\n"
+             "void mainImage(out vec4 c, in vec2 f) {\n"
+             "  c = texelFetch(iChannel0, ivec2(f), 0) + vec4(0.25, 0.0, 0.0, 0.5);\n"
+             "}\n");
+  tmp_.write("image.glsl",
+             "#iChannel0 \"file://a.glsl\"\n"
+             "void mainImage(out vec4 c, in vec2 f) {\n"
+             "  vec4 a = texelFetch(iChannel0, ivec2(f), 0);\n"
+             "  c = vec4(a.r, a.a, iChannelResolution[0].x, 0.0);\n"
+             "}\n");
+  // Frame 0 reads the cleared buffer: 0.25, then 0.5, then 0.75. Alpha accumulates too (the
+  // buffer pass keeps it): 0.5, 1.0, 1.5.
+  Image img = run(tmp_.file("image.glsl"), 3);
+  ASSERT_EQ(img.width, 2);
+  EXPECT_EQ(img.at(1, 1, 0), 0.75f);
+  EXPECT_EQ(img.at(1, 1, 1), 1.5f);
+  EXPECT_EQ(img.at(1, 1, 2), 2.0f);  // a buffer's iChannelResolution is the viewport's
+  EXPECT_EQ(img.at(1, 1, 3), 1.0f);  // the Image pass still forces alpha
+}
+
+TEST_F(Multipass, LaterBuffersSeeThisFrameEarlierOnesSeeTheLast) {
+  tmp_.write("a.glsl",
+             "#iChannel0 \"file://b.glsl\"\n"
+             "void mainImage(out vec4 c, in vec2 f) {\n"
+             "  c = texelFetch(iChannel0, ivec2(f), 0) + 1.0;\n"  // B of the previous frame
+             "}\n");
+  tmp_.write("b.glsl",
+             "#iChannel0 \"file://a.glsl\"\n"
+             "void mainImage(out vec4 c, in vec2 f) {\n"
+             "  c = texelFetch(iChannel0, ivec2(f), 0) * 10.0;\n"  // A of this frame
+             "}\n");
+  tmp_.write("image.glsl",
+             "#iChannel0 \"file://a.glsl\"\n"
+             "#iChannel1 \"file://b.glsl\"\n"
+             "void mainImage(out vec4 c, in vec2 f) {\n"
+             "  c = vec4(texelFetch(iChannel0, ivec2(f), 0).r, texelFetch(iChannel1, ivec2(f), 0).r,"
+             " 0.0, 1.0);\n"
+             "}\n");
+  // Order A, B, Image. Frame 0: A = 0 + 1, B = 10. Frame 1: A = 10 + 1, B = 110.
+  Image img = run(tmp_.file("image.glsl"), 2);
+  EXPECT_EQ(img.at(0, 0, 0), 11.0f);
+  EXPECT_EQ(img.at(0, 0, 1), 110.0f);
+}
+
+TEST_F(Multipass, ShadertoyJsonExportWithCommonAndABuffer) {
+  tmp_.write("export.json", R"({"Shader": {"ver": "0.1", "info": {"id": "x", "name": "t"},
+    "renderpass": [
+      {"name": "Image", "type": "image", "code":
+        "void mainImage(out vec4 c, in vec2 f) { c = texelFetch(iChannel1, ivec2(f), 0) + K; }",
+       "inputs": [{"id": 257, "channel": 1, "ctype": "buffer",
+                   "sampler": {"filter": "nearest", "wrap": "clamp", "vflip": "true"}}],
+       "outputs": [{"id": 37, "channel": 0}]},
+      {"name": "Buffer A", "type": "buffer", "code":
+        "void mainImage(out vec4 c, in vec2 f) { c = texelFetch(iChannel0, ivec2(f), 0) + K; }",
+       "inputs": [{"id": 257, "channel": 0, "ctype": "buffer"}],
+       "outputs": [{"id": 257, "channel": 0}]},
+      {"name": "Common", "type": "common", "code": "const float K = 0.125;", "inputs": [],
+       "outputs": []}
+    ]}})");
+  // Buffer A adds K per frame to itself; Image adds K once: after 2 frames 0.25 + 0.125.
+  Image img = run(tmp_.file("export.json"), 2);
+  EXPECT_EQ(img.at(0, 0, 0), 0.375f);
+}
+
+TEST_F(Multipass, ErrorsInABufferNameItsFile) {
+  tmp_.write("a.glsl", "void mainImage(out vec4 c, in vec2 f) {\n  c = vec4(nope);\n}\n");
+  tmp_.write("image.glsl", "#iChannel0 \"file://a.glsl\"\nvoid mainImage(out vec4 c, in vec2 f) "
+                           "{ c = texture(iChannel0, f); }\n");
+  auto scene = load_scene(tmp_.file("image.glsl"));
+  ASSERT_TRUE(scene.ok()) << scene.error().format();
+  auto report = gl_.renderer->load(*scene);
+  ASSERT_FALSE(report.ok());
+  EXPECT_EQ(report.error().kind, ErrorKind::kCompile);
+  ASSERT_FALSE(report.error().diagnostics.empty());
+  EXPECT_EQ(report.error().diagnostics[0].file, tmp_.file("a.glsl"));
+  EXPECT_EQ(report.error().diagnostics[0].line, 2);
+}
+
+}  // namespace
+}  // namespace toyrun::testing
