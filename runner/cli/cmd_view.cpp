@@ -16,6 +16,7 @@ struct ViewFlags {
   std::string shader;
   SceneFlags scene;
   viewer::ViewerOptions options;
+  bool no_vsync = false;
 };
 
 int run(ViewFlags& f) {
@@ -37,6 +38,7 @@ int run(ViewFlags& f) {
   o.width = size->first;
   o.height = size->second;
   o.prefer_es = *backend == Backend::kEgl;
+  o.vsync = !f.no_vsync;
   return viewer::run_viewer(o);
 }
 #endif
@@ -65,7 +67,7 @@ void register_view(CLI::App& app, int& exit_code) {
   cmd->add_flag("--screenshot-on-reload", o.screenshot_on_reload,
                 "Also write a screenshot of the first frame after every reload attempt");
   cmd->add_flag("--paused", o.start_paused, "Start paused (time stands still at 0)");
-  cmd->add_flag("!--no-vsync", o.vsync, "Do not wait for the display's refresh");
+  cmd->add_flag("--no-vsync", flags->no_vsync, "Do not wait for the display's refresh");
   cmd->add_option("--exit-after", o.exit_after_s, "Quit after S seconds (for scripts and tests)");
   cmd->add_option("--max-frames", o.max_frames, "Quit after drawing N frames");
   cmd->callback([flags, &exit_code] { exit_code = run(*flags); });

@@ -346,6 +346,11 @@ void Viewer::update_title(bool force) {
     std::snprintf(s, sizeof s, " (scale %g)", scale_);
     title += s;
   }
+  if (session_.renderer() == nullptr) {
+    title += "  no program yet: waiting for a good save";
+    window_.set_title(title);
+    return;
+  }
   if (paused_) {
     title += "  paused";
   } else if (session_.continuous()) {
