@@ -86,7 +86,9 @@ Status SceneSession::set_target(const TargetOptions& target) {
 bool SceneSession::continuous() const {
   if (!renderer_ || !renderer_->loaded()) return false;
   const ShaderUsage& u = renderer_->usage();
-  return u.time || u.time_delta || u.frame || u.frame_rate || u.date || u.channel_time;
+  // Buffer passes carry state from frame to frame: they keep drawing like the site does.
+  return u.time || u.time_delta || u.frame || u.frame_rate || u.date || u.channel_time ||
+         u.stateful;
 }
 
 bool SceneSession::reads_mouse() const {

@@ -39,7 +39,8 @@ class SceneSession {
   int generation() const { return generation_; }  // successful loads so far
   const std::vector<std::string>& watched_paths() const { return watched_; }
   bool reads_keyboard() const { return reads_keyboard_; }
-  // Changes between two frames of the same size without any input (time, frame, date...).
+  // Changes between two frames of the same size without any input (time, frame, date, buffer
+  // passes carrying state).
   // iMouse alone does not count: the viewer redraws on mouse input instead.
   bool continuous() const;
   bool reads_mouse() const;

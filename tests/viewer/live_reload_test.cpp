@@ -106,6 +106,24 @@ TEST(ViewerLiveReload, IncludesAndChannelImagesAreWatched) {
   expect_solid(run.next_screenshot(3, &e), {0, 255, 0, 255});
 }
 
+TEST(ViewerLiveReload, BufferPassFilesAreWatched) {
+  TempDir tmp;
+  tmp.write("buf.glsl", solid("0.0, 0.0, 1.0"));
+  std::string shader = tmp.write("image.glsl",
+                                 "#iChannel0 \"file://buf.glsl\"\n"
+                                 "void mainImage(out vec4 c, in vec2 f) {\n"
+                                 "  c = texelFetch(iChannel0, ivec2(f), 0);\n"
+                                 "}\n");
+  ViewerRun run(tmp, shader);
+  ASSERT_STARTED(run);
+  json load = run.next_event("load");
+  ASSERT_EQ(load["ok"], true) << load.dump() << run.err();
+  EXPECT_EQ(load["continuous"], true);  // buffers carry state: drawn like an animated shader
+  expect_solid(run.next_screenshot(1), {0, 0, 255, 255});
+  tmp.write("buf.glsl", solid("1.0, 1.0, 1.0"));
+  expect_solid(run.next_screenshot(2), {255, 255, 255, 255});
+}
+
 TEST(ViewerLiveReload, StaticShaderIsDrawnOnceAnimatedOneKeepsDrawing) {
   // With --exit-after the viewer quits by itself; a shader that reads no time input is drawn for
   // its load only, while one that reads iTime is drawn frame after frame in the same window time.
