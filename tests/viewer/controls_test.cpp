@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 
 #include "toyrun/image_io.hpp"
 #include "viewer_run.hpp"
@@ -15,6 +16,9 @@ using nlohmann::json;
 
 bool is_frame(const json& e) { return e["event"] == "frame"; }
 
+#define ASSERT_XDOTOOL() \
+  ASSERT_EQ(std::system("command -v xdotool >/dev/null"), 0) << "these tests need xdotool"
+
 TEST(ViewerControls, PauseStepScreenshotRestartQuit) {
   TempDir tmp;
   std::string shader = tmp.write(
@@ -23,6 +27,7 @@ TEST(ViewerControls, PauseStepScreenshotRestartQuit) {
       "  vec2 uv = f / iResolution.xy;\n"
       "  c = vec4(uv, 0.5 + 0.5 * sin(iTime * 3.0 + uv.x * 6.0), 1.0);\n"
       "}\n");
+  ASSERT_XDOTOOL();
   ViewerRun run(tmp, shader);
   ASSERT_STARTED(run);
   ASSERT_TRUE(run.next_screenshot(1)) << run.err();
@@ -94,6 +99,7 @@ TEST(ViewerControls, MouseSignsAndKeyboardTextureReachTheShader) {
       "  float t = texelFetch(iChannel1, ivec2(65, 2), 0).r;\n"
       "  c = vec4(iMouse.x / 255.0, iMouse.y / 255.0, (z + w + 8.0 * a + 4.0 * t) / 255.0, 1.0);\n"
       "}\n");
+  ASSERT_XDOTOOL();
   ViewerRun run(tmp, shader);
   ASSERT_STARTED(run);
   auto first = run.next_screenshot(1);
