@@ -11,7 +11,7 @@ pkgs=(
   libspng-dev
   libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  xvfb xauth
+  xvfb xauth xdotool
 )
 missing=()
 for p in "${pkgs[@]}"; do
