@@ -18,7 +18,9 @@ void add_scene_flags(CLI::App& app, SceneFlags& flags, bool with_size) {
                        "vflip=true|false]; PATH may be builtin://sky|faces|noise|checker, a cube "
                        "pattern with {} or a folder of six faces");
   }
-  app.add_option("--backend", flags.backend, "GL backend: egl (default) or osmesa")
+  app.add_option("--backend", flags.backend,
+                 "GL backend: egl (OpenGL ES 3, default) or osmesa (desktop GL 3.3); in `view`, "
+                 "the window's ES or desktop context")
       ->capture_default_str();
   if (with_size) {
     app.add_option("--size", flags.size, "Output size WxH")->capture_default_str();
