@@ -126,6 +126,15 @@ class SuiteRunner {
     return write_file_atomic(c.record_path(), record.dump(2) + "\n");
   }
 
+  static bool same_pixels(const std::string& path, const Image& image) {
+    std::error_code ec;
+    if (!fs::exists(path, ec)) return false;
+    auto old = read_image(path, image.format == PixelFormat::kRGBA32F ? ReadAs::kRGBA32F
+                                                                       : ReadAs::kRGBA8);
+    return old.ok() && old->width == image.width && old->height == image.height &&
+           old->bytes == image.bytes;
+  }
+
   // The identity of a render: two cases with equal keys draw the same pixels.
   static std::string render_key(const GoldenCase& c, const ShaderUsage& usage) {
     std::string key = std::string(to_string(c.backend)) + "|" + c.shader + "|" + c.size_tag() +
@@ -238,10 +247,16 @@ class SuiteRunner {
         r.messages.push_back("golden not written");
         return;
       }
-      const DeviceInfo& device = suite.devices[to_string(c.backend)];
-      if (Status s = write_golden(c, *actual, device); !s) return error(r, s.error().format());
       written_.insert(golden);
       r.result = CaseResult::kUpdated;
+      // An identical golden is left alone: EXR files carry a date, and a rewrite would only
+      // churn the repository.
+      if (same_pixels(golden, *actual)) {
+        r.messages.push_back("unchanged " + golden);
+        return;
+      }
+      const DeviceInfo& device = suite.devices[to_string(c.backend)];
+      if (Status s = write_golden(c, *actual, device); !s) return error(r, s.error().format());
       r.messages.push_back("wrote " + golden);
       return;
     }
