@@ -10,13 +10,13 @@ target_compile_definitions(test_support PUBLIC
 file(GLOB gl_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gl/*_test.cpp)
 add_executable(gl_tests ${gl_tests})
 target_link_libraries(gl_tests PRIVATE test_support GTest::gtest_main)
-gtest_discover_tests(gl_tests PROPERTIES LABELS "gl" TIMEOUT 120 DISCOVERY_TIMEOUT 30)
+toyrun_discover_tests(gl_tests LABELS gl TIMEOUT 120)
 
 file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
 add_executable(cli_tests ${cli_tests})
 target_link_libraries(cli_tests PRIVATE test_support GTest::gtest_main)
 add_dependencies(cli_tests toyrun)
-gtest_discover_tests(cli_tests PROPERTIES LABELS "cli;gl" TIMEOUT 120 DISCOVERY_TIMEOUT 30)
+toyrun_discover_tests(cli_tests LABELS cli gl TIMEOUT 120)
 
 add_subdirectory(golden)
 add_subdirectory(viewer)

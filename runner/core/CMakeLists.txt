@@ -29,5 +29,5 @@ if(TOYRUN_BUILD_TESTS)
                                            nlohmann_json::nlohmann_json)
   target_compile_definitions(core_tests PRIVATE
     TOYRUN_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
-  gtest_discover_tests(core_tests PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 30)
+  toyrun_discover_tests(core_tests LABELS unit TIMEOUT 60)
 endif()

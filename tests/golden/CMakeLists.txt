@@ -1,4 +1,4 @@
-# Golden-image tests (label golden).
+# Golden-image tests (labels golden and gl).
 #
 # * One CTest test per manifest case, named golden/<case>, each running
 #   `toyrun test <manifests> --case <case>` with its own TIMEOUT, so a hanging case fails alone.
@@ -34,7 +34,7 @@ foreach(case IN LISTS cases)
   endif()
   add_test(golden/\${case} \"\${toyrun}\" test \"${golden_manifests}\" --case \${case}
            --artifacts \"${CMAKE_BINARY_DIR}/artifacts/golden\")
-  set_tests_properties(golden/\${case} PROPERTIES LABELS golden TIMEOUT ${golden_case_timeout}
+  set_tests_properties(golden/\${case} PROPERTIES LABELS \"golden;gl\" TIMEOUT ${golden_case_timeout}
                        WORKING_DIRECTORY \"${PROJECT_SOURCE_DIR}\")
 endforeach()
 ")
@@ -46,7 +46,7 @@ add_test(NAME golden/softpipe
                  --filter "*/160x90/*" --require-renderer softpipe -q
                  --artifacts ${CMAKE_BINARY_DIR}/artifacts/golden-softpipe
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(golden/softpipe PROPERTIES LABELS golden TIMEOUT 300
+set_tests_properties(golden/softpipe PROPERTIES LABELS "golden;gl" TIMEOUT 300
                      ENVIRONMENT "GALLIUM_DRIVER=softpipe")
 
 # softpipe at full size takes about 8 s a frame: one time and one backend of each scene.
@@ -55,11 +55,11 @@ add_test(NAME golden/softpipe_800x450
                  --filter "*/800x450/t0/egl" --require-renderer softpipe -q
                  --artifacts ${CMAKE_BINARY_DIR}/artifacts/golden-softpipe
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(golden/softpipe_800x450 PROPERTIES LABELS golden TIMEOUT 300
+set_tests_properties(golden/softpipe_800x450 PROPERTIES LABELS "golden;gl" TIMEOUT 300
                      ENVIRONMENT "GALLIUM_DRIVER=softpipe")
 
 file(GLOB golden_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(golden_tests ${golden_test_sources})
 target_link_libraries(golden_tests PRIVATE test_support GTest::gtest_main)
 add_dependencies(golden_tests toyrun)
-gtest_discover_tests(golden_tests PROPERTIES LABELS "golden" TIMEOUT 300 DISCOVERY_TIMEOUT 30)
+toyrun_discover_tests(golden_tests LABELS golden gl TIMEOUT 300)

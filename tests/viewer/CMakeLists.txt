@@ -4,12 +4,10 @@
 if(TOYRUN_BUILD_VIEWER)
   add_executable(viewer_unit_tests viewer_unit_test.cpp)
   target_link_libraries(viewer_unit_tests PRIVATE toyrun_viewer test_support GTest::gtest_main)
-  gtest_discover_tests(viewer_unit_tests PROPERTIES LABELS "viewer;unit" TIMEOUT 60
-                       DISCOVERY_TIMEOUT 30)
+  toyrun_discover_tests(viewer_unit_tests LABELS viewer unit TIMEOUT 60)
 
   add_executable(viewer_tests live_reload_test.cpp controls_test.cpp viewer_process.cpp viewer_run.cpp)
   target_link_libraries(viewer_tests PRIVATE test_support GTest::gtest_main)
   add_dependencies(viewer_tests toyrun)
-  gtest_discover_tests(viewer_tests PROPERTIES LABELS "viewer;gl" TIMEOUT 180
-                       DISCOVERY_TIMEOUT 30)
+  toyrun_discover_tests(viewer_tests LABELS viewer gl TIMEOUT 180)
 endif()
