@@ -6,7 +6,9 @@
 #include <cstdlib>
 #include <string>
 
+#include "channel_loader.hpp"
 #include "gl_api.hpp"
+#include "mipmap.hpp"
 #include "toyrun/prelude.hpp"
 #include "toyrun/renderer.hpp"
 
@@ -101,20 +103,38 @@ void BM_DrawBare(benchmark::State& state) {
   gl.GenFramebuffers(1, &fbo);
   gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
   gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, tex, 0);
-  if (scene.passes[0].channels[0].type == ChannelType::kCubeMap) {
-    // A same-sized cube map so that the envmap scene samples texture memory as toyrun's does.
+  if (const ChannelSpec& spec = scene.passes[0].channels[0]; !spec.empty()) {
+    // The same texels, mip chain and sampler as toyrun uploads, so both sample the same memory.
+    auto data = load_channel_data(spec);
+    if (!data) std::abort();
+    Sampler sampler = spec.sampler();
+    GLenum target = data->type == ChannelType::kCubeMap ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_2D;
     gl.GenTextures(1, &cube);
     gl.ActiveTexture(GL_TEXTURE0);
-    gl.BindTexture(GL_TEXTURE_CUBE_MAP, cube);
-    std::string px(256 * 256 * 4, '\x80');
-    for (int face = 0; face < 6; ++face) {
-      gl.TexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face, 0, GL_RGBA8, 256, 256, 0, GL_RGBA,
-                    GL_UNSIGNED_BYTE, px.data());
+    gl.BindTexture(target, cube);
+    for (size_t face = 0; face < data->faces.size(); ++face) {
+      GLenum t = target == GL_TEXTURE_CUBE_MAP ? GL_TEXTURE_CUBE_MAP_POSITIVE_X + GLenum(face)
+                                               : GL_TEXTURE_2D;
+      Image img = data->faces[face];
+      if (sampler.vflip) img.flip_vertically();
+      gl.TexImage2D(t, 0, GL_RGBA8, img.width, img.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                    img.bytes.data());
+      GLint level = 1;
+      for (const Image& l : build_mip_chain(img)) {
+        gl.TexImage2D(t, level++, GL_RGBA8, l.width, l.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                      l.bytes.data());
+      }
     }
-    gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    GLint wrap = sampler.wrap == Wrap::kRepeat ? GL_REPEAT : GL_CLAMP_TO_EDGE;
+    gl.TexParameteri(target, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    gl.TexParameteri(target, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    gl.TexParameteri(target, GL_TEXTURE_WRAP_S, wrap);
+    gl.TexParameteri(target, GL_TEXTURE_WRAP_T, wrap);
+    gl.TexParameteri(target, GL_TEXTURE_WRAP_R, wrap);
   }
   gl.Viewport(0, 0, size[0], size[1]);
   gl.UseProgram(p);
+  gl.Uniform1i(gl.GetUniformLocation(p, "iChannel0"), 0);
   GLint res = gl.GetUniformLocation(p, "iResolution"), time = gl.GetUniformLocation(p, "iTime");
   float r3[3] = {float(size[0]), float(size[1]), 1.0f};
   gl.Uniform3fv(res, 1, r3);
