@@ -3,6 +3,8 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <future>
 
 #include "toyrun/image_io.hpp"
@@ -18,6 +20,11 @@ double ms_since(Clock::time_point t0) {
 Date advance(Date d, double seconds) {
   d.seconds = static_cast<float>(static_cast<double>(d.seconds) + seconds);
   return d;
+}
+
+std::string read_whole_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
 }  // namespace
@@ -127,6 +134,7 @@ Result<RenderStats> run_render_job(const RenderJob& job, const ProgressFn& progr
   // A shader that depends on nothing that changes between frames is drawn once.
   bool draw_once = !report->usage.animated();
   Image image = prefaulted.get();
+  std::string first_file, encoded;  // a static sequence encodes its one frame once
   bool have_image = false;
   for (int f = range.first; f <= range.last; ++f) {
     if (!have_image || !draw_once) {
@@ -152,7 +160,14 @@ Result<RenderStats> run_render_job(const RenderJob& job, const ProgressFn& progr
       std::error_code ec;
       std::filesystem::create_directories(parent, ec);
     }
-    if (Status s = write_image(*path, image); !s) return std::move(s).error();
+    if (draw_once && !first_file.empty() && encoded.empty()) encoded = read_whole_file(first_file);
+    if (!encoded.empty()) {
+      // The same frame again: its encoded bytes are copied, not encoded anew.
+      if (Status s = write_file_atomic(*path, encoded); !s) return std::move(s).error();
+    } else {
+      if (Status s = write_image(*path, image); !s) return std::move(s).error();
+      first_file = *path;
+    }
     stats.encode_ms += ms_since(t0);
     ++stats.frames_written;
     if (progress) progress(f - range.first + 1, range.count());
