@@ -38,8 +38,9 @@ TEST_P(CourseScene, RendersOnBothBackendsAndTheyAgree) {
   }
   EXPECT_GT(brightest, 128);
   // Both are llvmpipe behind different APIs; with highp samplers and seamless cube maps on the
-  // desktop context they produce the same bytes (measured: 0).
-  EXPECT_LE(max_diff, 1) << GetParam();
+  // desktop context they produce the same bytes (measured: identical at 160x90 and 800x450, in
+  // RGBA8 and RGBA32F). A difference means one context samples or rounds differently.
+  EXPECT_EQ(max_diff, 0) << GetParam();
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, CourseScene, ::testing::ValuesIn(kScenes),
