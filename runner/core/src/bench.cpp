@@ -5,6 +5,7 @@
 
 #include "toyrun/image_io.hpp"
 #include "toyrun/render_job.hpp"
+#include "toyrun/session.hpp"
 
 namespace toyrun {
 namespace {
@@ -16,21 +17,21 @@ double ms_since(Clock::time_point t0) {
 
 std::string size_text(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
 
-struct Session {
+struct BenchState {
   Renderer& renderer;
   Scene scene;  // the base scene; defines replaced per configuration
   FrameInput input;
   double timeout_s;
 };
 
-Result<CompileReport> load_config(Session& s, const BenchConfig& c) {
+Result<CompileReport> load_config(BenchState& s, const BenchConfig& c) {
   s.scene.defines = c.defines;
   return s.renderer.load(s.scene);
 }
 
 // One frame of the loaded program at the configuration's render size, read back and
 // box-downsampled to the output size.
-Result<Image> render_frame(Session& s, const BenchConfig& c, bool float_target) {
+Result<Image> render_frame(BenchState& s, const BenchConfig& c, bool float_target) {
   TargetOptions t{c.width * c.supersample, c.height * c.supersample, float_target};
   if (Status st = s.renderer.set_target(t); !st) return std::move(st).error();
   if (Status st = s.renderer.draw(s.input, s.timeout_s); !st) return std::move(st).error();
@@ -44,7 +45,7 @@ struct Timed {
   std::vector<double> samples;
 };
 
-Result<Timed> time_frames(Session& s, const BenchConfig& c, const BenchOptions& o) {
+Result<Timed> time_frames(BenchState& s, const BenchConfig& c, const BenchOptions& o) {
   TargetOptions t{c.width * c.supersample, c.height * c.supersample, false};
   if (Status st = s.renderer.set_target(t); !st) return std::move(st).error();
   Timed timed;
@@ -124,23 +125,21 @@ void mark_pareto(std::vector<BenchPoint>& points, ErrorMetric metric) {
 
 Result<BenchResult> run_bench(const BenchOptions& o, const BenchProgress& progress) {
   if (Status st = check_options(o); !st) return std::move(st).error();
-  auto scene = load_scene(o.shader, o.scene);
-  if (!scene) return std::move(scene).error();
-  auto context = create_context(o.context);
-  if (!context) return std::move(context).error();
-  auto renderer = Renderer::create(**context);
-  if (!renderer) return std::move(renderer).error();
+  auto session = open_session(o.shader, o.scene, o.context);
+  if (!session) return std::move(session).error();
+  Renderer& renderer = *session->renderer;
+  const Scene& scene = session->scene;
 
   BenchResult result;
   result.shader = o.shader;
-  result.device = (*renderer)->device();
+  result.device = renderer.device();
   result.metric = o.metric;
   result.threshold = o.threshold;
   result.size = o.sizes.front();
-  result.warnings = scene->warnings;
+  result.warnings = scene.warnings;
   for (const SweepAxis& a : o.sweeps) result.axes.push_back(a.name);
 
-  Session s{**renderer, *scene, {}, o.timeout_s};
+  BenchState s{renderer, scene, {}, o.timeout_s};
   s.input.timing = fixed_timestep(std::nullopt, o.time, 60.0);
   s.input.date = kDefaultOfflineDate;
   s.input.date.seconds += static_cast<float>(o.time);

@@ -8,6 +8,7 @@
 #include <future>
 
 #include "toyrun/image_io.hpp"
+#include "toyrun/session.hpp"
 
 namespace toyrun {
 namespace {
@@ -102,33 +103,27 @@ Result<RenderStats> run_render_job(const RenderJob& job, const ProgressFn& progr
                                              ": a sequence needs a frame pattern such as "
                                              "frames/f%04d.png");
   }
-  auto t0 = Clock::now();
-  auto scene = load_scene(job.shader, job.scene);
-  if (!scene) return std::move(scene).error();
-  stats.load_ms = ms_since(t0);
-  stats.warnings = scene->warnings;
-
   // The output image's memory is touched on the other core while this one starts the context:
   // first-touching fresh memory is slow here (~2.5 ms per MB), and context creation is serial.
   PixelFormat format = job.target.float_target ? PixelFormat::kRGBA32F : PixelFormat::kRGBA8;
   auto prefaulted = std::async(std::launch::async, [&job, format] {
     return Image::make(job.target.width, job.target.height, format);
   });
-  t0 = Clock::now();
-  auto context = create_context(job.context);
-  if (!context) return std::move(context).error();
-  auto renderer = Renderer::create(**context);
-  if (!renderer) return std::move(renderer).error();
-  stats.context_ms = ms_since(t0);
-  stats.device = (*renderer)->device();
+  auto session = open_session(job.shader, job.scene, job.context);
+  if (!session) return std::move(session).error();
+  Renderer& renderer = *session->renderer;
+  stats.load_ms = session->load_ms;
+  stats.context_ms = session->context_ms;
+  stats.warnings = session->scene.warnings;
+  stats.device = renderer.device();
 
-  auto report = (*renderer)->load(*scene);
+  auto report = renderer.load(session->scene);
   if (!report) return std::move(report).error();
   stats.compile_ms = report->compile_ms;
   stats.upload_ms = report->upload_ms;
   stats.usage = report->usage;
   for (const Diagnostic& d : report->warnings) stats.warnings.push_back(d);
-  if (Status s = (*renderer)->set_target(job.target); !s) return std::move(s).error();
+  if (Status s = renderer.set_target(job.target); !s) return std::move(s).error();
 
   FrameRange range = sequence ? *job.frames : FrameRange{0, 0};
   // A shader that depends on nothing that changes between frames is drawn once.
@@ -138,8 +133,8 @@ Result<RenderStats> run_render_job(const RenderJob& job, const ProgressFn& progr
   bool have_image = false;
   for (int f = range.first; f <= range.last; ++f) {
     if (!have_image || !draw_once) {
-      t0 = Clock::now();
-      if (Status s = (*renderer)->draw(frame_input(job, sequence ? std::optional<int>(f)
+      auto t0 = Clock::now();
+      if (Status s = renderer.draw(frame_input(job, sequence ? std::optional<int>(f)
                                                                  : std::nullopt),
                                        job.timeout_s);
           !s) {
@@ -148,11 +143,11 @@ Result<RenderStats> run_render_job(const RenderJob& job, const ProgressFn& progr
       stats.draw_ms += ms_since(t0);
       ++stats.frames_drawn;
       t0 = Clock::now();
-      if (Status s = (*renderer)->read_pixels_into(format, image); !s) return std::move(s).error();
+      if (Status s = renderer.read_pixels_into(format, image); !s) return std::move(s).error();
       have_image = true;
       stats.readback_ms += ms_since(t0);
     }
-    t0 = Clock::now();
+    auto t0 = Clock::now();
     auto path = format_frame_path(job.output, f);
     if (!path) return std::move(path).error();
     std::filesystem::path parent = std::filesystem::path(*path).parent_path();

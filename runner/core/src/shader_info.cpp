@@ -1,5 +1,6 @@
 #include "toyrun/shader_info.hpp"
 
+#include "toyrun/session.hpp"
 #include "toyrun/validate.hpp"
 
 namespace toyrun {
@@ -49,15 +50,11 @@ ShaderInfo describe_loaded(const Scene& scene, const CompileReport& report,
 
 Result<ShaderInfo> inspect_shader(const std::string& path, const SceneOptions& options,
                                   const ContextOptions& context_options) {
-  auto scene = load_scene(path, options);
-  if (!scene) return std::move(scene).error();
-  auto context = create_context(context_options);
-  if (!context) return std::move(context).error();
-  auto renderer = Renderer::create(**context);
-  if (!renderer) return std::move(renderer).error();
-  auto report = (*renderer)->load(*scene);
+  auto session = open_session(path, options, context_options);
+  if (!session) return std::move(session).error();
+  auto report = session->renderer->load(session->scene);
   if (!report) return std::move(report).error();
-  return describe_loaded(*scene, *report, (*renderer)->device());
+  return describe_loaded(session->scene, *report, session->renderer->device());
 }
 
 }  // namespace toyrun

@@ -7,6 +7,7 @@
 
 #include "stress_internal.hpp"
 #include "toyrun/render_job.hpp"
+#include "toyrun/session.hpp"
 
 namespace toyrun {
 namespace stress_detail {
@@ -225,25 +226,23 @@ Verdict StressReport::overall() const {
 
 Result<StressReport> run_stress(const StressOptions& o, const StressProgressFn& progress) {
   if (o.width < 1 || o.height < 1) return make_error(ErrorKind::kUsage, "stress: bad --size");
-  auto scene = load_scene(o.shader, o.scene);
-  if (!scene) return std::move(scene).error();
-  auto context = create_context(o.context);
-  if (!context) return std::move(context).error();
-  auto renderer = Renderer::create(**context);
-  if (!renderer) return std::move(renderer).error();
-  auto loaded = (*renderer)->load(*scene);
+  auto session = open_session(o.shader, o.scene, o.context);
+  if (!session) return std::move(session).error();
+  Renderer& renderer = *session->renderer;
+  const Scene& scene = session->scene;
+  auto loaded = renderer.load(scene);
   if (!loaded) return std::move(loaded).error();
 
   StressReport report;
   report.shader = o.shader;
-  report.device = (*renderer)->device();
+  report.device = renderer.device();
   report.usage = loaded->usage;
   report.width = o.width;
   report.height = o.height;
-  report.warnings = scene->warnings;
+  report.warnings = scene.warnings;
   for (const Diagnostic& d : loaded->warnings) report.warnings.push_back(d);
 
-  Ctx ctx{o, **renderer, *scene, input_at(o.time), {}};
+  Ctx ctx{o, renderer, scene, input_at(o.time), {}};
   auto step = [&](const std::string& name) {
     if (progress) progress(name);
   };
@@ -263,7 +262,7 @@ Result<StressReport> run_stress(const StressOptions& o, const StressProgressFn& 
   if (!jitter) return std::move(jitter).error();
   report.checks.push_back(std::move(jitter).value());
 
-  std::vector<Knob> knobs = find_knobs(scene->passes.back().source);
+  std::vector<Knob> knobs = find_knobs(scene.passes.back().source);
   std::vector<std::pair<SweepAxis, std::string>> axes;  // with the knob's default
   auto default_of = [&](const std::string& name) {
     for (const Define& d : o.scene.defines) {

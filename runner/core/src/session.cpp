@@ -1,0 +1,30 @@
+#include "toyrun/session.hpp"
+
+#include <chrono>
+
+namespace toyrun {
+
+Result<Session> open_session(const std::string& shader, const SceneOptions& scene_options,
+                             const ContextOptions& context_options) {
+  using Clock = std::chrono::steady_clock;
+  auto ms = [](Clock::time_point t) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+  };
+  Session s;
+  auto t0 = Clock::now();
+  auto scene = load_scene(shader, scene_options);
+  if (!scene) return std::move(scene).error();
+  s.scene = std::move(scene).value();
+  s.load_ms = ms(t0);
+  t0 = Clock::now();
+  auto context = create_context(context_options);
+  if (!context) return std::move(context).error();
+  s.context = std::move(context).value();
+  auto renderer = Renderer::create(*s.context);
+  if (!renderer) return std::move(renderer).error();
+  s.renderer = std::move(renderer).value();
+  s.context_ms = ms(t0);
+  return s;
+}
+
+}  // namespace toyrun
