@@ -55,8 +55,12 @@ Result<SceneOptions> resolve_scene_options(const SceneFlags& flags) {
 }
 
 nlohmann::json to_json(const Diagnostic& d) {
-  return {{"severity", to_string(d.severity)}, {"file", d.file},     {"line", d.line},
-          {"column", d.column},                {"message", d.message}, {"origin", d.origin}};
+  return {{"severity", to_string(d.severity)},
+          {"file", d.file},
+          {"line", d.line},
+          {"column", d.column},
+          {"message", d.message},
+          {"origin", d.origin}};
 }
 
 nlohmann::json to_json(const std::vector<Diagnostic>& ds) {
@@ -68,15 +72,15 @@ nlohmann::json to_json(const std::vector<Diagnostic>& ds) {
 nlohmann::json to_json(const ShaderUsage& u) {
   nlohmann::json channels = nlohmann::json::array();
   for (bool c : u.channels) channels.push_back(c);
-  return {{"uniforms", u.uniforms}, {"channels", channels},    {"time", u.time},
-          {"time_delta", u.time_delta}, {"frame", u.frame},   {"frame_rate", u.frame_rate},
-          {"mouse", u.mouse},           {"date", u.date},     {"channel_time", u.channel_time},
+  return {{"uniforms", u.uniforms},     {"channels", channels}, {"time", u.time},
+          {"time_delta", u.time_delta}, {"frame", u.frame},     {"frame_rate", u.frame_rate},
+          {"mouse", u.mouse},           {"date", u.date},       {"channel_time", u.channel_time},
           {"animated", u.animated()}};
 }
 
 nlohmann::json to_json(const DeviceInfo& d) {
-  return {{"backend", d.backend},   {"vendor", d.vendor},
-          {"renderer", d.renderer}, {"version", d.version},
+  return {{"backend", d.backend},           {"vendor", d.vendor},
+          {"renderer", d.renderer},         {"version", d.version},
           {"glsl_version", d.glsl_version}, {"max_size", {d.max_width, d.max_height}}};
 }
 

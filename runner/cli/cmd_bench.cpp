@@ -86,9 +86,9 @@ void print_table(const BenchResult& r) {
            std::to_string(p.non_finite.inf_count);
     }
     std::printf("%-36s %7.1fms %7.1fms %7.2fms %7.2fms %7.2fms %9.5f %8.4f %7.4f %4.1f%%  %s%s\n",
-                p.label.c_str(), p.compile_ms, p.first_frame_ms, p.frame_ms.median, p.frame_ms.p10, p.frame_ms.p90,
-                p.error.rmse, p.error.max_abs, p.error.ssim, p.error.fraction_over * 100,
-                p.pareto ? "pareto" : "", nf.c_str());
+                p.label.c_str(), p.compile_ms, p.first_frame_ms, p.frame_ms.median, p.frame_ms.p10,
+                p.frame_ms.p90, p.error.rmse, p.error.max_abs, p.error.ssim,
+                p.error.fraction_over * 100, p.pareto ? "pareto" : "", nf.c_str());
   }
 }
 

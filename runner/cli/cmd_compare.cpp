@@ -28,11 +28,17 @@ nlohmann::json number(double v) {
 nlohmann::json stats_json(const ImageStats& s) {
   nlohmann::json channels = nlohmann::json::array();
   for (const ChannelStats& c : s.channels) {
-    channels.push_back({{"mean", c.mean}, {"stddev", c.stddev}, {"min", c.min},
-                        {"max", c.max}, {"histogram", c.histogram}});
+    channels.push_back({{"mean", c.mean},
+                        {"stddev", c.stddev},
+                        {"min", c.min},
+                        {"max", c.max},
+                        {"histogram", c.histogram}});
   }
-  return {{"width", s.width}, {"height", s.height}, {"channels", channels},
-          {"nan", s.non_finite.nan_count}, {"inf", s.non_finite.inf_count},
+  return {{"width", s.width},
+          {"height", s.height},
+          {"channels", channels},
+          {"nan", s.non_finite.nan_count},
+          {"inf", s.non_finite.inf_count},
           {"first_non_finite", {s.non_finite.first_x, s.non_finite.first_y}}};
 }
 
@@ -41,8 +47,8 @@ void print_stats(const char* label, const std::string& path, const ImageStats& s
   const char* names = "RGBA";
   for (int c = 0; c < 4; ++c) {
     const ChannelStats& ch = s.channels[c];
-    std::printf("  %c  mean %.5f  stddev %.5f  min %.5f  max %.5f\n", names[c], ch.mean,
-                ch.stddev, ch.min, ch.max);
+    std::printf("  %c  mean %.5f  stddev %.5f  min %.5f  max %.5f\n", names[c], ch.mean, ch.stddev,
+                ch.min, ch.max);
   }
   if (s.non_finite.nan_count + s.non_finite.inf_count > 0) {
     std::printf("  %llu NaN, %llu Inf; first at (%d, %d) from the top left\n",
@@ -81,9 +87,10 @@ int run(const CompareFlags& f) {
   bool ok = true;
   for (const CheckOutcome& o : *outcomes) ok = ok && o.ok;
   if (!f.heatmap.empty()) {
-    const double scale = f.heatmap_scale > 0 ? f.heatmap_scale
-                                             : std::max(1.0 / 255.0, cmp->max_abs);
-    if (Status s = write_image(f.heatmap, difference_heatmap(*a, *b, std::isfinite(scale) ? scale : 1.0));
+    const double scale =
+        f.heatmap_scale > 0 ? f.heatmap_scale : std::max(1.0 / 255.0, cmp->max_abs);
+    if (Status s =
+            write_image(f.heatmap, difference_heatmap(*a, *b, std::isfinite(scale) ? scale : 1.0));
         !s) {
       return report_error(s.error(), f.json);
     }
@@ -92,34 +99,38 @@ int run(const CompareFlags& f) {
   if (f.json) {
     nlohmann::json checks_json = nlohmann::json::array();
     for (const CheckOutcome& o : *outcomes) {
-      checks_json.push_back({{"check", o.check.describe()}, {"value", number(o.value)},
-                             {"ok", o.ok}});
+      checks_json.push_back(
+          {{"check", o.check.describe()}, {"value", number(o.value)}, {"ok", o.ok}});
     }
-    nlohmann::json j = {
-        {"ok", ok},
-        {"metrics",
-         {{"max_abs", number(m.max_abs)}, {"rmse", number(m.rmse)}, {"psnr", number(m.psnr)},
-          {"ssim", number(m.ssim)}, {"fraction_over", number(m.fraction_over)},
-          {"threshold", f.threshold},
-          {"mean_diff", {number(m.mean_diff[0]), number(m.mean_diff[1]), number(m.mean_diff[2]),
-                         number(m.mean_diff[3])}},
-          {"stddev_diff", {number(m.stddev_diff[0]), number(m.stddev_diff[1]),
-                           number(m.stddev_diff[2]), number(m.stddev_diff[3])}},
-          {"worst_pixel", {m.worst_x, m.worst_y}}}},
-        {"checks", checks_json},
-        {"actual", stats_json(sa)},
-        {"golden", stats_json(sb)}};
+    nlohmann::json j = {{"ok", ok},
+                        {"metrics",
+                         {{"max_abs", number(m.max_abs)},
+                          {"rmse", number(m.rmse)},
+                          {"psnr", number(m.psnr)},
+                          {"ssim", number(m.ssim)},
+                          {"fraction_over", number(m.fraction_over)},
+                          {"threshold", f.threshold},
+                          {"mean_diff",
+                           {number(m.mean_diff[0]), number(m.mean_diff[1]), number(m.mean_diff[2]),
+                            number(m.mean_diff[3])}},
+                          {"stddev_diff",
+                           {number(m.stddev_diff[0]), number(m.stddev_diff[1]),
+                            number(m.stddev_diff[2]), number(m.stddev_diff[3])}},
+                          {"worst_pixel", {m.worst_x, m.worst_y}}}},
+                        {"checks", checks_json},
+                        {"actual", stats_json(sa)},
+                        {"golden", stats_json(sb)}};
     std::cout << j.dump(2) << "\n";
   } else {
     print_stats("actual", f.actual, sa);
     print_stats("golden", f.golden, sb);
-    std::printf("max_abs        %.6f at (%d, %d)\nrmse           %.6f\npsnr           %.3f dB\n"
-                "ssim           %.6f\nfraction_over  %.6f (> %.5f)\n",
-                m.max_abs, m.worst_x, m.worst_y, m.rmse, m.psnr, m.ssim, m.fraction_over,
-                f.threshold);
+    std::printf(
+        "max_abs        %.6f at (%d, %d)\nrmse           %.6f\npsnr           %.3f dB\n"
+        "ssim           %.6f\nfraction_over  %.6f (> %.5f)\n",
+        m.max_abs, m.worst_x, m.worst_y, m.rmse, m.psnr, m.ssim, m.fraction_over, f.threshold);
     std::printf("mean_diff      %+.6f %+.6f %+.6f %+.6f\nstddev_diff    %+.6f %+.6f %+.6f %+.6f\n",
-                m.mean_diff[0], m.mean_diff[1], m.mean_diff[2], m.mean_diff[3],
-                m.stddev_diff[0], m.stddev_diff[1], m.stddev_diff[2], m.stddev_diff[3]);
+                m.mean_diff[0], m.mean_diff[1], m.mean_diff[2], m.mean_diff[3], m.stddev_diff[0],
+                m.stddev_diff[1], m.stddev_diff[2], m.stddev_diff[3]);
     for (const CheckOutcome& o : *outcomes) {
       std::printf("%s  %s\n", o.ok ? "ok  " : "FAIL", o.message().c_str());
     }

@@ -37,8 +37,12 @@ nlohmann::json info_json(const ShaderInfo& info) {
   }
   nlohmann::json knobs = nlohmann::json::array();
   for (const Knob& k : info.knobs) {
-    knobs.push_back({{"name", k.name}, {"default", k.value}, {"numeric", k.numeric},
-                     {"integer", k.integer}, {"file", k.where.file}, {"line", k.where.line}});
+    knobs.push_back({{"name", k.name},
+                     {"default", k.value},
+                     {"numeric", k.numeric},
+                     {"integer", k.integer},
+                     {"file", k.where.file},
+                     {"line", k.where.line}});
   }
   nlohmann::json reflection = nlohmann::json::array();
   for (const std::string& u : info.reflection) reflection.push_back(u);
@@ -46,8 +50,12 @@ nlohmann::json info_json(const ShaderInfo& info) {
   return {{"ok", true},
           {"shader", info.shader},
           {"usage", to_json(u)},
-          {"depends_on", {{"time", u.time || u.time_delta}, {"frame", u.frame || u.frame_rate},
-                          {"mouse", u.mouse}, {"date", u.date}, {"animated", u.animated()}}},
+          {"depends_on",
+           {{"time", u.time || u.time_delta},
+            {"frame", u.frame || u.frame_rate},
+            {"mouse", u.mouse},
+            {"date", u.date},
+            {"animated", u.animated()}}},
           {"channels", channels},
           {"glslang_reflection", info.reflection_ok ? reflection : nlohmann::json(nullptr)},
           {"knobs", knobs},

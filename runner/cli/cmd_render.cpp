@@ -58,10 +58,11 @@ Result<RenderJob> make_job(const RenderFlags& f) {
 }
 
 nlohmann::json stats_json(const RenderStats& s) {
-  return {{"context_ms", s.context_ms}, {"load_ms", s.load_ms},   {"compile_ms", s.compile_ms},
-          {"upload_ms", s.upload_ms},   {"draw_ms", s.draw_ms},   {"readback_ms", s.readback_ms},
-          {"encode_ms", s.encode_ms},   {"total_ms", s.total_ms}, {"frames_drawn", s.frames_drawn},
-          {"frames_written", s.frames_written}};
+  return {{"context_ms", s.context_ms},     {"load_ms", s.load_ms},
+          {"compile_ms", s.compile_ms},     {"upload_ms", s.upload_ms},
+          {"draw_ms", s.draw_ms},           {"readback_ms", s.readback_ms},
+          {"encode_ms", s.encode_ms},       {"total_ms", s.total_ms},
+          {"frames_drawn", s.frames_drawn}, {"frames_written", s.frames_written}};
 }
 
 void print_stats(const RenderStats& s) {
@@ -71,9 +72,9 @@ void print_stats(const RenderStats& s) {
                "parallel)\nupload    %8.2f ms\ndraw      %8.2f ms  (%d frame%s)\n"
                "readback  %8.2f ms\nencode    %8.2f ms  (%d file%s)\ntotal     %8.2f ms\n",
                s.device.renderer.c_str(), s.device.backend.c_str(), s.load_ms, s.context_ms,
-               s.compile_ms, s.upload_ms, s.draw_ms, s.frames_drawn,
-               s.frames_drawn == 1 ? "" : "s", s.readback_ms, s.encode_ms, s.frames_written,
-               s.frames_written == 1 ? "" : "s", s.total_ms);
+               s.compile_ms, s.upload_ms, s.draw_ms, s.frames_drawn, s.frames_drawn == 1 ? "" : "s",
+               s.readback_ms, s.encode_ms, s.frames_written, s.frames_written == 1 ? "" : "s",
+               s.total_ms);
 }
 
 int run(const RenderFlags& f) {
@@ -121,8 +122,9 @@ void register_render(CLI::App& app, int& exit_code) {
   cmd->add_option("--fps", flags->fps, "Frames per second of the fixed timestep")
       ->capture_default_str();
   cmd->add_option("--mouse", flags->mouse, "iMouse as x,y,z,w in pixels, bottom-left origin");
-  cmd->add_option("--date", flags->date,
-                  "iDate as YYYY-MM-DD[THH:MM:SS[.fff]] (default 2025-01-01, advancing with iTime)");
+  cmd->add_option(
+      "--date", flags->date,
+      "iDate as YYYY-MM-DD[THH:MM:SS[.fff]] (default 2025-01-01, advancing with iTime)");
   cmd->add_option("--timeout", flags->timeout,
                   "Seconds a frame may take before the render is stopped (0: no limit)")
       ->capture_default_str();

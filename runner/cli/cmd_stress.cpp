@@ -62,9 +62,10 @@ void print_report(const StressReport& r) {
   std::printf("%s at %dx%d (%s)\n", r.shader.c_str(), r.width, r.height,
               r.usage.animated() ? "animated" : "static");
   for (const StressCheck& c : r.checks) {
-    std::printf("%-4s  %-20s %s\n", c.verdict == Verdict::kPass ? "pass"
-                                    : c.verdict == Verdict::kWarn ? "WARN"
-                                                                  : "FAIL",
+    std::printf("%-4s  %-20s %s\n",
+                c.verdict == Verdict::kPass   ? "pass"
+                : c.verdict == Verdict::kWarn ? "WARN"
+                                              : "FAIL",
                 c.name.c_str(), c.summary.c_str());
     for (const StressRow& row : c.rows) {
       std::string figs;
@@ -125,8 +126,9 @@ void register_stress(CLI::App& app, int& exit_code) {
   cmd->add_flag("--no-knobs", f->no_knobs, "Do not sweep the shader's knobs");
   cmd->add_option("--time", f->o.time, "iTime of the checks other than `time`")
       ->capture_default_str();
-  cmd->add_option("--times", f->times, "iTime values of the time check (default 0,1e2,1e4,1e5,"
-                                       "1e6,16777216)");
+  cmd->add_option("--times", f->times,
+                  "iTime values of the time check (default 0,1e2,1e4,1e5,"
+                  "1e6,16777216)");
   cmd->add_option("--max-nonfinite", t.max_non_finite, "Fail above this many NaN/Inf values")
       ->capture_default_str();
   cmd->add_option("--time-change", t.time_change,

@@ -49,8 +49,9 @@ void register_view(CLI::App& app, int& exit_code) {
 #ifdef TOYRUN_HAVE_VIEWER
   auto flags = std::make_shared<ViewFlags>();
   CLI::App* cmd = app.add_subcommand(
-      "view", "Open a live-reload window: the shader, its includes and channel images are "
-              "reloaded when saved");
+      "view",
+      "Open a live-reload window: the shader, its includes and channel images are "
+      "reloaded when saved");
   cmd->footer(viewer::controls_help());
   cmd->add_option("shader", flags->shader, "Shadertoy-style shader (mainImage)")->required();
   add_scene_flags(*cmd, flags->scene);
@@ -72,10 +73,12 @@ void register_view(CLI::App& app, int& exit_code) {
   cmd->add_option("--max-frames", o.max_frames, "Quit after drawing N frames");
   cmd->callback([flags, &exit_code] { exit_code = run(*flags); });
 #else
-  CLI::App* cmd = app.add_subcommand("view", "Live-reload viewer (not built: TOYRUN_BUILD_VIEWER=OFF)");
+  CLI::App* cmd =
+      app.add_subcommand("view", "Live-reload viewer (not built: TOYRUN_BUILD_VIEWER=OFF)");
   cmd->allow_extras();
   cmd->callback([&exit_code] {
-    std::cerr << "toyrun view: this build has no viewer (configure with -DTOYRUN_BUILD_VIEWER=ON)\n";
+    std::cerr
+        << "toyrun view: this build has no viewer (configure with -DTOYRUN_BUILD_VIEWER=ON)\n";
     exit_code = static_cast<int>(ExitCode::kUsage);
   });
 #endif

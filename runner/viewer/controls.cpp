@@ -13,33 +13,52 @@ Action action_for_key(int key, Modifiers mods) {
   if (key == keys::kF12) return Action::kScreenshot;
   if (!mods.control || mods.alt) return Action::kNone;
   switch (key) {
-    case 'Q': return Action::kQuit;
-    case 'P': return Action::kTogglePause;
-    case 'R': return Action::kRestart;
-    case keys::kRight: return Action::kStep;
-    case 'S': return Action::kScreenshot;
+    case 'Q':
+      return Action::kQuit;
+    case 'P':
+      return Action::kTogglePause;
+    case 'R':
+      return Action::kRestart;
+    case keys::kRight:
+      return Action::kStep;
+    case 'S':
+      return Action::kScreenshot;
     case keys::kEqual:
-    case keys::kNumpadAdd: return Action::kScaleUp;
+    case keys::kNumpadAdd:
+      return Action::kScaleUp;
     case keys::kMinus:
-    case keys::kNumpadSubtract: return Action::kScaleDown;
+    case keys::kNumpadSubtract:
+      return Action::kScaleDown;
     case '0':
-    case keys::kNumpad0: return Action::kScaleReset;
-    default: return Action::kNone;
+    case keys::kNumpad0:
+      return Action::kScaleReset;
+    default:
+      return Action::kNone;
   }
 }
 
 const char* to_string(Action action) {
   switch (action) {
-    case Action::kNone: return "none";
-    case Action::kQuit: return "quit";
-    case Action::kTogglePause: return "pause";
-    case Action::kRestart: return "restart";
-    case Action::kStep: return "step";
-    case Action::kScreenshot: return "screenshot";
-    case Action::kScaleUp: return "scale_up";
-    case Action::kScaleDown: return "scale_down";
-    case Action::kScaleReset: return "scale_reset";
-    case Action::kHelp: return "help";
+    case Action::kNone:
+      return "none";
+    case Action::kQuit:
+      return "quit";
+    case Action::kTogglePause:
+      return "pause";
+    case Action::kRestart:
+      return "restart";
+    case Action::kStep:
+      return "step";
+    case Action::kScreenshot:
+      return "screenshot";
+    case Action::kScaleUp:
+      return "scale_up";
+    case Action::kScaleDown:
+      return "scale_down";
+    case Action::kScaleReset:
+      return "scale_reset";
+    case Action::kHelp:
+      return "help";
   }
   return "none";
 }

@@ -50,8 +50,8 @@ std::vector<std::string> FileWatcher::watch(const std::vector<std::string>& path
     std::error_code ec;
     e.folder = !e.pattern && fs::is_directory(e.absolute, ec);
     std::string dir = e.folder ? e.absolute : fs::path(e.absolute).parent_path().string();
-    bool known = std::any_of(dirs_.begin(), dirs_.end(),
-                             [&](const auto& d) { return d.second == dir; });
+    bool known =
+        std::any_of(dirs_.begin(), dirs_.end(), [&](const auto& d) { return d.second == dir; });
     if (!known) {
       int wd = inotify_add_watch(fd_, dir.c_str(), kMask);
       if (wd < 0) {
@@ -70,7 +70,8 @@ bool FileWatcher::matches(const Entry& e, const std::string& path) const {
   if (!e.pattern) return path == e.absolute;
   size_t brace = e.absolute.rfind("{}");
   std::string prefix = e.absolute.substr(0, brace), suffix = e.absolute.substr(brace + 2);
-  return path.size() > prefix.size() + suffix.size() && path.compare(0, prefix.size(), prefix) == 0 &&
+  return path.size() > prefix.size() + suffix.size() &&
+         path.compare(0, prefix.size(), prefix) == 0 &&
          path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0 &&
          path.find('/', prefix.size()) == std::string::npos;
 }

@@ -23,47 +23,84 @@ int js_key_code(int key) {
   if (key >= GLFW_KEY_F1 && key <= GLFW_KEY_F12) return keys::kF1 + (key - GLFW_KEY_F1);
   if (key >= GLFW_KEY_KP_0 && key <= GLFW_KEY_KP_9) return keys::kNumpad0 + (key - GLFW_KEY_KP_0);
   switch (key) {
-    case GLFW_KEY_SPACE: return keys::kSpace;
+    case GLFW_KEY_SPACE:
+      return keys::kSpace;
     case GLFW_KEY_ENTER:
-    case GLFW_KEY_KP_ENTER: return keys::kEnter;
-    case GLFW_KEY_ESCAPE: return keys::kEscape;
-    case GLFW_KEY_TAB: return keys::kTab;
-    case GLFW_KEY_BACKSPACE: return keys::kBackspace;
+    case GLFW_KEY_KP_ENTER:
+      return keys::kEnter;
+    case GLFW_KEY_ESCAPE:
+      return keys::kEscape;
+    case GLFW_KEY_TAB:
+      return keys::kTab;
+    case GLFW_KEY_BACKSPACE:
+      return keys::kBackspace;
     case GLFW_KEY_LEFT_SHIFT:
-    case GLFW_KEY_RIGHT_SHIFT: return keys::kShift;
+    case GLFW_KEY_RIGHT_SHIFT:
+      return keys::kShift;
     case GLFW_KEY_LEFT_CONTROL:
-    case GLFW_KEY_RIGHT_CONTROL: return keys::kControl;
+    case GLFW_KEY_RIGHT_CONTROL:
+      return keys::kControl;
     case GLFW_KEY_LEFT_ALT:
-    case GLFW_KEY_RIGHT_ALT: return keys::kAlt;
-    case GLFW_KEY_PAUSE: return keys::kPause;
-    case GLFW_KEY_CAPS_LOCK: return keys::kCapsLock;
-    case GLFW_KEY_PAGE_UP: return keys::kPageUp;
-    case GLFW_KEY_PAGE_DOWN: return keys::kPageDown;
-    case GLFW_KEY_END: return keys::kEnd;
-    case GLFW_KEY_HOME: return keys::kHome;
-    case GLFW_KEY_LEFT: return keys::kLeft;
-    case GLFW_KEY_UP: return keys::kUp;
-    case GLFW_KEY_RIGHT: return keys::kRight;
-    case GLFW_KEY_DOWN: return keys::kDown;
-    case GLFW_KEY_INSERT: return keys::kInsert;
-    case GLFW_KEY_DELETE: return keys::kDelete;
-    case GLFW_KEY_KP_MULTIPLY: return keys::kNumpadMultiply;
-    case GLFW_KEY_KP_ADD: return keys::kNumpadAdd;
-    case GLFW_KEY_KP_SUBTRACT: return keys::kNumpadSubtract;
-    case GLFW_KEY_KP_DECIMAL: return keys::kNumpadDecimal;
-    case GLFW_KEY_KP_DIVIDE: return keys::kNumpadDivide;
-    case GLFW_KEY_SEMICOLON: return keys::kSemicolon;
-    case GLFW_KEY_EQUAL: return keys::kEqual;
-    case GLFW_KEY_COMMA: return keys::kComma;
-    case GLFW_KEY_MINUS: return keys::kMinus;
-    case GLFW_KEY_PERIOD: return keys::kPeriod;
-    case GLFW_KEY_SLASH: return keys::kSlash;
-    case GLFW_KEY_GRAVE_ACCENT: return keys::kBackquote;
-    case GLFW_KEY_LEFT_BRACKET: return keys::kBracketLeft;
-    case GLFW_KEY_BACKSLASH: return keys::kBackslash;
-    case GLFW_KEY_RIGHT_BRACKET: return keys::kBracketRight;
-    case GLFW_KEY_APOSTROPHE: return keys::kQuote;
-    default: return 0;
+    case GLFW_KEY_RIGHT_ALT:
+      return keys::kAlt;
+    case GLFW_KEY_PAUSE:
+      return keys::kPause;
+    case GLFW_KEY_CAPS_LOCK:
+      return keys::kCapsLock;
+    case GLFW_KEY_PAGE_UP:
+      return keys::kPageUp;
+    case GLFW_KEY_PAGE_DOWN:
+      return keys::kPageDown;
+    case GLFW_KEY_END:
+      return keys::kEnd;
+    case GLFW_KEY_HOME:
+      return keys::kHome;
+    case GLFW_KEY_LEFT:
+      return keys::kLeft;
+    case GLFW_KEY_UP:
+      return keys::kUp;
+    case GLFW_KEY_RIGHT:
+      return keys::kRight;
+    case GLFW_KEY_DOWN:
+      return keys::kDown;
+    case GLFW_KEY_INSERT:
+      return keys::kInsert;
+    case GLFW_KEY_DELETE:
+      return keys::kDelete;
+    case GLFW_KEY_KP_MULTIPLY:
+      return keys::kNumpadMultiply;
+    case GLFW_KEY_KP_ADD:
+      return keys::kNumpadAdd;
+    case GLFW_KEY_KP_SUBTRACT:
+      return keys::kNumpadSubtract;
+    case GLFW_KEY_KP_DECIMAL:
+      return keys::kNumpadDecimal;
+    case GLFW_KEY_KP_DIVIDE:
+      return keys::kNumpadDivide;
+    case GLFW_KEY_SEMICOLON:
+      return keys::kSemicolon;
+    case GLFW_KEY_EQUAL:
+      return keys::kEqual;
+    case GLFW_KEY_COMMA:
+      return keys::kComma;
+    case GLFW_KEY_MINUS:
+      return keys::kMinus;
+    case GLFW_KEY_PERIOD:
+      return keys::kPeriod;
+    case GLFW_KEY_SLASH:
+      return keys::kSlash;
+    case GLFW_KEY_GRAVE_ACCENT:
+      return keys::kBackquote;
+    case GLFW_KEY_LEFT_BRACKET:
+      return keys::kBracketLeft;
+    case GLFW_KEY_BACKSLASH:
+      return keys::kBackslash;
+    case GLFW_KEY_RIGHT_BRACKET:
+      return keys::kBracketRight;
+    case GLFW_KEY_APOSTROPHE:
+      return keys::kQuote;
+    default:
+      return 0;
   }
 }
 
@@ -113,17 +150,15 @@ class GlfwWindow final : public Window {
     glfwSetFramebufferSizeCallback(window_, [](GLFWwindow* w, int, int) {
       self(w).events_.push_back(event(EventType::kResize));
     });
-    glfwSetWindowRefreshCallback(window_, [](GLFWwindow* w) {
-      self(w).events_.push_back(event(EventType::kRefresh));
-    });
+    glfwSetWindowRefreshCallback(
+        window_, [](GLFWwindow* w) { self(w).events_.push_back(event(EventType::kRefresh)); });
     glfwSetWindowIconifyCallback(window_, [](GLFWwindow* w, int iconified) {
       InputEvent e = event(EventType::kIconify);
       e.down = iconified == GLFW_TRUE;
       self(w).events_.push_back(e);
     });
-    glfwSetWindowCloseCallback(window_, [](GLFWwindow* w) {
-      self(w).events_.push_back(event(EventType::kClose));
-    });
+    glfwSetWindowCloseCallback(
+        window_, [](GLFWwindow* w) { self(w).events_.push_back(event(EventType::kClose)); });
   }
   ~GlfwWindow() override {
     glfwDestroyWindow(window_);
@@ -204,9 +239,11 @@ Result<std::unique_ptr<Window>> create_window(const WindowOptions& options) {
       {false, GLFW_EGL_CONTEXT_API, "OpenGL 3.3 core (EGL)"},
   };
   std::vector<Attempt> attempts;
-  if (options.prefer_es) attempts.insert(attempts.end(), std::begin(es_attempts), std::end(es_attempts));
+  if (options.prefer_es)
+    attempts.insert(attempts.end(), std::begin(es_attempts), std::end(es_attempts));
   attempts.insert(attempts.end(), std::begin(gl_attempts), std::end(gl_attempts));
-  if (!options.prefer_es) attempts.insert(attempts.end(), std::begin(es_attempts), std::end(es_attempts));
+  if (!options.prefer_es)
+    attempts.insert(attempts.end(), std::begin(es_attempts), std::end(es_attempts));
 
   std::string failures;
   for (const Attempt& a : attempts) {
@@ -224,8 +261,8 @@ Result<std::unique_ptr<Window>> create_window(const WindowOptions& options) {
       glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
     }
     glfwWindowHint(GLFW_SAMPLES, 0);
-    GLFWwindow* w = glfwCreateWindow(options.width, options.height, options.title.c_str(),
-                                     nullptr, nullptr);
+    GLFWwindow* w =
+        glfwCreateWindow(options.width, options.height, options.title.c_str(), nullptr, nullptr);
     if (w == nullptr) {
       failures += std::string("\n  ") + a.description + ": " + glfw_error_text();
       continue;
@@ -235,8 +272,10 @@ Result<std::unique_ptr<Window>> create_window(const WindowOptions& options) {
     return std::unique_ptr<Window>(std::make_unique<GlfwWindow>(w, a.es, a.description));
   }
   glfwTerminate();
-  return make_error(ErrorKind::kRender, "cannot create a window with an OpenGL ES 3.0 or OpenGL "
-                                        "3.3 context:" + failures);
+  return make_error(ErrorKind::kRender,
+                    "cannot create a window with an OpenGL ES 3.0 or OpenGL "
+                    "3.3 context:" +
+                        failures);
 }
 
 }  // namespace toyrun::viewer

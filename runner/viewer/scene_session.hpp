@@ -15,8 +15,8 @@ namespace toyrun::viewer {
 
 struct LoadOutcome {
   bool ok = false;
-  Error error;                        // when !ok
-  std::vector<Diagnostic> warnings;   // when ok
+  Error error;                       // when !ok
+  std::vector<Diagnostic> warnings;  // when ok
   double compile_ms = 0;
 };
 

@@ -66,9 +66,7 @@ class Viewer {
   void present();
   void screenshot(const char* reason);
   void update_title(bool force);
-  bool wants_frame() const {
-    return dirty_ || step_ || (!paused_ && session_.continuous());
-  }
+  bool wants_frame() const { return dirty_ || step_ || (!paused_ && session_.continuous()); }
 
   const ViewerOptions& options_;
   Window& window_;
@@ -79,17 +77,17 @@ class Viewer {
   KeyboardState keyboard_;
   double scale_;
   bool paused_;
-  bool dirty_ = true;         // the next loop iteration draws
-  bool step_ = false;         // draw one frame while paused
-  bool need_present_ = false; // the window needs the last frame again
+  bool dirty_ = true;          // the next loop iteration draws
+  bool step_ = false;          // draw one frame while paused
+  bool need_present_ = false;  // the window needs the last frame again
   bool screenshot_pending_ = false;
   bool iconified_ = false;
   bool mouse_held_ = false;
-  bool drawn_ = false;        // a frame exists in the core's framebuffer
+  bool drawn_ = false;  // a frame exists in the core's framebuffer
   bool target_set_ = false;
-  double time_ = 0;           // iTime
+  double time_ = 0;  // iTime
   double last_frame_time_ = 0;
-  int frame_ = 0;             // iFrame of the next frame
+  int frame_ = 0;  // iFrame of the next frame
   int frames_drawn_ = 0;
   FrameInput last_input_;
   double last_draw_ms_ = 0;
@@ -236,8 +234,8 @@ void Viewer::screenshot(const char* reason) {
   const TargetOptions& t = session_.target();
   char time_text[32];
   std::snprintf(time_text, sizeof time_text, "%.9g", static_cast<double>(last_input_.timing.time));
-  std::cerr << "toyrun view: wrote " << path << " (" << t.width << "x" << t.height
-            << ", iTime " << time_text << ", iFrame " << last_input_.timing.frame << ")\n";
+  std::cerr << "toyrun view: wrote " << path << " (" << t.width << "x" << t.height << ", iTime "
+            << time_text << ", iFrame " << last_input_.timing.frame << ")\n";
   log_.write("screenshot", {{"path", path},
                             {"reason", reason},
                             {"frame", last_input_.timing.frame},
@@ -248,8 +246,11 @@ void Viewer::screenshot(const char* reason) {
 
 void Viewer::do_action(Action action) {
   switch (action) {
-    case Action::kNone: return;
-    case Action::kQuit: window_.request_close(); break;
+    case Action::kNone:
+      return;
+    case Action::kQuit:
+      window_.request_close();
+      break;
     case Action::kTogglePause:
       paused_ = !paused_;
       if (!paused_) dirty_ = true;  // input that arrived while paused shows now
@@ -264,14 +265,19 @@ void Viewer::do_action(Action action) {
       paused_ = true;
       step_ = true;
       break;
-    case Action::kScreenshot: screenshot("control"); break;
+    case Action::kScreenshot:
+      screenshot("control");
+      break;
     case Action::kScaleUp:
     case Action::kScaleDown:
     case Action::kScaleReset:
-      scale_ = action == Action::kScaleReset ? 1.0
-                                             : next_scale(scale_, action == Action::kScaleUp ? 1 : -1);
+      scale_ = action == Action::kScaleReset
+                   ? 1.0
+                   : next_scale(scale_, action == Action::kScaleUp ? 1 : -1);
       break;
-    case Action::kHelp: std::cerr << controls_help(); break;
+    case Action::kHelp:
+      std::cerr << controls_help();
+      break;
   }
   log_.write("control", {{"action", to_string(action)}, {"paused", paused_}, {"scale", scale_}});
   update_title(true);
@@ -292,7 +298,9 @@ void Viewer::handle_key(const InputEvent& e) {
 void Viewer::handle_events() {
   for (const InputEvent& e : window_.take_events()) {
     switch (e.type) {
-      case EventType::kKey: handle_key(e); break;
+      case EventType::kKey:
+        handle_key(e);
+        break;
       case EventType::kMouseButton: {
         if (e.button != 0) break;
         auto [ww, wh] = window_.window_size();
@@ -316,13 +324,18 @@ void Viewer::handle_events() {
         if (session_.reads_mouse() && !paused_) dirty_ = true;
         break;
       }
-      case EventType::kResize: need_present_ = true; break;  // update_target() redraws
-      case EventType::kRefresh: need_present_ = true; break;
+      case EventType::kResize:
+        need_present_ = true;
+        break;  // update_target() redraws
+      case EventType::kRefresh:
+        need_present_ = true;
+        break;
       case EventType::kIconify:
         iconified_ = e.down;
         log_.write("iconify", {{"iconified", iconified_}});
         break;
-      case EventType::kClose: break;  // should_close() is set
+      case EventType::kClose:
+        break;  // should_close() is set
     }
   }
 }

@@ -74,7 +74,8 @@ TEST(BenchCli, SupersamplingBoxFiltersAndTheReferenceCanBeSupersampled) {
             "  c = vec4(vec3(mod(floor(f.x), 2.0)), 1);\n"
             "}\n");
   CommandResult r = run_toyrun(std::string("bench stripes.glsl --size 8x4 --supersample 1,2 "
-                                           "--reference-supersample 2 --json") + kFast,
+                                           "--reference-supersample 2 --json") +
+                                   kFast,
                                tmp.path());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   auto j = parse_json(r);
@@ -91,9 +92,9 @@ TEST(BenchCli, ReferenceImageMustMatchTheSize) {
   TempDir tmp;
   tmp.write("flat.glsl", "void mainImage(out vec4 c, in vec2 f) { c = vec4(0.5); }\n");
   ASSERT_EQ(run_toyrun("render flat.glsl -o ref.png --size 8x4", tmp.path()).exit_code, 0);
-  auto ok = run_toyrun(std::string("bench flat.glsl --size 8x4 --reference-image ref.png --json") +
-                           kFast,
-                       tmp.path());
+  auto ok =
+      run_toyrun(std::string("bench flat.glsl --size 8x4 --reference-image ref.png --json") + kFast,
+                 tmp.path());
   ASSERT_EQ(ok.exit_code, 0) << ok.err;
   EXPECT_EQ(parse_json(ok)["points"][0]["error"]["max_abs"], 0.0);
   auto bad = run_toyrun(std::string("bench flat.glsl --size 9x4 --reference-image ref.png") + kFast,

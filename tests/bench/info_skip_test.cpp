@@ -33,8 +33,7 @@ TEST(InfoSkip, UnreadChannelWithAnUnreadableFileIsNotAnError) {
   EXPECT_TRUE(j["channels"][1]["configured"].get<bool>());
   EXPECT_FALSE(j["channels"][1]["read"].get<bool>());
   EXPECT_FALSE(j["channels"][1]["loaded"].get<bool>());
-  EXPECT_NE(r.err.find("iChannel1 is configured but the shader never reads it"),
-            std::string::npos)
+  EXPECT_NE(r.err.find("iChannel1 is configured but the shader never reads it"), std::string::npos)
       << r.err;
   // `render` of the same shader also succeeds, with the same output as without the channel.
   tmp.write("plain.glsl",
@@ -139,8 +138,8 @@ TEST(InfoSkip, KnobsAreListedWithTheirDefaults) {
 TEST(InfoSkip, StaticSequenceIsDrawnOnceWithUnchangedBytes) {
   TempDir tmp;
   std::string shader = "'" + source_path("shaders/soft_shadow.glsl") + "'";
-  CommandResult seq =
-      run_toyrun("render " + shader + " -o f%02d.png --size 64x36 --frames 0:59 --json", tmp.path());
+  CommandResult seq = run_toyrun(
+      "render " + shader + " -o f%02d.png --size 64x36 --frames 0:59 --json", tmp.path());
   ASSERT_EQ(seq.exit_code, 0) << seq.err;
   auto j = parse_json(seq);
   EXPECT_EQ(j["stats"]["frames_drawn"], 1);
@@ -151,9 +150,9 @@ TEST(InfoSkip, StaticSequenceIsDrawnOnceWithUnchangedBytes) {
   EXPECT_EQ(read_file(tmp.file("f00.png")), one);
   EXPECT_EQ(read_file(tmp.file("f59.png")), one);
   // Frame 59 rendered on its own (iTime = 59/60) gives the same bytes too.
-  ASSERT_EQ(run_toyrun("render " + shader + " -o f59b.png --size 64x36 --frame 59", tmp.path())
-                .exit_code,
-            0);
+  ASSERT_EQ(
+      run_toyrun("render " + shader + " -o f59b.png --size 64x36 --frame 59", tmp.path()).exit_code,
+      0);
   EXPECT_EQ(read_file(tmp.file("f59b.png")), one);
 }
 
@@ -161,8 +160,8 @@ TEST(InfoSkip, AnimatedSequenceIsDrawnEveryFrame) {
   TempDir tmp;
   tmp.write("anim.glsl",
             "void mainImage(out vec4 c, in vec2 f) { c = vec4(fract(iTime), 0, 0, 1); }\n");
-  CommandResult r = run_toyrun("render anim.glsl -o f%d.png --size 4x4 --frames 0:2 --json",
-                               tmp.path());
+  CommandResult r =
+      run_toyrun("render anim.glsl -o f%d.png --size 4x4 --frames 0:2 --json", tmp.path());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   auto j = parse_json(r);
   EXPECT_EQ(j["stats"]["frames_drawn"], 3);

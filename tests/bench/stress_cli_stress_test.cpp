@@ -29,9 +29,9 @@ std::string verdict(const nlohmann::json& j, const std::string& check) {
 
 TEST(StressCli, ShadowAcneFailsTheJitterCheck) {
   TempDir tmp;
-  CommandResult r = run_toyrun("stress " + bench_shader("acne_shadow.glsl") +
-                                   " --size 400x225 --no-knobs --json --out out",
-                               tmp.path());
+  CommandResult r = run_toyrun(
+      "stress " + bench_shader("acne_shadow.glsl") + " --size 400x225 --no-knobs --json --out out",
+      tmp.path());
   EXPECT_EQ(r.exit_code, 1) << r.err;
   auto j = parse_json(r);
   EXPECT_EQ(verdict(j, "jitter"), "fail") << r.out;
@@ -51,9 +51,8 @@ TEST(StressCli, ShadowAcneFailsTheJitterCheck) {
 
 TEST(StressCli, StableSceneRunsTheWholeBatteryAndPasses) {
   TempDir tmp;
-  CommandResult r = run_toyrun("stress " + bench_shader("stable_sphere.glsl") +
-                                   " --size 160x90 --json",
-                               tmp.path());
+  CommandResult r = run_toyrun(
+      "stress " + bench_shader("stable_sphere.glsl") + " --size 160x90 --json", tmp.path());
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   auto j = parse_json(r);
   for (const char* c : {"non_finite", "time", "jitter", "resolution"}) {
@@ -108,8 +107,8 @@ TEST(StressCli, LostFrameStepIsFlaggedForAnimatedShaders) {
 }
 
 TEST(StressCli, KnobSweepsFindTheCourseKnobs) {
-  CommandResult r = run_toyrun("stress '" + source_path("shaders/soft_shadow.glsl") +
-                               "' --size 80x45 --json");
+  CommandResult r =
+      run_toyrun("stress '" + source_path("shaders/soft_shadow.glsl") + "' --size 80x45 --json");
   ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.err;
   auto j = parse_json(r);
   for (const char* k : {"knob:MAX_STEPS", "knob:HIT_EPS", "knob:NORMAL_EPS", "knob:SHADOW_STEPS"}) {

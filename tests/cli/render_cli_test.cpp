@@ -97,7 +97,8 @@ TEST(RenderCli, HangingShaderIsStoppedByTheTimeout) {
             "}\n");
   CommandResult r = run_toyrun("render hang.glsl -o x.png --size 512x512 --timeout 1", tmp.path());
   EXPECT_EQ(r.exit_code, 6) << r.err;
-  EXPECT_NE(r.err.find("hang.glsl: the shader did not finish a frame within 1 s"), std::string::npos)
+  EXPECT_NE(r.err.find("hang.glsl: the shader did not finish a frame within 1 s"),
+            std::string::npos)
       << r.err;
   EXPECT_FALSE(std::filesystem::exists(tmp.file("x.png")));
 }
@@ -105,7 +106,7 @@ TEST(RenderCli, HangingShaderIsStoppedByTheTimeout) {
 TEST(RenderCli, ExitCodesForBadInput) {
   TempDir tmp;
   tmp.write("ok.glsl", "void mainImage(out vec4 c, in vec2 f) { c = vec4(1); }\n");
-  EXPECT_EQ(run_toyrun("render", tmp.path()).exit_code, 2);                       // no shader
+  EXPECT_EQ(run_toyrun("render", tmp.path()).exit_code, 2);  // no shader
   EXPECT_EQ(run_toyrun("render ok.glsl -o x.png --size 0x4", tmp.path()).exit_code, 2);
   EXPECT_EQ(run_toyrun("render ok.glsl -o x.png --size 100000x4", tmp.path()).exit_code, 2);
   EXPECT_EQ(run_toyrun("render ok.glsl -o x.png --backend vulkan", tmp.path()).exit_code, 2);
@@ -147,8 +148,8 @@ TEST(RenderCli, OsmesaBackendRendersTheSameBytes) {
 TEST(RenderCli, SequenceWritesEveryFrameOfThePattern) {
   TempDir tmp;
   tmp.write("t.glsl", "void mainImage(out vec4 c, in vec2 f) { c = vec4(fract(iTime)); }\n");
-  auto r = run_toyrun("render t.glsl -o 'seq/f%04d.png' --frames 3:5 --fps 4 --size 2x2",
-                      tmp.path());
+  auto r =
+      run_toyrun("render t.glsl -o 'seq/f%04d.png' --frames 3:5 --fps 4 --size 2x2", tmp.path());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   // frame 5 at 4 fps: iTime = 1.25, fract = 0.25 -> 64 (0.25 * 255 = 63.75 rounds to 64)
   auto f5 = read_image(tmp.file("seq/f0005.png"));

@@ -14,8 +14,8 @@ namespace {
 // 2x2 RGBA8, rows top first: red green / blue white.
 Image quad_image() {
   Image img = Image::make(2, 2, PixelFormat::kRGBA8);
-  const uint8_t px[4][4] = {{255, 0, 0, 255}, {0, 255, 0, 255}, {0, 0, 255, 255},
-                            {255, 255, 255, 255}};
+  const uint8_t px[4][4] = {
+      {255, 0, 0, 255}, {0, 255, 0, 255}, {0, 0, 255, 255}, {255, 255, 255, 255}};
   for (int i = 0; i < 4; ++i) std::copy_n(px[i], 4, img.bytes.data() + i * 4);
   return img;
 }
@@ -95,12 +95,12 @@ TEST_P(Channels, ChannelResolutionOfATexture) {
 }
 
 TEST_P(Channels, EachAxisSamplesItsOwnCubeFace) {
-  const char* dirs[6] = {"vec3(1,0,0)", "vec3(-1,0,0)", "vec3(0,1,0)",
-                         "vec3(0,-1,0)", "vec3(0,0,1)", "vec3(0,0,-1)"};
+  const char* dirs[6] = {"vec3(1,0,0)",  "vec3(-1,0,0)", "vec3(0,1,0)",
+                         "vec3(0,-1,0)", "vec3(0,0,1)",  "vec3(0,0,-1)"};
   for (int f = 0; f < 6; ++f) {
     Rgb expected = {kFaceColors[f][0], kFaceColors[f][1], kFaceColors[f][2]};
     EXPECT_EQ(sample("builtin://faces", std::string("texture(iChannel0, ") + dirs[f] + ")"),
-                     expected)
+              expected)
         << "face " << f;
   }
 }

@@ -67,13 +67,14 @@ TEST_F(Multipass, LaterBuffersSeeThisFrameEarlierOnesSeeTheLast) {
              "void mainImage(out vec4 c, in vec2 f) {\n"
              "  c = texelFetch(iChannel0, ivec2(f), 0) * 10.0;\n"  // A of this frame
              "}\n");
-  tmp_.write("image.glsl",
-             "#iChannel0 \"file://a.glsl\"\n"
-             "#iChannel1 \"file://b.glsl\"\n"
-             "void mainImage(out vec4 c, in vec2 f) {\n"
-             "  c = vec4(texelFetch(iChannel0, ivec2(f), 0).r, texelFetch(iChannel1, ivec2(f), 0).r,"
-             " 0.0, 1.0);\n"
-             "}\n");
+  tmp_.write(
+      "image.glsl",
+      "#iChannel0 \"file://a.glsl\"\n"
+      "#iChannel1 \"file://b.glsl\"\n"
+      "void mainImage(out vec4 c, in vec2 f) {\n"
+      "  c = vec4(texelFetch(iChannel0, ivec2(f), 0).r, texelFetch(iChannel1, ivec2(f), 0).r,"
+      " 0.0, 1.0);\n"
+      "}\n");
   // Order A, B, Image. Frame 0: A = 0 + 1, B = 10. Frame 1: A = 10 + 1, B = 110.
   Image img = run(tmp_.file("image.glsl"), 2);
   EXPECT_EQ(img.at(0, 0, 0), 11.0f);
@@ -102,8 +103,9 @@ TEST_F(Multipass, ShadertoyJsonExportWithCommonAndABuffer) {
 
 TEST_F(Multipass, ErrorsInABufferNameItsFile) {
   tmp_.write("a.glsl", "void mainImage(out vec4 c, in vec2 f) {\n  c = vec4(nope);\n}\n");
-  tmp_.write("image.glsl", "#iChannel0 \"file://a.glsl\"\nvoid mainImage(out vec4 c, in vec2 f) "
-                           "{ c = texture(iChannel0, f); }\n");
+  tmp_.write("image.glsl",
+             "#iChannel0 \"file://a.glsl\"\nvoid mainImage(out vec4 c, in vec2 f) "
+             "{ c = texture(iChannel0, f); }\n");
   auto scene = load_scene(tmp_.file("image.glsl"));
   ASSERT_TRUE(scene.ok()) << scene.error().format();
   auto report = gl_.renderer->load(*scene);

@@ -91,7 +91,8 @@ TEST_P(Semantics, EmptyChannelHasZeroResolution) {
 
 TEST_P(Semantics, UserMacrosCannotBreakTheWrapper) {
   // main() is compiled before the user's code, as on the site.
-  Image img = render("fragColor = vec4(0.5);\n}\n#define main() nope\n#define color nope\nvoid f() {", 1, 1);
+  Image img = render(
+      "fragColor = vec4(0.5);\n}\n#define main() nope\n#define color nope\nvoid f() {", 1, 1);
   EXPECT_EQ(img.at(0, 0, 0), 0.5f);
 }
 

@@ -14,7 +14,8 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-const char* kGradient = R"(void mainImage(out vec4 c, in vec2 p) { c = vec4(p / iResolution.xy, 0.5, 1); })";
+const char* kGradient =
+    R"(void mainImage(out vec4 c, in vec2 p) { c = vec4(p / iResolution.xy, 0.5, 1); })";
 // NaN in the bottom row from x = 4 on; everything else finite.
 const char* kNan = R"(void mainImage(out vec4 c, in vec2 p) {
   float z = p.x * 0.0;
@@ -23,7 +24,10 @@ const char* kNan = R"(void mainImage(out vec4 c, in vec2 p) {
 const char* kBroken = "void mainImage(out vec4 c, in vec2 p) { c = vec4(p.hxx, 1); }\n";
 
 json entry(const std::string& name, const std::string& shader) {
-  return {{"name", name}, {"shader", shader}, {"size", "16x8"}, {"backend", "egl"},
+  return {{"name", name},
+          {"shader", shader},
+          {"size", "16x8"},
+          {"backend", "egl"},
           {"checks", {{{"metric", "max_abs"}, {"max", 0.0}}}}};
 }
 
@@ -49,19 +53,20 @@ TEST(GoldenCli, BadInputIsReportedAndTheRunContinues) {
   tmp.write("z.golden.json", "{\"cases\": [");  // unusable: the other manifest still runs
 
   // Create the golden of "ok" (and only that one), then damage two others by hand.
-  CommandResult update = run_toyrun("test a.golden.json --update --case ok/16x8/t0/egl",
-                                    tmp.path());
+  CommandResult update =
+      run_toyrun("test a.golden.json --update --case ok/16x8/t0/egl", tmp.path());
   ASSERT_EQ(update.exit_code, 0) << update.err;
   ASSERT_TRUE(fs::exists(tmp.file("golden/ok/16x8/t0.png")));
   ASSERT_TRUE(fs::exists(tmp.file("golden/ok/16x8/t0.json")));
   ASSERT_FALSE(fs::exists(tmp.file("golden/missing/16x8/t0.png")));  // only --update writes
   fs::create_directories(tmp.file("golden/resized/16x8"));
-  ASSERT_TRUE(write_image(tmp.file("golden/resized/16x8/t0.png"),
-                          Image::make(4, 4, PixelFormat::kRGBA8)).ok());
+  ASSERT_TRUE(
+      write_image(tmp.file("golden/resized/16x8/t0.png"), Image::make(4, 4, PixelFormat::kRGBA8))
+          .ok());
   tmp.write("golden/garbage/16x8/t0.png", "not a png");
 
-  CommandResult r = run_toyrun("test . --json report.json --junit junit.xml --artifacts art",
-                               tmp.path());
+  CommandResult r =
+      run_toyrun("test . --json report.json --junit junit.xml --artifacts art", tmp.path());
   EXPECT_EQ(r.exit_code, 3) << r.err;  // an unusable manifest outranks failed cases
   EXPECT_NE(r.err.find("z.golden.json"), std::string::npos) << r.err;
   const json report = json::parse(read_file(tmp.file("report.json")), nullptr, false);
@@ -73,7 +78,8 @@ TEST(GoldenCli, BadInputIsReportedAndTheRunContinues) {
   EXPECT_EQ(cases_by_name["ok/16x8/t0/egl"]["result"], "pass");
   EXPECT_EQ(cases_by_name["missing/16x8/t0/egl"]["result"], "fail");
   EXPECT_NE(message("missing/16x8/t0/egl").find("--update --case missing/16x8/t0/egl"),
-            std::string::npos) << message("missing/16x8/t0/egl");
+            std::string::npos)
+      << message("missing/16x8/t0/egl");
   EXPECT_EQ(cases_by_name["resized/16x8/t0/egl"]["result"], "fail");
   EXPECT_NE(message("resized/16x8/t0/egl").find("is 4x4, the render 16x8"), std::string::npos);
   EXPECT_EQ(cases_by_name["garbage/16x8/t0/egl"]["result"], "fail");
@@ -109,7 +115,8 @@ TEST(GoldenCli, FailingChecksWriteHeatmapAndGoldenArtifacts) {
   ASSERT_EQ(run_toyrun("test m.golden.json --update", tmp.path()).exit_code, 0);
   // The shader changes its blue channel from 0.5 to 0.6: 128 -> 153 in 8 bits, max_abs
   // 25/255 = 0.09804 > 0.
-  tmp.write("s.glsl", R"(void mainImage(out vec4 c, in vec2 p) { c = vec4(p / iResolution.xy, 0.6, 1); })");
+  tmp.write("s.glsl",
+            R"(void mainImage(out vec4 c, in vec2 p) { c = vec4(p / iResolution.xy, 0.6, 1); })");
   CommandResult r = run_toyrun("test m.golden.json --artifacts art", tmp.path());
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("max_abs 0.09804"), std::string::npos) << r.err;

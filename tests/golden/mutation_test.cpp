@@ -29,7 +29,7 @@ struct Edit {
 
 struct Mutation {
   std::string name;
-  std::string scene;   // raymarch, hard_shadow, soft_shadow, envmap
+  std::string scene;  // raymarch, hard_shadow, soft_shadow, envmap
   std::vector<Edit> edits;
   std::vector<std::string> defines;  // -D style
   bool swapped_faces = false;        // envmap: a cube map from files with +Z and -Z exchanged
@@ -50,30 +50,50 @@ std::vector<Mutation> mutations() {
     m.push_back({"light_moved_0.1", scene, {kLight}, {}});
     // In envmap the larger epsilon moves only a few silhouette pixels (10 at 160x90), as
     // softpipe does: measured, not asserted.
-    m.push_back({"hit_eps_0.01", scene, {kHitEps}, {}, false,
+    m.push_back({"hit_eps_0.01",
+                 scene,
+                 {kHitEps},
+                 {},
+                 false,
                  std::string(scene) == "envmap" ? Mutation::kMeasured : Mutation::kFail});
     m.push_back({"camera_moved_0.05", scene, {}, {kCamera}});
   }
-  m.push_back({"shadow_k_8", "soft_shadow",
-               {{"soft_shadow.glsl", "#define SHADOW_K 14.0", "#define SHADOW_K 8.0"}}, {}});
+  m.push_back({"shadow_k_8",
+               "soft_shadow",
+               {{"soft_shadow.glsl", "#define SHADOW_K 14.0", "#define SHADOW_K 8.0"}},
+               {}});
   // One step less in the shadow loop (`i < SHADOW_STEPS - 1`): no shadow ray of these scenes
   // needs all 256 steps, so not one pixel changes; it must pass. A coarse loop (16 steps) is
   // visible and must fail.
-  m.push_back({"shadow_one_step_less", "hard_shadow",
-               {{"hard_shadow.glsl", "i < SHADOW_STEPS &&", "i < SHADOW_STEPS - 1 &&"}}, {},
-               false, Mutation::kPass});
-  m.push_back({"shadow_one_step_less", "soft_shadow",
-               {{"soft_shadow.glsl", "i < SHADOW_STEPS &&", "i < SHADOW_STEPS - 1 &&"}}, {},
-               false, Mutation::kPass});
-  m.push_back({"shadow_steps_16", "hard_shadow",
-               {{"hard_shadow.glsl", "#define SHADOW_STEPS 256", "#define SHADOW_STEPS 16"}}, {}});
-  m.push_back({"shadow_steps_16", "soft_shadow",
-               {{"soft_shadow.glsl", "#define SHADOW_STEPS 256", "#define SHADOW_STEPS 16"}}, {}});
-  m.push_back({"shadow_eps_0.01", "hard_shadow",
-               {{"hard_shadow.glsl", "if (h < 0.001)", "if (h < 0.01)"}}, {}});
+  m.push_back({"shadow_one_step_less",
+               "hard_shadow",
+               {{"hard_shadow.glsl", "i < SHADOW_STEPS &&", "i < SHADOW_STEPS - 1 &&"}},
+               {},
+               false,
+               Mutation::kPass});
+  m.push_back({"shadow_one_step_less",
+               "soft_shadow",
+               {{"soft_shadow.glsl", "i < SHADOW_STEPS &&", "i < SHADOW_STEPS - 1 &&"}},
+               {},
+               false,
+               Mutation::kPass});
+  m.push_back({"shadow_steps_16",
+               "hard_shadow",
+               {{"hard_shadow.glsl", "#define SHADOW_STEPS 256", "#define SHADOW_STEPS 16"}},
+               {}});
+  m.push_back({"shadow_steps_16",
+               "soft_shadow",
+               {{"soft_shadow.glsl", "#define SHADOW_STEPS 256", "#define SHADOW_STEPS 16"}},
+               {}});
+  m.push_back({"shadow_eps_0.01",
+               "hard_shadow",
+               {{"hard_shadow.glsl", "if (h < 0.001)", "if (h < 0.01)"}},
+               {}});
   m.push_back({"cube_faces_swapped", "envmap", {}, {}, true});
-  m.push_back({"reflectivity_0.5", "envmap",
-               {{"envmap.glsl", "#define REFLECTIVITY 0.6", "#define REFLECTIVITY 0.5"}}, {}});
+  m.push_back({"reflectivity_0.5",
+               "envmap",
+               {{"envmap.glsl", "#define REFLECTIVITY 0.6", "#define REFLECTIVITY 0.5"}},
+               {}});
   return m;
 }
 
@@ -129,7 +149,8 @@ TEST(GoldenMutations, NoticeableChangesFailAndUnchangedCopiesPass) {
   json cases = json::array();
   std::vector<Mutation> all = mutations();
   // Controls: the unchanged scenes (envmap with its faces loaded from files) must pass.
-  for (const char* scene : kScenes) all.push_back({"control", scene, {}, {}, false, Mutation::kPass});
+  for (const char* scene : kScenes)
+    all.push_back({"control", scene, {}, {}, false, Mutation::kPass});
   for (size_t i = 0; i < all.size(); ++i) {
     const Mutation& m = all[i];
     const std::string shader = mutated_copy(m, fs::path(tmp.path()) / std::to_string(i));
@@ -141,20 +162,19 @@ TEST(GoldenMutations, NoticeableChangesFailAndUnchangedCopiesPass) {
     if (!m.defines.empty()) entry["defines"] = m.defines;
     cases.push_back(entry);
   }
-  json manifest = {{"golden_dir", source_path("golden")},
-                   {"defaults", course["defaults"]},
-                   {"cases", cases}};
+  json manifest = {
+      {"golden_dir", source_path("golden")}, {"defaults", course["defaults"]}, {"cases", cases}};
   const std::string path = tmp.write("mutations.golden.json", manifest.dump(2));
   const std::string report_path = tmp.file("report.json");
-  CommandResult r = run_toyrun("test '" + path + "' -q --json '" + report_path +
-                                   "' --artifacts '" + tmp.file("artifacts") + "'",
+  CommandResult r = run_toyrun("test '" + path + "' -q --json '" + report_path + "' --artifacts '" +
+                                   tmp.file("artifacts") + "'",
                                tmp.path());
   EXPECT_EQ(r.exit_code, 1) << r.err;
   const json report = json::parse(read_file(report_path), nullptr, false);
   ASSERT_FALSE(report.is_discarded()) << r.err;
 
-  std::printf("%-44s %-7s %-9s %-9s %-9s %-8s %-9s\n", "case", "result", "max_abs", "rmse",
-              "ssim", "psnr", "frac>1/255");
+  std::printf("%-44s %-7s %-9s %-9s %-9s %-8s %-9s\n", "case", "result", "max_abs", "rmse", "ssim",
+              "psnr", "frac>1/255");
   int checked = 0;
   for (const json& c : report["cases"]) {
     const std::string name = c["name"];
@@ -173,10 +193,11 @@ TEST(GoldenMutations, NoticeableChangesFailAndUnchangedCopiesPass) {
       std::string checks = "    checks:";
       for (const json& k : c["checks"]) {
         char buf[96];
-        std::snprintf(buf, sizeof buf, " %s%s=%s", k["metric"].get<std::string>().c_str(),
-                      k["metric"] == "fraction_over" ? ("@" + metric_text(k, "threshold")).c_str() : "",
-                      k["value"].is_string() ? k["value"].get<std::string>().c_str()
-                                             : std::to_string(k["value"].get<double>()).c_str());
+        std::snprintf(
+            buf, sizeof buf, " %s%s=%s", k["metric"].get<std::string>().c_str(),
+            k["metric"] == "fraction_over" ? ("@" + metric_text(k, "threshold")).c_str() : "",
+            k["value"].is_string() ? k["value"].get<std::string>().c_str()
+                                   : std::to_string(k["value"].get<double>()).c_str());
         checks += buf;
       }
       std::printf("%s\n", checks.c_str());
@@ -185,7 +206,8 @@ TEST(GoldenMutations, NoticeableChangesFailAndUnchangedCopiesPass) {
     if (expect == Mutation::kMeasured) {
       EXPECT_NE(result, "error") << name << ": " << c["messages"].dump();
     } else {
-      EXPECT_EQ(result, expect == Mutation::kFail ? "fail" : "pass") << name << ": " << c["messages"].dump();
+      EXPECT_EQ(result, expect == Mutation::kFail ? "fail" : "pass")
+          << name << ": " << c["messages"].dump();
     }
     ++checked;
   }

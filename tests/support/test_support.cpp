@@ -46,9 +46,9 @@ GlFixture make_gl(Backend backend) {
   return f;
 }
 
-Result<Image> render_text(Renderer& renderer, const std::string& shader_text, int width,
-                          int height, bool float_target, const FrameInput& input,
-                          const std::string& path, const SceneOptions& options) {
+Result<Image> render_text(Renderer& renderer, const std::string& shader_text, int width, int height,
+                          bool float_target, const FrameInput& input, const std::string& path,
+                          const SceneOptions& options) {
   auto scene = scene_from_string(shader_text, path, options);
   if (!scene) return std::move(scene).error();
   auto report = renderer.load(*scene);
@@ -75,8 +75,8 @@ CommandResult run_toyrun(const std::string& args, const std::string& cwd, const 
   TempDir tmp;
   std::string out = tmp.file("stdout"), err = tmp.file("stderr");
   std::string cmd = "cd '" + cwd + "' && " + (env.empty() ? "" : "env " + env + " ") + "'" +
-                    std::string(TOYRUN_BINARY) + "' " + args + " >'" +
-                    out + "' 2>'" + err + "' </dev/null";
+                    std::string(TOYRUN_BINARY) + "' " + args + " >'" + out + "' 2>'" + err +
+                    "' </dev/null";
   int status = std::system(cmd.c_str());
   CommandResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

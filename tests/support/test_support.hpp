@@ -34,8 +34,8 @@ GlFixture make_gl(Backend backend = Backend::kEgl);
 
 // Compiles `shader_text` (a mainImage shader; its #includes and directives resolve relative to
 // `path`), renders one frame of the given size and returns it (RGBA32F when float_target).
-Result<Image> render_text(Renderer& renderer, const std::string& shader_text, int width,
-                          int height, bool float_target, const FrameInput& input = {},
+Result<Image> render_text(Renderer& renderer, const std::string& shader_text, int width, int height,
+                          bool float_target, const FrameInput& input = {},
                           const std::string& path = "test.glsl", const SceneOptions& options = {});
 
 struct CommandResult {

@@ -21,12 +21,11 @@ bool is_frame(const json& e) { return e["event"] == "frame"; }
 
 TEST(ViewerControls, PauseStepScreenshotRestartQuit) {
   TempDir tmp;
-  std::string shader = tmp.write(
-      "ctl.glsl",
-      "void mainImage(out vec4 c, in vec2 f) {\n"
-      "  vec2 uv = f / iResolution.xy;\n"
-      "  c = vec4(uv, 0.5 + 0.5 * sin(iTime * 3.0 + uv.x * 6.0), 1.0);\n"
-      "}\n");
+  std::string shader = tmp.write("ctl.glsl",
+                                 "void mainImage(out vec4 c, in vec2 f) {\n"
+                                 "  vec2 uv = f / iResolution.xy;\n"
+                                 "  c = vec4(uv, 0.5 + 0.5 * sin(iTime * 3.0 + uv.x * 6.0), 1.0);\n"
+                                 "}\n");
   ASSERT_XDOTOOL();
   ViewerRun run(tmp, shader);
   ASSERT_STARTED(run);

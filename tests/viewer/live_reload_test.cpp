@@ -146,12 +146,11 @@ TEST(ViewerLiveReload, StaticShaderIsDrawnOnceAnimatedOneKeepsDrawing) {
 
 TEST(ViewerLiveReload, ScreenshotHasTheSamePixelsAsRenderAtThatTime) {
   TempDir tmp;
-  std::string shader = tmp.write(
-      "anim.glsl",
-      "void mainImage(out vec4 c, in vec2 f) {\n"
-      "  vec2 uv = f / iResolution.xy;\n"
-      "  c = vec4(uv, 0.5 + 0.5 * sin(iTime * 3.0 + uv.x * 6.0), 1.0);\n"
-      "}\n");
+  std::string shader = tmp.write("anim.glsl",
+                                 "void mainImage(out vec4 c, in vec2 f) {\n"
+                                 "  vec2 uv = f / iResolution.xy;\n"
+                                 "  c = vec4(uv, 0.5 + 0.5 * sin(iTime * 3.0 + uv.x * 6.0), 1.0);\n"
+                                 "}\n");
   ViewerRun run(tmp, shader);
   ASSERT_STARTED(run);
   json shot;
@@ -160,15 +159,14 @@ TEST(ViewerLiveReload, ScreenshotHasTheSamePixelsAsRenderAtThatTime) {
   // The event's time is the float iTime the frame used; %.9g gives the same float back.
   char time_text[64];
   std::snprintf(time_text, sizeof time_text, "%.9g", shot["time"].get<double>());
-  CommandResult r = run_toyrun("render anim.glsl -o r.png --size 64x48 --time " +
-                                   std::string(time_text),
-                               tmp.path());
+  CommandResult r = run_toyrun(
+      "render anim.glsl -o r.png --size 64x48 --time " + std::string(time_text), tmp.path());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   auto want = read_image(tmp.file("r.png"), ReadAs::kRGBA8);
   ASSERT_TRUE(want);
   ASSERT_EQ(img->bytes.size(), want->bytes.size());
-  EXPECT_TRUE(img->bytes == want->bytes) << "screenshot at iTime " << time_text
-                                         << " differs from toyrun render";
+  EXPECT_TRUE(img->bytes == want->bytes)
+      << "screenshot at iTime " << time_text << " differs from toyrun render";
 }
 
 TEST(ViewerLiveReload, ResizeAndResolutionScaleChangeTheTarget) {
@@ -196,17 +194,17 @@ TEST(ViewerLiveReload, ResizeAndResolutionScaleChangeTheTarget) {
 TEST(ViewerLiveReload, HangingFrameIsStoppedByTheTimeout) {
   TempDir tmp;
   // As in the render CLI test: tens of seconds per frame at 512x512 on llvmpipe.
-  std::string shader = tmp.write(
-      "hang.glsl",
-      "void mainImage(out vec4 c, in vec2 f) {\n"
-      "  float x = f.x;\n"
-      "  for (;;) { x = sin(x) * 1.0001 + cos(x * 1.3); if (x > 1e30) break; }\n"
-      "  c = vec4(x);\n"
-      "}\n");
+  std::string shader =
+      tmp.write("hang.glsl",
+                "void mainImage(out vec4 c, in vec2 f) {\n"
+                "  float x = f.x;\n"
+                "  for (;;) { x = sin(x) * 1.0001 + cos(x * 1.3); if (x > 1e30) break; }\n"
+                "  c = vec4(x);\n"
+                "}\n");
   Xvfb xvfb;
   ASSERT_TRUE(xvfb.ok()) << xvfb.error();
-  ChildProcess p({TOYRUN_BINARY, "view", shader, "--size", "512x512", "--timeout", "1"},
-                 tmp.path(), xvfb.display(), tmp.file("out.txt"), tmp.file("err.txt"));
+  ChildProcess p({TOYRUN_BINARY, "view", shader, "--size", "512x512", "--timeout", "1"}, tmp.path(),
+                 xvfb.display(), tmp.file("out.txt"), tmp.file("err.txt"));
   EXPECT_EQ(p.wait(std::chrono::seconds(90)), 6);
   std::string err = read_file(tmp.file("err.txt"));
   EXPECT_NE(err.find("did not finish a frame within 1 s"), std::string::npos) << err;

@@ -20,8 +20,7 @@ Rgba pixel(const Image& img, int x, int y) {
 }
 
 std::string solid(const char* rgb) {
-  return std::string("void mainImage(out vec4 c, in vec2 f) {\n  c = vec4(") + rgb +
-         ", 1.0);\n}\n";
+  return std::string("void mainImage(out vec4 c, in vec2 f) {\n  c = vec4(") + rgb + ", 1.0);\n}\n";
 }
 
 void write_in_place(const std::string& path, const std::string& text) {
@@ -32,11 +31,19 @@ ViewerRun::ViewerRun(const TempDir& tmp, const std::string& shader, const std::s
     : tmp_(tmp) {
   std::filesystem::create_directories(tmp.file("shots"));
   title_ = "toyrun: " + std::filesystem::path(shader).filename().string();
-  std::vector<std::string> argv = {TOYRUN_BINARY,   "view",       shader,
-                                   "--size",        "64x48",      "--event-log",
-                                   log(),           "--screenshot-on-reload",
-                                   "--screenshot-dir", tmp.file("shots"), "--no-vsync",
-                                   "--exit-after",  "150"};
+  std::vector<std::string> argv = {TOYRUN_BINARY,
+                                   "view",
+                                   shader,
+                                   "--size",
+                                   "64x48",
+                                   "--event-log",
+                                   log(),
+                                   "--screenshot-on-reload",
+                                   "--screenshot-dir",
+                                   tmp.file("shots"),
+                                   "--no-vsync",
+                                   "--exit-after",
+                                   "150"};
   std::istringstream words(extra);
   for (std::string w; words >> w;) argv.push_back(w);
   if (xvfb_.ok()) {

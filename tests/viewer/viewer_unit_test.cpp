@@ -105,12 +105,12 @@ TEST(FileWatcher, InPlaceWriteDeleteRecreateAndRenameAreSeen) {
   EXPECT_EQ((*w)->poll(), std::vector<std::string>{shader});
   EXPECT_TRUE((*w)->poll().empty());  // drained
 
-  std::filesystem::remove(shader);  // an editor deletes...
+  std::filesystem::remove(shader);    // an editor deletes...
   EXPECT_TRUE((*w)->poll().empty());  // ...which alone is not a change to load
   write_text(shader, "3");            // ...and re-creates
   EXPECT_EQ((*w)->poll(), std::vector<std::string>{shader});
 
-  write_text(tmp.file("a.glsl.swp"), "4");  // another editor writes a temporary...
+  write_text(tmp.file("a.glsl.swp"), "4");                  // another editor writes a temporary...
   std::filesystem::rename(tmp.file("a.glsl.swp"), shader);  // ...and renames it over
   EXPECT_EQ((*w)->poll(), std::vector<std::string>{shader});
 }

@@ -56,9 +56,9 @@ Result<Timed> time_frames(BenchState& s, const BenchConfig& c, const BenchOption
   }
   std::vector<double>& samples = timed.samples;
   auto start = Clock::now();
-  while (static_cast<int>(samples.size()) < o.min_repeats ||
-         (ms_since(start) < o.budget_s * 1000.0 &&
-          static_cast<int>(samples.size()) < o.max_repeats)) {
+  while (
+      static_cast<int>(samples.size()) < o.min_repeats ||
+      (ms_since(start) < o.budget_s * 1000.0 && static_cast<int>(samples.size()) < o.max_repeats)) {
     auto t0 = Clock::now();
     if (Status st = s.renderer.draw(s.input, s.timeout_s); !st) return std::move(st).error();
     samples.push_back(ms_since(t0));
@@ -89,17 +89,21 @@ Status check_options(const BenchOptions& o) {
 
 const char* to_string(ErrorMetric metric) {
   switch (metric) {
-    case ErrorMetric::kRmse: return "rmse";
-    case ErrorMetric::kMaxAbs: return "max_abs";
-    case ErrorMetric::kSsim: return "ssim";
-    case ErrorMetric::kFractionOver: return "fraction_over";
+    case ErrorMetric::kRmse:
+      return "rmse";
+    case ErrorMetric::kMaxAbs:
+      return "max_abs";
+    case ErrorMetric::kSsim:
+      return "ssim";
+    case ErrorMetric::kFractionOver:
+      return "fraction_over";
   }
   return "?";
 }
 
 Result<ErrorMetric> parse_error_metric(const std::string& name) {
-  for (ErrorMetric m : {ErrorMetric::kRmse, ErrorMetric::kMaxAbs, ErrorMetric::kSsim,
-                        ErrorMetric::kFractionOver}) {
+  for (ErrorMetric m :
+       {ErrorMetric::kRmse, ErrorMetric::kMaxAbs, ErrorMetric::kSsim, ErrorMetric::kFractionOver}) {
     if (name == to_string(m)) return m;
   }
   return make_error(ErrorKind::kUsage,
@@ -108,17 +112,22 @@ Result<ErrorMetric> parse_error_metric(const std::string& name) {
 
 double error_value(const Comparison& c, ErrorMetric metric) {
   switch (metric) {
-    case ErrorMetric::kRmse: return c.rmse;
-    case ErrorMetric::kMaxAbs: return c.max_abs;
-    case ErrorMetric::kSsim: return 1.0 - c.ssim;
-    case ErrorMetric::kFractionOver: return c.fraction_over;
+    case ErrorMetric::kRmse:
+      return c.rmse;
+    case ErrorMetric::kMaxAbs:
+      return c.max_abs;
+    case ErrorMetric::kSsim:
+      return 1.0 - c.ssim;
+    case ErrorMetric::kFractionOver:
+      return c.fraction_over;
   }
   return 0;
 }
 
 void mark_pareto(std::vector<BenchPoint>& points, ErrorMetric metric) {
   std::vector<std::pair<double, double>> xy;
-  for (const BenchPoint& p : points) xy.emplace_back(p.frame_ms.median, error_value(p.error, metric));
+  for (const BenchPoint& p : points)
+    xy.emplace_back(p.frame_ms.median, error_value(p.error, metric));
   std::vector<bool> front = pareto_front(xy);
   for (size_t i = 0; i < points.size(); ++i) points[i].pareto = front[i];
 }

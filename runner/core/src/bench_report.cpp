@@ -36,17 +36,18 @@ std::string bench_csv(const BenchResult& r) {
   std::ostringstream out;
   out << "label";
   for (const std::string& a : r.axes) out << "," << csv_field(a);
-  out << ",width,height,supersample,compile_ms,first_frame_ms,median_ms,p10_ms,p90_ms,mad_ms,repeats,rmse,"
+  out << ",width,height,supersample,compile_ms,first_frame_ms,median_ms,p10_ms,p90_ms,mad_ms,"
+         "repeats,rmse,"
          "max_abs,ssim,fraction_over,nan,inf,pareto\n";
   for (const BenchPoint& p : r.points) {
     out << csv_field(p.label);
     for (const std::string& a : r.axes) out << "," << csv_field(p.config.value_of(a));
     out << "," << p.config.width << "," << p.config.height << "," << p.config.supersample << ","
-        << num(p.compile_ms) << "," << num(p.first_frame_ms) << "," << num(p.frame_ms.median) << "," << num(p.frame_ms.p10) << ","
-        << num(p.frame_ms.p90) << "," << num(p.frame_ms.mad) << "," << p.frame_ms.repeats << ","
-        << num(p.error.rmse) << "," << num(p.error.max_abs) << "," << num(p.error.ssim) << ","
-        << num(p.error.fraction_over) << "," << p.non_finite.nan_count << ","
-        << p.non_finite.inf_count << "," << (p.pareto ? 1 : 0) << "\n";
+        << num(p.compile_ms) << "," << num(p.first_frame_ms) << "," << num(p.frame_ms.median) << ","
+        << num(p.frame_ms.p10) << "," << num(p.frame_ms.p90) << "," << num(p.frame_ms.mad) << ","
+        << p.frame_ms.repeats << "," << num(p.error.rmse) << "," << num(p.error.max_abs) << ","
+        << num(p.error.ssim) << "," << num(p.error.fraction_over) << "," << p.non_finite.nan_count
+        << "," << p.non_finite.inf_count << "," << (p.pareto ? 1 : 0) << "\n";
   }
   return out.str();
 }
@@ -57,34 +58,45 @@ std::string bench_json(const BenchResult& r) {
     nlohmann::json defines = nlohmann::json::object();
     for (const Define& d : p.config.defines) defines[d.name] = d.value;
     const TimingStats& t = p.frame_ms;
-    points.push_back(
-        {{"label", p.label},
-         {"defines", defines},
-         {"width", p.config.width},
-         {"height", p.config.height},
-         {"supersample", p.config.supersample},
-         {"compile_ms", p.compile_ms},
-         {"first_frame_ms", p.first_frame_ms},
-         {"frame_ms", {{"median", t.median}, {"p10", t.p10}, {"p90", t.p90}, {"mad", t.mad},
-                       {"min", t.min}, {"max", t.max}, {"mean", t.mean},
-                       {"repeats", t.repeats}}},
-         {"error", {{"rmse", p.error.rmse}, {"max_abs", p.error.max_abs},
-                    {"ssim", p.error.ssim}, {"fraction_over", p.error.fraction_over},
-                    {"psnr", finite_or_null(p.error.psnr)}}},
-         {"non_finite", {{"nan", p.non_finite.nan_count}, {"inf", p.non_finite.inf_count},
-                         {"first", {p.non_finite.first_x, p.non_finite.first_y}}}},
-         {"pareto", p.pareto}});
+    points.push_back({{"label", p.label},
+                      {"defines", defines},
+                      {"width", p.config.width},
+                      {"height", p.config.height},
+                      {"supersample", p.config.supersample},
+                      {"compile_ms", p.compile_ms},
+                      {"first_frame_ms", p.first_frame_ms},
+                      {"frame_ms",
+                       {{"median", t.median},
+                        {"p10", t.p10},
+                        {"p90", t.p90},
+                        {"mad", t.mad},
+                        {"min", t.min},
+                        {"max", t.max},
+                        {"mean", t.mean},
+                        {"repeats", t.repeats}}},
+                      {"error",
+                       {{"rmse", p.error.rmse},
+                        {"max_abs", p.error.max_abs},
+                        {"ssim", p.error.ssim},
+                        {"fraction_over", p.error.fraction_over},
+                        {"psnr", finite_or_null(p.error.psnr)}}},
+                      {"non_finite",
+                       {{"nan", p.non_finite.nan_count},
+                        {"inf", p.non_finite.inf_count},
+                        {"first", {p.non_finite.first_x, p.non_finite.first_y}}}},
+                      {"pareto", p.pareto}});
   }
-  nlohmann::json j = {
-      {"shader", r.shader},
-      {"device", {{"backend", r.device.backend}, {"renderer", r.device.renderer},
-                  {"version", r.device.version}}},
-      {"axes", r.axes},
-      {"reference", r.reference_label},
-      {"reference_frame_ms", r.reference_frame_ms},
-      {"metric", to_string(r.metric)},
-      {"threshold", r.threshold},
-      {"points", points}};
+  nlohmann::json j = {{"shader", r.shader},
+                      {"device",
+                       {{"backend", r.device.backend},
+                        {"renderer", r.device.renderer},
+                        {"version", r.device.version}}},
+                      {"axes", r.axes},
+                      {"reference", r.reference_label},
+                      {"reference_frame_ms", r.reference_frame_ms},
+                      {"metric", to_string(r.metric)},
+                      {"threshold", r.threshold},
+                      {"points", points}};
   return j.dump(2) + "\n";
 }
 

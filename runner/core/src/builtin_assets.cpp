@@ -11,9 +11,7 @@ namespace {
 constexpr int kSkyFaceSize = 256;
 constexpr int kFacesSize = 16;
 
-uint8_t to_byte(float v) {
-  return static_cast<uint8_t>(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f);
-}
+uint8_t to_byte(float v) { return static_cast<uint8_t>(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f); }
 
 uint32_t hash(uint32_t x) {  // a well-known integer mix (lowbias32)
   x ^= x >> 16;
@@ -87,12 +85,18 @@ ChannelData make_checker() {
 
 std::array<float, 3> cube_face_direction(int face, float sc, float tc) {
   switch (face) {
-    case 0: return {1.0f, -tc, -sc};   // +X
-    case 1: return {-1.0f, -tc, sc};   // -X
-    case 2: return {sc, 1.0f, tc};     // +Y
-    case 3: return {sc, -1.0f, -tc};   // -Y
-    case 4: return {sc, -tc, 1.0f};    // +Z
-    default: return {-sc, -tc, -1.0f}; // -Z
+    case 0:
+      return {1.0f, -tc, -sc};  // +X
+    case 1:
+      return {-1.0f, -tc, sc};  // -X
+    case 2:
+      return {sc, 1.0f, tc};  // +Y
+    case 3:
+      return {sc, -1.0f, -tc};  // -Y
+    case 4:
+      return {sc, -tc, 1.0f};  // +Z
+    default:
+      return {-sc, -tc, -1.0f};  // -Z
   }
 }
 
@@ -113,7 +117,7 @@ std::array<float, 3> sky_color(std::array<float, 3> d) {
     float u = x / -y, v = z / -y;
     bool dark = (static_cast<int>(std::floor(u)) + static_cast<int>(std::floor(v))) & 1;
     float g = dark ? 0.18f : 0.42f;
-    float haze = std::exp(-3.0f * -y) ;
+    float haze = std::exp(-3.0f * -y);
     const float ground[3] = {g, g * 0.9f, g * 0.8f}, mist[3] = {0.6f, 0.62f, 0.65f};
     for (int i = 0; i < 3; ++i) c[i] = ground[i] + (mist[i] - ground[i]) * haze;
   }

@@ -18,7 +18,7 @@ constexpr std::array<std::array<const char*, 6>, 6> kFaceNames = {{
     {"", "_1", "_2", "_3", "_4", "_5"},
 }};
 constexpr std::array<const char*, 8> kExtensions = {".png", ".jpg", ".jpeg", ".exr",
-                                                    ".hdr", ".tga", ".bmp", ".tif"};
+                                                    ".hdr", ".tga", ".bmp",  ".tif"};
 
 bool exists(const std::string& p) {
   std::error_code ec;
@@ -90,13 +90,11 @@ Result<ChannelData> load_channel_data(const ChannelSpec& spec) {
     for (const std::string& f : *faces) {
       auto img = read_image(f);
       if (!img) return with_origin(std::move(img).error());
-      if (img->width != img->height ||
-          (!data.faces.empty() && img->width != data.faces[0].width)) {
-        return with_origin(make_error(ErrorKind::kInput,
-                                      "cube map face '" + f + "' is " +
-                                          std::to_string(img->width) + "x" +
-                                          std::to_string(img->height) +
-                                          ": faces must be square and all the same size"));
+      if (img->width != img->height || (!data.faces.empty() && img->width != data.faces[0].width)) {
+        return with_origin(make_error(
+            ErrorKind::kInput, "cube map face '" + f + "' is " + std::to_string(img->width) + "x" +
+                                   std::to_string(img->height) +
+                                   ": faces must be square and all the same size"));
       }
       data.faces.push_back(std::move(img).value());
     }

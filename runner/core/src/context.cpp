@@ -2,9 +2,7 @@
 
 namespace toyrun {
 
-const char* to_string(Backend backend) {
-  return backend == Backend::kEgl ? "egl" : "osmesa";
-}
+const char* to_string(Backend backend) { return backend == Backend::kEgl ? "egl" : "osmesa"; }
 
 Result<Backend> parse_backend(const std::string& name) {
   if (name == "egl") return Backend::kEgl;

@@ -40,16 +40,26 @@ bool load(EglLib& lib, F& fn, const char* name) {
 
 std::string egl_error_name(EGLint e) {
   switch (e) {
-    case EGL_SUCCESS: return "EGL_SUCCESS";
-    case EGL_NOT_INITIALIZED: return "EGL_NOT_INITIALIZED";
-    case EGL_BAD_ALLOC: return "EGL_BAD_ALLOC";
-    case EGL_BAD_ATTRIBUTE: return "EGL_BAD_ATTRIBUTE";
-    case EGL_BAD_CONFIG: return "EGL_BAD_CONFIG";
-    case EGL_BAD_CONTEXT: return "EGL_BAD_CONTEXT";
-    case EGL_BAD_DISPLAY: return "EGL_BAD_DISPLAY";
-    case EGL_BAD_MATCH: return "EGL_BAD_MATCH";
-    case EGL_BAD_PARAMETER: return "EGL_BAD_PARAMETER";
-    default: return "EGL error " + std::to_string(e);
+    case EGL_SUCCESS:
+      return "EGL_SUCCESS";
+    case EGL_NOT_INITIALIZED:
+      return "EGL_NOT_INITIALIZED";
+    case EGL_BAD_ALLOC:
+      return "EGL_BAD_ALLOC";
+    case EGL_BAD_ATTRIBUTE:
+      return "EGL_BAD_ATTRIBUTE";
+    case EGL_BAD_CONFIG:
+      return "EGL_BAD_CONFIG";
+    case EGL_BAD_CONTEXT:
+      return "EGL_BAD_CONTEXT";
+    case EGL_BAD_DISPLAY:
+      return "EGL_BAD_DISPLAY";
+    case EGL_BAD_MATCH:
+      return "EGL_BAD_MATCH";
+    case EGL_BAD_PARAMETER:
+      return "EGL_BAD_PARAMETER";
+    default:
+      return "EGL error " + std::to_string(e);
   }
 }
 
@@ -116,16 +126,18 @@ Result<std::unique_ptr<GlContext>> create_egl_context(const ContextOptions& opti
   if (lib.handle == nullptr) {
     return make_error(ErrorKind::kRender,
                       std::string("EGL backend: cannot load libEGL.so.1 (install libegl1 and "
-                                  "libegl-mesa0): ") + dlerror());
+                                  "libegl-mesa0): ") +
+                          dlerror());
   }
   lib.get_proc = reinterpret_cast<PFNEGLGETPROCADDRESSPROC>(dlsym(lib.handle, "eglGetProcAddress"));
-  bool ok = lib.get_proc != nullptr && load(lib, lib.get_platform_display, "eglGetPlatformDisplay") &&
-            load(lib, lib.initialize, "eglInitialize") && load(lib, lib.terminate, "eglTerminate") &&
-            load(lib, lib.query_string, "eglQueryString") && load(lib, lib.bind_api, "eglBindAPI") &&
-            load(lib, lib.choose_config, "eglChooseConfig") &&
-            load(lib, lib.create_context, "eglCreateContext") &&
-            load(lib, lib.destroy_context, "eglDestroyContext") &&
-            load(lib, lib.make_current, "eglMakeCurrent") && load(lib, lib.get_error, "eglGetError");
+  bool ok =
+      lib.get_proc != nullptr && load(lib, lib.get_platform_display, "eglGetPlatformDisplay") &&
+      load(lib, lib.initialize, "eglInitialize") && load(lib, lib.terminate, "eglTerminate") &&
+      load(lib, lib.query_string, "eglQueryString") && load(lib, lib.bind_api, "eglBindAPI") &&
+      load(lib, lib.choose_config, "eglChooseConfig") &&
+      load(lib, lib.create_context, "eglCreateContext") &&
+      load(lib, lib.destroy_context, "eglDestroyContext") &&
+      load(lib, lib.make_current, "eglMakeCurrent") && load(lib, lib.get_error, "eglGetError");
   if (!ok) {
     return make_error(ErrorKind::kRender, "EGL backend: libEGL.so.1 lacks EGL 1.5 entry points");
   }
@@ -154,7 +166,8 @@ Result<std::unique_ptr<GlContext>> create_egl_context(const ContextOptions& opti
   }
   const char* exts = lib.query_string(display, EGL_EXTENSIONS);
   EGLConfig config = nullptr;  // EGL_NO_CONFIG_KHR
-  if (!has_ext(exts, "EGL_KHR_no_config_context") && !has_ext(exts, "EGL_MESA_configless_context")) {
+  if (!has_ext(exts, "EGL_KHR_no_config_context") &&
+      !has_ext(exts, "EGL_MESA_configless_context")) {
     const EGLint attribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_ES3_BIT, EGL_NONE};
     EGLint n = 0;
     if (lib.choose_config(display, attribs, &config, 1, &n) != EGL_TRUE || n == 0) {
@@ -168,9 +181,8 @@ Result<std::unique_ptr<GlContext>> create_egl_context(const ContextOptions& opti
   if (context == EGL_NO_CONTEXT) {
     std::string err = egl_error_name(lib.get_error());
     lib.terminate(display);
-    return make_error(ErrorKind::kRender,
-                      "EGL backend: cannot create an OpenGL ES 3.0 context (" + err +
-                          "); is libgl1-mesa-dri installed?");
+    return make_error(ErrorKind::kRender, "EGL backend: cannot create an OpenGL ES 3.0 context (" +
+                                              err + "); is libgl1-mesa-dri installed?");
   }
   auto ctx = std::make_unique<EglContext>(lib, display, context, name);
   if (Status s = ctx->make_current(); !s) return std::move(s).error();

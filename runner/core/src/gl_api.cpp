@@ -5,11 +5,11 @@ namespace toyrun {
 Result<GlApi> GlApi::load(const GlContext& context) {
   GlApi api;
   api.is_es = context.is_es();
-#define TOYRUN_GL_LOAD(type, name)                                                        \
-  api.name = reinterpret_cast<type>(context.get_proc_address("gl" #name));                \
+#define TOYRUN_GL_LOAD(type, name)                                                         \
+  api.name = reinterpret_cast<type>(context.get_proc_address("gl" #name));                 \
   if (api.name == nullptr) {                                                               \
     return make_error(ErrorKind::kRender, "GL function gl" #name " is missing from the " + \
-                                              context.backend_name() + " context");       \
+                                              context.backend_name() + " context");        \
   }
   TOYRUN_GL_FUNCTIONS(TOYRUN_GL_LOAD)
 #undef TOYRUN_GL_LOAD

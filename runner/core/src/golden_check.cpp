@@ -52,11 +52,16 @@ Image single_channel(const Image& image, int c) {
 
 double pick(const Comparison& cmp, const Check& check) {
   switch (check.metric) {
-    case Metric::kMaxAbs: return cmp.max_abs;
-    case Metric::kRmse: return cmp.rmse;
-    case Metric::kPsnr: return cmp.psnr;
-    case Metric::kSsim: return cmp.ssim;
-    case Metric::kFractionOver: return cmp.fraction_over;
+    case Metric::kMaxAbs:
+      return cmp.max_abs;
+    case Metric::kRmse:
+      return cmp.rmse;
+    case Metric::kPsnr:
+      return cmp.psnr;
+    case Metric::kSsim:
+      return cmp.ssim;
+    case Metric::kFractionOver:
+      return cmp.fraction_over;
     case Metric::kMeanDiff:
     case Metric::kStddevDiff: {
       const auto& d = check.metric == Metric::kMeanDiff ? cmp.mean_diff : cmp.stddev_diff;
@@ -89,11 +94,16 @@ bool is_lower_bound(Metric metric) { return metric == Metric::kPsnr || metric ==
 
 const char* to_string(CheckChannel channel) {
   switch (channel) {
-    case CheckChannel::kAll: return "all";
-    case CheckChannel::kR: return "r";
-    case CheckChannel::kG: return "g";
-    case CheckChannel::kB: return "b";
-    case CheckChannel::kA: return "a";
+    case CheckChannel::kAll:
+      return "all";
+    case CheckChannel::kR:
+      return "r";
+    case CheckChannel::kG:
+      return "g";
+    case CheckChannel::kB:
+      return "b";
+    case CheckChannel::kA:
+      return "a";
   }
   return "?";
 }
@@ -133,7 +143,8 @@ Result<Check> parse_check_spec(const std::string& text) {
   if (size_t at = left.find('@'); at != std::string::npos) {
     const std::string t = left.substr(at + 1);
     check.threshold = std::strtod(t.c_str(), &end);
-    if (t.empty() || *end != '\0' || !(check.threshold >= 0)) return bad("bad threshold '" + t + "'");
+    if (t.empty() || *end != '\0' || !(check.threshold >= 0))
+      return bad("bad threshold '" + t + "'");
     left.resize(at);
   }
   if (size_t dot = left.find('.'); dot != std::string::npos) {
@@ -207,8 +218,8 @@ Result<std::vector<CheckOutcome>> evaluate_checks(const Image& actual, const Ima
   for (const Check& check : checks) {
     CheckOutcome o;
     o.check = check;
-    const bool channel_metric = check.metric == Metric::kMeanDiff ||
-                                check.metric == Metric::kStddevDiff;
+    const bool channel_metric =
+        check.metric == Metric::kMeanDiff || check.metric == Metric::kStddevDiff;
     if (check.metric == Metric::kFractionOver) {
       o.value = fraction_over(actual, golden, check.threshold, check.channel);
     } else if (check.channel == CheckChannel::kAll || channel_metric) {

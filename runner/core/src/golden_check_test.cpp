@@ -31,8 +31,8 @@ TEST(GoldenCheck, ParsesTheCompactForm) {
 }
 
 TEST(GoldenCheck, RejectsWrongDirectionsAndNames) {
-  EXPECT_FALSE(parse_check_spec("ssim<=0.99").ok());     // ssim is bounded below
-  EXPECT_FALSE(parse_check_spec("max_abs>=0.1").ok());   // max_abs is bounded above
+  EXPECT_FALSE(parse_check_spec("ssim<=0.99").ok());    // ssim is bounded below
+  EXPECT_FALSE(parse_check_spec("max_abs>=0.1").ok());  // max_abs is bounded above
   EXPECT_FALSE(parse_check_spec("sharpness<=1").ok());
   EXPECT_FALSE(parse_check_spec("rmse<=abc").ok());
   EXPECT_FALSE(parse_check_spec("rmse").ok());
@@ -43,8 +43,8 @@ TEST(GoldenCheck, MeasuresOneChangedPixel) {
   Image golden = flat(100), actual = flat(100);
   actual.bytes[0] = 110;  // pixel (0,0), red +10 levels
   std::vector<Check> checks = {
-      {Metric::kMaxAbs, CheckChannel::kAll, 0.03},        // 10/255 = 0.0392 > 0.03: fails
-      {Metric::kMaxAbs, CheckChannel::kG, 0.0},           // green untouched: holds
+      {Metric::kMaxAbs, CheckChannel::kAll, 0.03},  // 10/255 = 0.0392 > 0.03: fails
+      {Metric::kMaxAbs, CheckChannel::kG, 0.0},     // green untouched: holds
       {Metric::kFractionOver, CheckChannel::kAll, 0.0625, 1.0 / 255},  // 1 of 16 pixels
       {Metric::kMeanDiff, CheckChannel::kR, 1.0},
       {Metric::kPsnr, CheckChannel::kAll, 10.0},
@@ -77,14 +77,15 @@ TEST(GoldenCheck, BudgetAndNaN) {
   EXPECT_NEAR(ssim.budget_used(), 0.5, 1e-9);  // used 0.005 of 0.01
   CheckOutcome rmse{{Metric::kRmse, CheckChannel::kAll, 0.02}, 0.03, false};
   EXPECT_NEAR(rmse.budget_used(), 1.5, 1e-9);
-  CheckOutcome psnr{{Metric::kPsnr, CheckChannel::kAll, 40},
-                    std::numeric_limits<double>::infinity(), true};
+  CheckOutcome psnr{
+      {Metric::kPsnr, CheckChannel::kAll, 40}, std::numeric_limits<double>::infinity(), true};
   EXPECT_DOUBLE_EQ(psnr.budget_used(), 0.0);
 
   Image golden = Image::make(1, 1, PixelFormat::kRGBA32F), actual = golden;
   actual.floats()[0] = std::numeric_limits<float>::quiet_NaN();
-  auto out = evaluate_checks(actual, golden, {{Metric::kMaxAbs, CheckChannel::kAll, 1e9},
-                                              {Metric::kSsim, CheckChannel::kAll, -1}});
+  auto out = evaluate_checks(
+      actual, golden,
+      {{Metric::kMaxAbs, CheckChannel::kAll, 1e9}, {Metric::kSsim, CheckChannel::kAll, -1}});
   ASSERT_TRUE(out.ok());
   EXPECT_FALSE((*out)[0].ok);  // NaN is never within a bound
   EXPECT_EQ(fraction_over(actual, golden, 0.5, CheckChannel::kAll), 1.0);

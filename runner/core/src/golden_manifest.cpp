@@ -21,13 +21,30 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 // Fields of an entry; all but name and golden may also stand in "defaults".
-const std::set<std::string> kCaseFields = {
-    "name",   "shader", "golden",  "size",     "sizes",   "time",  "times",
-    "frame",  "frames", "fps",     "mouse",    "date",    "channels", "defines",
-    "backend", "backends", "float", "timeout", "allow_non_finite", "checks", "comment"};
+const std::set<std::string> kCaseFields = {"name",
+                                           "shader",
+                                           "golden",
+                                           "size",
+                                           "sizes",
+                                           "time",
+                                           "times",
+                                           "frame",
+                                           "frames",
+                                           "fps",
+                                           "mouse",
+                                           "date",
+                                           "channels",
+                                           "defines",
+                                           "backend",
+                                           "backends",
+                                           "float",
+                                           "timeout",
+                                           "allow_non_finite",
+                                           "checks",
+                                           "comment"};
 const std::set<std::string> kTopFields = {"golden_dir", "defaults", "cases", "comment"};
-const std::set<std::string> kCheckFields = {"metric", "max", "min", "threshold", "channel",
-                                            "comment"};
+const std::set<std::string> kCheckFields = {"metric",    "max",     "min",
+                                            "threshold", "channel", "comment"};
 
 bool valid_name(const std::string& name);
 
@@ -67,8 +84,9 @@ std::optional<FieldError> parse_checks(const json& value, std::vector<Check>& ou
     if (!c.is_object()) return FieldError{field, "expected an object {metric, max|min}"};
     for (const auto& [key, v] : c.items()) {
       if (!kCheckFields.count(key)) {
-        return FieldError{field + "." + key, "unknown field (expected metric, max, min, "
-                                             "threshold, channel or comment)"};
+        return FieldError{field + "." + key,
+                          "unknown field (expected metric, max, min, "
+                          "threshold, channel or comment)"};
       }
     }
     if (!c.contains("metric") || !c["metric"].is_string()) {
@@ -183,7 +201,8 @@ std::optional<FieldError> parse_common(const json& e, const fs::path& dir, Golde
   return std::nullopt;
 }
 
-std::optional<FieldError> expand(const json& e, const GoldenCase& proto, std::vector<GoldenCase>& out) {
+std::optional<FieldError> expand(const json& e, const GoldenCase& proto,
+                                 std::vector<GoldenCase>& out) {
   std::vector<json> sizes = {json("800x450")}, times, frames, backends = {json("egl")};
   if (auto err = list_of(e, "size", "sizes", sizes)) return err;
   if (auto err = list_of(e, "time", "times", times)) return err;
@@ -198,11 +217,13 @@ std::optional<FieldError> expand(const json& e, const GoldenCase& proto, std::ve
   };
   std::vector<When> whens;
   for (const json& t : times) {
-    if (!t.is_number() || !(t.get<double>() >= 0)) return FieldError{"times", "expected numbers >= 0"};
+    if (!t.is_number() || !(t.get<double>() >= 0))
+      return FieldError{"times", "expected numbers >= 0"};
     whens.push_back({t.get<double>(), std::nullopt});
   }
   for (const json& f : frames) {
-    if (!f.is_number_integer() || f.get<int>() < 0) return FieldError{"frames", "expected integers >= 0"};
+    if (!f.is_number_integer() || f.get<int>() < 0)
+      return FieldError{"frames", "expected integers >= 0"};
     whens.push_back({std::nullopt, f.get<int>()});
   }
   if (whens.empty()) whens.push_back({0.0, std::nullopt});
@@ -351,7 +372,8 @@ Result<Manifest> parse_manifest(const std::string& text, const std::string& path
       err = FieldError{"name", "missing or not a non-empty string"};
     }
     if (!err && !valid_name(proto.base)) {
-      err = FieldError{"name", "use letters, digits, '_', '-', '.' and '/' (no empty or '..' parts)"};
+      err =
+          FieldError{"name", "use letters, digits, '_', '-', '.' and '/' (no empty or '..' parts)"};
     }
     if (!err && !names.insert(proto.base).second) err = FieldError{"name", "duplicate name"};
     if (err) {
@@ -408,8 +430,8 @@ Result<std::vector<std::string>> find_manifests(const std::vector<std::string>& 
         }
       }
       if (found.empty()) {
-        return make_error(ErrorKind::kInput,
-                          p + ": no manifest (*" + std::string(kManifestSuffix) + ") in this folder");
+        return make_error(ErrorKind::kInput, p + ": no manifest (*" + std::string(kManifestSuffix) +
+                                                 ") in this folder");
       }
       std::sort(found.begin(), found.end());
       out.insert(out.end(), found.begin(), found.end());

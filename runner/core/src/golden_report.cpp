@@ -29,11 +29,21 @@ std::string xml_escape(const std::string& s) {
   std::string out;
   for (char ch : s) {
     switch (ch) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
       default:
         // Control characters other than tab/newline are not allowed in XML 1.0.
         if (static_cast<unsigned char>(ch) < 0x20 && ch != '\n' && ch != '\t') {
@@ -92,12 +102,10 @@ std::string report_json(const SuiteReport& report) {
                         {"ok", o.ok},
                         {"budget_used", number(o.budget_used())}});
     }
-    json j = {{"name", c.name},         {"result", to_string(c.result)},
-              {"manifest", c.manifest}, {"golden", c.golden},
-              {"backend", c.backend},   {"renderer", c.renderer},
-              {"time_ms", c.time_ms},   {"reused_render", c.reused},
-              {"messages", c.messages}, {"checks", checks},
-              {"artifacts", c.artifacts}};
+    json j = {{"name", c.name},       {"result", to_string(c.result)}, {"manifest", c.manifest},
+              {"golden", c.golden},   {"backend", c.backend},          {"renderer", c.renderer},
+              {"time_ms", c.time_ms}, {"reused_render", c.reused},     {"messages", c.messages},
+              {"checks", checks},     {"artifacts", c.artifacts}};
     if (c.comparison) {
       const Comparison& m = *c.comparison;
       j["metrics"] = {{"max_abs", number(m.max_abs)},
@@ -137,8 +145,8 @@ std::string junit_xml(const SuiteReport& report) {
   char buf[256];
   std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   const int failures = report.count(CaseResult::kFail);
-  const int errors = report.count(CaseResult::kError) +
-                     static_cast<int>(report.manifest_errors.size());
+  const int errors =
+      report.count(CaseResult::kError) + static_cast<int>(report.manifest_errors.size());
   std::snprintf(buf, sizeof buf,
                 "<testsuites name=\"toyrun golden\" tests=\"%zu\" failures=\"%d\" errors=\"%d\" "
                 "time=\"%.3f\">\n",
@@ -171,9 +179,10 @@ std::string junit_xml(const SuiteReport& report) {
     }
   }
   for (const std::string& e : report.manifest_errors) {
-    out += "    <testcase classname=\"golden.manifest\" name=\"manifest\" time=\"0\">\n"
-           "      <error message=\"" + xml_escape(e) + "\">" + xml_escape(e) +
-           "</error>\n    </testcase>\n";
+    out +=
+        "    <testcase classname=\"golden.manifest\" name=\"manifest\" time=\"0\">\n"
+        "      <error message=\"" +
+        xml_escape(e) + "\">" + xml_escape(e) + "</error>\n    </testcase>\n";
   }
   out += "  </testsuite>\n</testsuites>\n";
   return out;

@@ -13,8 +13,8 @@ SuiteReport sample() {
   CaseReport pass;
   pass.name = "a/8x8/t0/egl";
   pass.result = CaseResult::kPass;
-  pass.checks = {{{Metric::kPsnr, CheckChannel::kAll, 40},
-                  std::numeric_limits<double>::infinity(), true}};
+  pass.checks = {
+      {{Metric::kPsnr, CheckChannel::kAll, 40}, std::numeric_limits<double>::infinity(), true}};
   CaseReport fail;
   fail.name = "b<&>/8x8/t0/egl";
   fail.result = CaseResult::kFail;

@@ -129,8 +129,8 @@ class SuiteRunner {
   static bool same_pixels(const std::string& path, const Image& image) {
     std::error_code ec;
     if (!fs::exists(path, ec)) return false;
-    auto old = read_image(path, image.format == PixelFormat::kRGBA32F ? ReadAs::kRGBA32F
-                                                                       : ReadAs::kRGBA8);
+    auto old =
+        read_image(path, image.format == PixelFormat::kRGBA32F ? ReadAs::kRGBA32F : ReadAs::kRGBA8);
     return old.ok() && old->width == image.width && old->height == image.height &&
            old->bytes == image.bytes;
   }
@@ -205,8 +205,8 @@ class SuiteRunner {
       error(r, s.error().format());
       return std::nullopt;
     }
-    auto pixels = renderer.read_pixels(c.target.float_target ? PixelFormat::kRGBA32F
-                                                             : PixelFormat::kRGBA8);
+    auto pixels =
+        renderer.read_pixels(c.target.float_target ? PixelFormat::kRGBA32F : PixelFormat::kRGBA8);
     if (!pixels) {
       error(r, pixels.error().format());
       return std::nullopt;
@@ -234,9 +234,8 @@ class SuiteRunner {
         fail(r, "the render holds " + std::to_string(nf.nan_count) + " NaN and " +
                     std::to_string(nf.inf_count) + " Inf values; the first at pixel (" +
                     std::to_string(nf.first_x) + ", " + std::to_string(nf.first_y) +
-                    ") counted from the top left, i.e. fragCoord (" +
-                    std::to_string(nf.first_x) + ".5, " +
-                    std::to_string(actual->height - 1 - nf.first_y) +
+                    ") counted from the top left, i.e. fragCoord (" + std::to_string(nf.first_x) +
+                    ".5, " + std::to_string(actual->height - 1 - nf.first_y) +
                     ".5) (set allow_non_finite to accept them)");
       }
     }
@@ -304,10 +303,14 @@ class SuiteRunner {
 
 const char* to_string(CaseResult result) {
   switch (result) {
-    case CaseResult::kPass: return "pass";
-    case CaseResult::kFail: return "fail";
-    case CaseResult::kError: return "error";
-    case CaseResult::kUpdated: return "updated";
+    case CaseResult::kPass:
+      return "pass";
+    case CaseResult::kFail:
+      return "fail";
+    case CaseResult::kError:
+      return "error";
+    case CaseResult::kUpdated:
+      return "updated";
   }
   return "?";
 }

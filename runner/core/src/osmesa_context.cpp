@@ -1,8 +1,7 @@
 // OSMesa, loaded with dlopen: its library links LLVM and costs start-up time, so a process that
 // uses EGL never loads it, and a machine without it gets a message naming the package.
-#include <dlfcn.h>
-
 #include <GL/osmesa.h>
+#include <dlfcn.h>
 
 #include <array>
 
@@ -54,7 +53,8 @@ Result<std::unique_ptr<GlContext>> create_osmesa_context(const ContextOptions&) 
   if (handle == nullptr) {
     return make_error(ErrorKind::kRender,
                       std::string("OSMesa backend: cannot load libOSMesa.so.8 (install "
-                                  "libosmesa6): ") + dlerror());
+                                  "libosmesa6): ") +
+                          dlerror());
   }
   OsmesaLib lib;
   lib.create = reinterpret_cast<CreateAttribsFn>(dlsym(handle, "OSMesaCreateContextAttribs"));
@@ -65,9 +65,17 @@ Result<std::unique_ptr<GlContext>> create_osmesa_context(const ContextOptions&) 
     return make_error(ErrorKind::kRender,
                       "OSMesa backend: libOSMesa lacks OSMesaCreateContextAttribs (Mesa >= 11.2)");
   }
-  const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0,
-                         OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3,
-                         OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
+  const int attribs[] = {OSMESA_FORMAT,
+                         OSMESA_RGBA,
+                         OSMESA_DEPTH_BITS,
+                         0,
+                         OSMESA_PROFILE,
+                         OSMESA_CORE_PROFILE,
+                         OSMESA_CONTEXT_MAJOR_VERSION,
+                         3,
+                         OSMESA_CONTEXT_MINOR_VERSION,
+                         3,
+                         0};
   OSMesaContext context = lib.create(attribs, nullptr);
   if (context == nullptr) {
     return make_error(ErrorKind::kRender,

@@ -19,11 +19,20 @@ std::string esc(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -173,8 +182,8 @@ std::string bench_svg(const BenchResult& r) {
     s << "<circle cx=\"" << fmt(x) << "\" cy=\"" << fmt(y) << "\" r=\"5\" fill=\"#d33\"><title>"
       << esc(p.label) << ": " << fmt(p.frame_ms.median) << " ms, " << to_string(r.metric) << " "
       << fmt(error_value(p.error, r.metric)) << "</title></circle>\n"
-      << "<text x=\"" << fmt(x + 7) << "\" y=\"" << fmt(y - 6) << "\" font-size=\"10\" fill=\"#a22\">"
-      << esc(p.label) << "</text>\n";
+      << "<text x=\"" << fmt(x + 7) << "\" y=\"" << fmt(y - 6)
+      << "\" font-size=\"10\" fill=\"#a22\">" << esc(p.label) << "</text>\n";
   }
   s << "</svg>\n";
   return s.str();

@@ -6,9 +6,12 @@ namespace toyrun {
 
 const char* to_string(PassKind kind) {
   switch (kind) {
-    case PassKind::kImage: return "image";
-    case PassKind::kBuffer: return "buffer";
-    case PassKind::kCubeMap: return "cubemap";
+    case PassKind::kImage:
+      return "image";
+    case PassKind::kBuffer:
+      return "buffer";
+    case PassKind::kCubeMap:
+      return "cubemap";
   }
   return "image";
 }
@@ -58,7 +61,8 @@ WrappedSource wrap_source(const LoadedSource& code, const LoadedSource* common,
   }
   t += kUniforms;
   for (int i = 0; i < kChannelCount; ++i) {
-    const char* type = options.channel_types[i] == ChannelType::kCubeMap ? "samplerCube" : "sampler2D";
+    const char* type =
+        options.channel_types[i] == ChannelType::kCubeMap ? "samplerCube" : "sampler2D";
     t += "uniform highp " + std::string(type) + " iChannel" + std::to_string(i) + ";\n";
   }
   if (options.pass == PassKind::kCubeMap) {
@@ -124,8 +128,9 @@ Result<Define> parse_define(const std::string& flag) {
   bool valid = !d.name.empty() && !std::isdigit(static_cast<unsigned char>(d.name[0]));
   for (char c : d.name) valid = valid && (std::isalnum(static_cast<unsigned char>(c)) || c == '_');
   if (!valid) {
-    return make_error(ErrorKind::kUsage, "-D " + flag + ": '" + d.name +
-                                             "' is not a macro name (expected -D NAME or -D NAME=VALUE)");
+    return make_error(ErrorKind::kUsage,
+                      "-D " + flag + ": '" + d.name +
+                          "' is not a macro name (expected -D NAME or -D NAME=VALUE)");
   }
   if (d.value.find('\n') != std::string::npos) {
     return make_error(ErrorKind::kUsage, "-D " + d.name + ": the value may not contain a newline");

@@ -20,23 +20,24 @@ int line_of(const std::string& text, const std::string& needle) {
 }
 
 TEST(Prelude, SiteOrderWithMainBeforeUserCode) {
-  WrappedSource w = wrap_source(loaded("void mainImage(out vec4 c, in vec2 f) { c = vec4(1); }\n",
-                                       "a.glsl"),
-                                nullptr, {});
+  WrappedSource w = wrap_source(
+      loaded("void mainImage(out vec4 c, in vec2 f) { c = vec4(1); }\n", "a.glsl"), nullptr, {});
   const std::string& t = w.text;
   EXPECT_EQ(t.rfind("#version 300 es\n", 0), 0u);
   // version, precision, HW_PERFORMANCE, uniforms in the site's order, samplers, prototype, main
   int version = line_of(t, "#version"), precision = line_of(t, "precision highp float;"),
       hw = line_of(t, "#define HW_PERFORMANCE 1"), res = line_of(t, "uniform vec3 iResolution;"),
-      time = line_of(t, "uniform float iTime;"), ctime = line_of(t, "uniform float iChannelTime[4];"),
+      time = line_of(t, "uniform float iTime;"),
+      ctime = line_of(t, "uniform float iChannelTime[4];"),
       mouse = line_of(t, "uniform vec4 iMouse;"), date = line_of(t, "uniform vec4 iDate;"),
       rate = line_of(t, "uniform float iSampleRate;"),
       cres = line_of(t, "uniform vec3 iChannelResolution[4];"),
       frame = line_of(t, "uniform int iFrame;"), delta = line_of(t, "uniform float iTimeDelta;"),
       fps = line_of(t, "uniform float iFrameRate;"), ch0 = line_of(t, "iChannel0;"),
-      proto = line_of(t, "void mainImage(out vec4 c, in vec2 f);"), main = line_of(t, "void main()"),
-      line1 = line_of(t, "#line 1\n"), user = line_of(t, "void mainImage(out vec4 c, in vec2 f) {");
-  std::vector<int> order = {version, precision, hw,   res,   time, ctime, mouse, date, rate,
+      proto = line_of(t, "void mainImage(out vec4 c, in vec2 f);"),
+      main = line_of(t, "void main()"), line1 = line_of(t, "#line 1\n"),
+      user = line_of(t, "void mainImage(out vec4 c, in vec2 f) {");
+  std::vector<int> order = {version, precision, hw,    res, time, ctime, mouse, date,  rate,
                             cres,    frame,     delta, fps, ch0,  proto, main,  line1, user};
   for (size_t i = 1; i < order.size(); ++i) EXPECT_LT(order[i - 1], order[i]) << "item " << i;
   EXPECT_EQ(w.user_first_line, line1 + 1);

@@ -4,8 +4,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <future>
+#include <iterator>
 
 #include "toyrun/image_io.hpp"
 #include "toyrun/session.hpp"
@@ -37,8 +37,8 @@ Result<FrameRange> parse_frame_range(const std::string& text) {
       (std::sscanf(text.c_str(), "%d%c", &r.first, &extra) == 1 && (r.last = r.first, true))) {
     if (r.first >= 0 && r.last >= r.first) return r;
   }
-  return make_error(ErrorKind::kUsage, "--frames " + text +
-                                           ": expected N or FIRST:LAST with 0 <= FIRST <= LAST");
+  return make_error(ErrorKind::kUsage,
+                    "--frames " + text + ": expected N or FIRST:LAST with 0 <= FIRST <= LAST");
 }
 
 bool has_frame_conversion(const std::string& pattern) {
@@ -73,8 +73,8 @@ Result<std::string> format_frame_path(const std::string& pattern, int frame) {
       ++j;
     }
     if (j >= pattern.size() || pattern[j] != 'd' || width > 16 || ++conversions > 1) {
-      return make_error(ErrorKind::kUsage, "-o " + pattern +
-                                               ": the frame pattern takes one %d or %0Nd");
+      return make_error(ErrorKind::kUsage,
+                        "-o " + pattern + ": the frame pattern takes one %d or %0Nd");
     }
     char buf[32];
     std::snprintf(buf, sizeof buf, zero ? "%0*d" : "%*d", width, frame);
@@ -134,9 +134,8 @@ Result<RenderStats> run_render_job(const RenderJob& job, const ProgressFn& progr
   for (int f = range.first; f <= range.last; ++f) {
     if (!have_image || !draw_once) {
       auto t0 = Clock::now();
-      if (Status s = renderer.draw(frame_input(job, sequence ? std::optional<int>(f)
-                                                                 : std::nullopt),
-                                       job.timeout_s);
+      if (Status s = renderer.draw(
+              frame_input(job, sequence ? std::optional<int>(f) : std::nullopt), job.timeout_s);
           !s) {
         return std::move(s).error();
       }

@@ -93,9 +93,7 @@ bool Renderer::loaded() const { return !impl_->passes.empty(); }
 const TargetOptions& Renderer::target() const { return impl_->target; }
 unsigned Renderer::output_framebuffer() const { return impl_->fbo.get(); }
 
-const ShaderUsage& Renderer::usage() const {
-  return impl_->usage;
-}
+const ShaderUsage& Renderer::usage() const { return impl_->usage; }
 
 void Renderer::set_keyboard(const std::array<uint8_t, kKeyboardBytes>& state) {
   Impl& m = *impl_;
@@ -232,12 +230,17 @@ Status Renderer::set_target(const TargetOptions& target) {
   GLenum status = m.gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
   if (status != GL_FRAMEBUFFER_COMPLETE || m.gl.GetError() != GL_NO_ERROR) {
     m.have_target = false;
-    return make_error(ErrorKind::kRender,
-                      std::string("cannot allocate a ") + (target.float_target ? "RGBA32F" : "RGBA8") +
-                          " framebuffer of " + std::to_string(target.width) + "x" +
-                          std::to_string(target.height) + " (status 0x" +
-                          [&] { char b[16]; std::snprintf(b, sizeof b, "%x", status); return std::string(b); }() +
-                          ")");
+    return make_error(
+        ErrorKind::kRender, std::string("cannot allocate a ") +
+                                (target.float_target ? "RGBA32F" : "RGBA8") + " framebuffer of " +
+                                std::to_string(target.width) + "x" + std::to_string(target.height) +
+                                " (status 0x" +
+                                [&] {
+                                  char b[16];
+                                  std::snprintf(b, sizeof b, "%x", status);
+                                  return std::string(b);
+                                }() +
+                                ")");
   }
   m.target = target;
   m.have_target = true;
@@ -275,8 +278,8 @@ Status Renderer::Impl::allocate_buffers() {
     for (int k = 0; k < 2; ++k) {
       t.textures[k] = make_texture(gl);
       gl.BindTexture(GL_TEXTURE_2D, t.textures[k].get());
-      gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, target.width, target.height, 0, GL_RGBA,
-                    GL_FLOAT, nullptr);
+      gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, target.width, target.height, 0, GL_RGBA, GL_FLOAT,
+                    nullptr);
       gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
       gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
       t.framebuffers[k] = make_framebuffer(gl);

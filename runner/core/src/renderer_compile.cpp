@@ -47,9 +47,8 @@ Result<std::shared_ptr<Program>> Renderer::Impl::compile(const PassDesc& pass, c
 
   std::string user_text = (common ? common->code : std::string()) + pass.source.code;
   // glslang runs on another thread while the driver compiles.
-  auto validation = std::async(std::launch::async, [text = wrapped.text] {
-    return validate_fragment(text);
-  });
+  auto validation =
+      std::async(std::launch::async, [text = wrapped.text] { return validate_fragment(text); });
 
   GlHandle fs = make_shader(gl, GL_FRAGMENT_SHADER);
   const char* src = wrapped.text.c_str();
@@ -80,8 +79,7 @@ Result<std::shared_ptr<Program>> Renderer::Impl::compile(const PassDesc& pass, c
   ValidationResult vr = validation.get();
   std::vector<Diagnostic> driver =
       map_diagnostics(parse_mesa_log(log), wrapped.line_map, user_text, "driver");
-  std::vector<Diagnostic> front =
-      map_diagnostics(vr.raw, wrapped.line_map, user_text, "glslang");
+  std::vector<Diagnostic> front = map_diagnostics(vr.raw, wrapped.line_map, user_text, "glslang");
   const std::string& main_file = pass.source.files.empty() ? pass.name : pass.source.files[0];
   for (Diagnostic& d : driver) {
     if (d.file.empty()) d.file = main_file;

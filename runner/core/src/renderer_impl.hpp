@@ -75,8 +75,8 @@ struct Renderer::Impl {
   bool have_target = false;
   // GL objects: declared after `gl`, so destroyed before it.
   GlHandle vao, vertex_shader, fbo, color;
-  std::map<std::string, std::shared_ptr<Program>> programs;   // by wrapped source
-  std::map<std::string, std::shared_ptr<Texture>> textures;   // by texture_key
+  std::map<std::string, std::shared_ptr<Program>> programs;  // by wrapped source
+  std::map<std::string, std::shared_ptr<Texture>> textures;  // by texture_key
   std::shared_ptr<Texture> keyboard;
   std::vector<Pass> passes;
   std::string label;  // the Image pass's file, for messages

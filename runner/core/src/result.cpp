@@ -4,31 +4,44 @@ namespace toyrun {
 
 ExitCode exit_code_for(ErrorKind kind) {
   switch (kind) {
-    case ErrorKind::kUsage: return ExitCode::kUsage;
-    case ErrorKind::kInput: return ExitCode::kInput;
-    case ErrorKind::kCompile: return ExitCode::kCompile;
-    case ErrorKind::kRender: return ExitCode::kRender;
-    case ErrorKind::kTimeout: return ExitCode::kTimeout;
+    case ErrorKind::kUsage:
+      return ExitCode::kUsage;
+    case ErrorKind::kInput:
+      return ExitCode::kInput;
+    case ErrorKind::kCompile:
+      return ExitCode::kCompile;
+    case ErrorKind::kRender:
+      return ExitCode::kRender;
+    case ErrorKind::kTimeout:
+      return ExitCode::kTimeout;
   }
   return ExitCode::kRender;
 }
 
 const char* to_string(ErrorKind kind) {
   switch (kind) {
-    case ErrorKind::kUsage: return "usage error";
-    case ErrorKind::kInput: return "input error";
-    case ErrorKind::kCompile: return "compile error";
-    case ErrorKind::kRender: return "render error";
-    case ErrorKind::kTimeout: return "timeout";
+    case ErrorKind::kUsage:
+      return "usage error";
+    case ErrorKind::kInput:
+      return "input error";
+    case ErrorKind::kCompile:
+      return "compile error";
+    case ErrorKind::kRender:
+      return "render error";
+    case ErrorKind::kTimeout:
+      return "timeout";
   }
   return "error";
 }
 
 const char* to_string(Severity severity) {
   switch (severity) {
-    case Severity::kError: return "error";
-    case Severity::kWarning: return "warning";
-    case Severity::kNote: return "note";
+    case Severity::kError:
+      return "error";
+    case Severity::kWarning:
+      return "warning";
+    case Severity::kNote:
+      return "note";
   }
   return "error";
 }

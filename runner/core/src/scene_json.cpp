@@ -149,10 +149,10 @@ class JsonLoader {
       if (!found) return std::move(found).error();
       spec.source = *found;
     } else {
-      pass.source.warnings.push_back({Severity::kWarning, path_, 0, 0,
-                                      spec.origin + ": '" + ctype +
-                                          "' inputs are not supported; the channel is empty",
-                                      "toyrun"});
+      pass.source.warnings.push_back(
+          {Severity::kWarning, path_, 0, 0,
+           spec.origin + ": '" + ctype + "' inputs are not supported; the channel is empty",
+           "toyrun"});
       return {};
     }
     if (input.contains("sampler")) {

@@ -65,7 +65,9 @@ std::string fmt(const char* format, double v) {
 
 namespace {
 
-Image zeros_like(const Image& img) { return Image::make(img.width, img.height, PixelFormat::kRGBA32F); }
+Image zeros_like(const Image& img) {
+  return Image::make(img.width, img.height, PixelFormat::kRGBA32F);
+}
 
 // Fraction of pixels whose max RGB difference exceeds `threshold`.
 double fraction_over(const Image& diff, double threshold) {
@@ -121,8 +123,10 @@ Result<StressCheck> check_time(Ctx& ctx) {
       if (!img) return std::move(img).error();
       auto cmp = compare_images(*img, *first);
       if (!cmp) return std::move(cmp).error();
-      c.rows.push_back({fmt("iTime=%g", time), {{"time", time}, {"max_abs", cmp->max_abs},
-                                                {"fraction_over", cmp->fraction_over}}, ""});
+      c.rows.push_back(
+          {fmt("iTime=%g", time),
+           {{"time", time}, {"max_abs", cmp->max_abs}, {"fraction_over", cmp->fraction_over}},
+           ""});
       if (cmp->max_abs > worst) {
         worst = cmp->max_abs;
         c.heatmap = difference_heatmap(*img, *first, 0.1);
@@ -160,10 +164,10 @@ Result<StressCheck> check_time(Ctx& ctx) {
       worst_ratio = ratio;
       c.heatmap = difference_heatmap(*b, *a, 0.1);
     }
-    c.rows.push_back({fmt("iTime=%g", time),
-                      {{"time", time}, {"changed", changed}, {"motion_kept", ratio},
-                       {"float_step_s", step}},
-                      step == 0 ? "the 1/60 s step is lost in float32" : ""});
+    c.rows.push_back(
+        {fmt("iTime=%g", time),
+         {{"time", time}, {"changed", changed}, {"motion_kept", ratio}, {"float_step_s", step}},
+         step == 0 ? "the 1/60 s step is lost in float32" : ""});
   }
   c.figures = {{"changed_at_0", base_changed}, {"worst_motion_kept", worst_ratio}};
   if (base_changed <= 0) {
@@ -194,15 +198,15 @@ Result<StressCheck> check_jitter(Ctx& ctx) {
     if (!img) return std::move(img).error();
     Image diff = max_rgb_difference(*img, ctx.base);
     double f = fraction_over(diff, t.jump);
-    c.rows.push_back({fmt("offset (%+g", off[0]) + fmt(", %+g) px", off[1]),
-                      {{"fraction_jumped", f}}, ""});
+    c.rows.push_back(
+        {fmt("offset (%+g", off[0]) + fmt(", %+g) px", off[1]), {{"fraction_jumped", f}}, ""});
     for (size_t i = 0; i < static_cast<size_t>(diff.width) * diff.height; ++i) {
       worst.floats()[i * 4] = std::max(worst.floats()[i * 4], diff.floats()[i * 4]);
     }
   }
   double frac = fraction_over(worst, t.jump);
   c.figures = {{"fraction_jumped", frac}, {"offset_px", t.jitter_offset}, {"jump", t.jump}};
-  c.verdict = frac > t.jitter_fail ? Verdict::kFail
+  c.verdict = frac > t.jitter_fail   ? Verdict::kFail
               : frac > t.jitter_warn ? Verdict::kWarn
                                      : Verdict::kPass;
   c.summary = fmt("%.3f%%", frac * 100) + " of pixels change by more than " + fmt("%g", t.jump) +

@@ -9,9 +9,9 @@ namespace toyrun::stress_detail {
 struct Ctx {
   const StressOptions& options;
   Renderer& renderer;
-  Scene scene;        // defines replaced by the knob sweeps
-  FrameInput input;   // the base frame (options.time)
-  Image base;         // RGBA32F at the base size and input
+  Scene scene;       // defines replaced by the knob sweeps
+  FrameInput input;  // the base frame (options.time)
+  Image base;        // RGBA32F at the base size and input
 };
 
 FrameInput input_at(double time);

@@ -11,7 +11,8 @@ namespace {
 
 nlohmann::json figures_json(const Figures& f) {
   nlohmann::json j = nlohmann::json::object();
-  for (const auto& [k, v] : f) j[k] = std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+  for (const auto& [k, v] : f)
+    j[k] = std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
   return j;
 }
 
@@ -19,9 +20,12 @@ nlohmann::json figures_json(const Figures& f) {
 
 const char* to_string(Verdict v) {
   switch (v) {
-    case Verdict::kPass: return "pass";
-    case Verdict::kWarn: return "warn";
-    case Verdict::kFail: return "fail";
+    case Verdict::kPass:
+      return "pass";
+    case Verdict::kWarn:
+      return "warn";
+    case Verdict::kFail:
+      return "fail";
   }
   return "?";
 }
@@ -39,8 +43,8 @@ std::string stress_json(const StressReport& r, const std::string& heatmap_dir) {
   for (const StressCheck& c : r.checks) {
     nlohmann::json rows = nlohmann::json::array();
     for (const StressRow& row : c.rows) {
-      rows.push_back({{"label", row.label}, {"figures", figures_json(row.figures)},
-                      {"note", row.note}});
+      rows.push_back(
+          {{"label", row.label}, {"figures", figures_json(row.figures)}, {"note", row.note}});
     }
     nlohmann::json j = {{"name", c.name},
                         {"verdict", to_string(c.verdict)},
@@ -57,8 +61,10 @@ std::string stress_json(const StressReport& r, const std::string& heatmap_dir) {
                       {"verdict", to_string(r.overall())},
                       {"shader", r.shader},
                       {"size", {r.width, r.height}},
-                      {"device", {{"renderer", r.device.renderer}, {"backend", r.device.backend},
-                                  {"max_size", {r.device.max_width, r.device.max_height}}}},
+                      {"device",
+                       {{"renderer", r.device.renderer},
+                        {"backend", r.device.backend},
+                        {"max_size", {r.device.max_width, r.device.max_height}}}},
                       {"usage", usage},
                       {"checks", checks}};
   return j.dump(2) + "\n";

@@ -114,8 +114,8 @@ Result<StressCheck> check_resolution(Ctx& ctx) {
   c.name = "resolution";
   double base_mean = mean_rgb(compute_stats(ctx.base));
   int k = std::max(2, t.large_factor);
-  while (k > 2 && (int64_t{o.width} * k * o.height * k > t.max_pixels || o.width * k > dev.max_width ||
-                   o.height * k > dev.max_height)) {
+  while (k > 2 && (int64_t{o.width} * k * o.height * k > t.max_pixels ||
+                   o.width * k > dev.max_width || o.height * k > dev.max_height)) {
     --k;
   }
   struct Size {
@@ -158,12 +158,12 @@ Result<StressCheck> check_resolution(Ctx& ctx) {
     if (s.same_aspect) {
       double dm = std::fabs(mean - base_mean);
       row.figures.push_back({"mean_diff", dm});
-      worsen(c.verdict, dm > t.mean_fail ? Verdict::kFail
+      worsen(c.verdict, dm > t.mean_fail   ? Verdict::kFail
                         : dm > t.mean_warn ? Verdict::kWarn
                                            : Verdict::kPass);
       if (s.w == o.width * k) {
-        c.heatmap = difference_heatmap(box_downsample(img->to_rgba8(), k), ctx.base.to_rgba8(),
-                                       0.1);
+        c.heatmap =
+            difference_heatmap(box_downsample(img->to_rgba8(), k), ctx.base.to_rgba8(), 0.1);
       }
     }
     c.rows.push_back(std::move(row));
@@ -171,7 +171,8 @@ Result<StressCheck> check_resolution(Ctx& ctx) {
   c.figures = {{"base_mean", base_mean}};
   int failed = 0;
   for (const StressRow& r : c.rows) failed += r.figures.empty();
-  c.summary = std::to_string(c.rows.size()) + " sizes from 1x1 to " + std::to_string(dev.max_width) +
+  c.summary = std::to_string(c.rows.size()) + " sizes from 1x1 to " +
+              std::to_string(dev.max_width) +
               " wide: " + (failed ? std::to_string(failed) + " failed to render" : "all rendered") +
               cap_note;
   return c;
@@ -185,10 +186,12 @@ std::vector<std::string> auto_sweep_values(const Knob& k) {
   if (!(v > 0)) return {};
   if (stress_detail::name_has(k.name, {"EPS", "TOL", "PREC"}) && !k.integer) {
     std::vector<std::string> out;
-    for (double f : {10.0, 1.0, 0.1, 0.01, 0.001}) out.push_back(f == 1.0 ? k.value : stress_detail::float_literal(v * f));
+    for (double f : {10.0, 1.0, 0.1, 0.01, 0.001})
+      out.push_back(f == 1.0 ? k.value : stress_detail::float_literal(v * f));
     return out;
   }
-  if (k.integer && stress_detail::name_has(k.name, {"STEP", "ITER", "SAMPLE", "COUNT", "BOUNCE", "OCTAVE"})) {
+  if (k.integer &&
+      stress_detail::name_has(k.name, {"STEP", "ITER", "SAMPLE", "COUNT", "BOUNCE", "OCTAVE"})) {
     long n = std::strtol(k.value.c_str(), nullptr, 10);
     std::vector<std::string> out;
     for (long m : {n / 4, n / 2, n, n * 2, n * 4}) {

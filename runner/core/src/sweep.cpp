@@ -83,7 +83,8 @@ std::vector<Knob> find_knobs(const std::string& code, const LineMap* line_map) {
     if (kw2 != "define" || name2 != name || name.empty()) continue;
     // A function-like macro (NAME(x)) is not a knob.
     if (!rest2.empty() && rest2.size() > name2.size() && rest2[name2.size()] == '(') continue;
-    bool seen = std::any_of(knobs.begin(), knobs.end(), [&](const Knob& k) { return k.name == name; });
+    bool seen =
+        std::any_of(knobs.begin(), knobs.end(), [&](const Knob& k) { return k.name == name; });
     if (seen) continue;
     Knob k;
     k.name = name;

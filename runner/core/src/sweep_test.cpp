@@ -35,10 +35,10 @@ TEST(FindKnobs, ReadsIfndefDefinePairsWithTheirDefaults) {
 
 TEST(FindKnobs, IgnoresGuardsFunctionMacrosAndMismatchedNames) {
   const std::string code =
-      "#ifndef COMMON_GLSL\n#define COMMON_GLSL\n#endif\n"    // include guard: empty value
-      "#ifndef SQ\n#define SQ(x) ((x)*(x))\n#endif\n"          // function-like
-      "#ifndef A\n#define B 3\n#endif\n"                       // different name
-      "#define C 4\n"                                          // no #ifndef
+      "#ifndef COMMON_GLSL\n#define COMMON_GLSL\n#endif\n"  // include guard: empty value
+      "#ifndef SQ\n#define SQ(x) ((x)*(x))\n#endif\n"       // function-like
+      "#ifndef A\n#define B 3\n#endif\n"                    // different name
+      "#define C 4\n"                                       // no #ifndef
       "#ifndef K\n#define K 2.5e-3\n#endif\n";
   std::vector<Knob> k = find_knobs(code);
   ASSERT_EQ(k.size(), 2u);
@@ -118,12 +118,12 @@ TEST(SummarizeTimes, MedianPercentilesAndMad) {
 TEST(ParetoFront, KeepsOnlyUndominatedPoints) {
   // (time, error)
   std::vector<std::pair<double, double>> p = {
-      {1, 0.5},   // fastest: front
-      {2, 0.1},   // front
-      {3, 0.2},   // slower and worse than (2, 0.1): dominated
-      {4, 0.0},   // most accurate: front
-      {2, 0.1},   // a tie with point 1: neither dominates the other
-      {5, 0.0},   // as accurate as (4, 0) but slower: dominated
+      {1, 0.5},  // fastest: front
+      {2, 0.1},  // front
+      {3, 0.2},  // slower and worse than (2, 0.1): dominated
+      {4, 0.0},  // most accurate: front
+      {2, 0.1},  // a tie with point 1: neither dominates the other
+      {5, 0.0},  // as accurate as (4, 0) but slower: dominated
   };
   auto f = pareto_front(p);
   EXPECT_EQ(f, (std::vector<bool>{true, true, false, true, true, false}));

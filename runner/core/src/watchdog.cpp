@@ -48,8 +48,7 @@ void Watchdog::run() {
       continue;
     }
     unsigned gen = generation_;
-    auto deadline = std::chrono::steady_clock::now() +
-                    std::chrono::duration<double>(seconds_);
+    auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds_);
     bool changed = cv_.wait_until(lock, deadline, [&] { return stop_ || generation_ != gen; });
     if (!changed) {
       std::fprintf(stderr, "%s\n", message_.c_str());

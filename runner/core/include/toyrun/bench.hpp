@@ -37,11 +37,11 @@ struct BenchOptions {
   std::vector<Define> reference_defines;
   int reference_supersample = 1;
   std::string reference_image;
-  double time = 0;              // iTime of the benchmarked frame
-  int warmup_frames = 2;        // drawn and not timed
-  double budget_s = 0.5;        // timed frames per configuration: until this much time...
-  int min_repeats = 5;          // ... but at least this many
-  int max_repeats = 200;        // ... and at most this many
+  double time = 0;                 // iTime of the benchmarked frame
+  int warmup_frames = 2;           // drawn and not timed
+  double budget_s = 0.5;           // timed frames per configuration: until this much time...
+  int min_repeats = 5;             // ... but at least this many
+  int max_repeats = 200;           // ... and at most this many
   double threshold = 1.0 / 255.0;  // for fraction_over
   ErrorMetric metric = ErrorMetric::kRmse;
   double timeout_s = 10.0;
@@ -50,11 +50,11 @@ struct BenchOptions {
 struct BenchPoint {
   BenchConfig config;
   std::string label;
-  double compile_ms = 0;     // GL compile + link (llvmpipe defers code generation to the first draw)
-  double first_frame_ms = 0; // the first draw after compiling, code generation included
-  TimingStats frame_ms;  // draw + glFinish per frame, at width*ss x height*ss
-  Comparison error;      // against the reference, at the output size
-  NonFinite non_finite;  // from an RGBA32F render of the same configuration
+  double compile_ms = 0;  // GL compile + link (llvmpipe defers code generation to the first draw)
+  double first_frame_ms = 0;  // the first draw after compiling, code generation included
+  TimingStats frame_ms;       // draw + glFinish per frame, at width*ss x height*ss
+  Comparison error;           // against the reference, at the output size
+  NonFinite non_finite;       // from an RGBA32F render of the same configuration
   bool pareto = false;
 };
 
@@ -67,7 +67,7 @@ struct BenchResult {
   double reference_frame_ms = 0;  // one frame of the reference configuration (0 for an image)
   ErrorMetric metric = ErrorMetric::kRmse;
   double threshold = 1.0 / 255.0;
-  std::pair<int, int> size{0, 0};  // the first output size (for titles)
+  std::pair<int, int> size{0, 0};    // the first output size (for titles)
   std::vector<Diagnostic> warnings;  // the scene's and the first compile's
 };
 

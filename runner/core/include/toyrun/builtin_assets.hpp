@@ -31,7 +31,7 @@ std::array<float, 3> cube_face_direction(int face, float sc, float tc);
 // builtin://sky's colour for a direction (normalised inside), linear RGB in [0, 1].
 std::array<float, 3> sky_color(std::array<float, 3> direction);
 
-inline constexpr std::array<std::array<unsigned char, 3>, 6> kFaceColors = {{
-    {255, 0, 0}, {0, 255, 255}, {0, 255, 0}, {255, 0, 255}, {0, 0, 255}, {255, 255, 0}}};
+inline constexpr std::array<std::array<unsigned char, 3>, 6> kFaceColors = {
+    {{255, 0, 0}, {0, 255, 255}, {0, 255, 0}, {255, 0, 255}, {0, 0, 255}, {255, 255, 0}}};
 
 }  // namespace toyrun

@@ -29,9 +29,8 @@ std::vector<RawDiagnostic> parse_mesa_log(std::string_view log);
 // "<prelude>". Where the compiler gave no column, the column of the first quoted token of the
 // message ('hxx') in that source line is used when it can be found. `expanded_code` is the
 // user's region text (LoadedSource::code, Common first) used to look up those columns.
-std::vector<Diagnostic> map_diagnostics(const std::vector<RawDiagnostic>& raw,
-                                        const LineMap& map, std::string_view expanded_code,
-                                        std::string_view origin);
+std::vector<Diagnostic> map_diagnostics(const std::vector<RawDiagnostic>& raw, const LineMap& map,
+                                        std::string_view expanded_code, std::string_view origin);
 
 // Merges glslang's and the driver's diagnostics for the same compile: glslang's come first; a
 // driver message on a line glslang already reported only lends its column when glslang had

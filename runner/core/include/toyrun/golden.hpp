@@ -41,7 +41,7 @@ struct SuiteOptions {
   // When set, a context whose GL_RENDERER does not contain this fails its cases (guards
   // calibration runs, e.g. "softpipe" under GALLIUM_DRIVER=softpipe).
   std::string require_renderer;
-  std::string version = "";  // toyrun version for records; empty: the core's
+  std::string version = "";                        // toyrun version for records; empty: the core's
   std::function<void(const CaseReport&)> on_case;  // called after each case
 };
 

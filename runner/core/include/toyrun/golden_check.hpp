@@ -28,8 +28,8 @@ inline constexpr double kDefaultDiffThreshold = 1.0 / 255.0;
 struct Check {
   Metric metric = Metric::kMaxAbs;
   CheckChannel channel = CheckChannel::kAll;
-  double bound = 0;                            // max, or min for psnr/ssim
-  double threshold = kDefaultDiffThreshold;    // fraction_over only: "differs by more than"
+  double bound = 0;                          // max, or min for psnr/ssim
+  double threshold = kDefaultDiffThreshold;  // fraction_over only: "differs by more than"
 
   // "ssim >= 0.99", "fraction_over(>0.0392) <= 0.001", "mean_diff[r] <= 0.01".
   std::string describe() const;

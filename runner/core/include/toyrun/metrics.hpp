@@ -39,11 +39,11 @@ struct CompareOptions {
 };
 
 struct Comparison {
-  double max_abs = 0;          // over RGB (and A if included)
-  double rmse = 0;             // over all compared channel values
-  double psnr = 0;             // dB, peak 1.0; +inf when identical
-  double ssim = 1;             // mean SSIM of the luma, 11x11 Gaussian, sigma 1.5
-  double fraction_over = 0;    // fraction of pixels with any channel diff > threshold
+  double max_abs = 0;                   // over RGB (and A if included)
+  double rmse = 0;                      // over all compared channel values
+  double psnr = 0;                      // dB, peak 1.0; +inf when identical
+  double ssim = 1;                      // mean SSIM of the luma, 11x11 Gaussian, sigma 1.5
+  double fraction_over = 0;             // fraction of pixels with any channel diff > threshold
   std::array<double, 4> mean_diff{};    // actual.mean - golden.mean per channel
   std::array<double, 4> stddev_diff{};  // actual.stddev - golden.stddev per channel
   int worst_x = -1, worst_y = -1;       // pixel of max_abs

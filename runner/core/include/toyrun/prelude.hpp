@@ -30,9 +30,9 @@ struct PreludeOptions {
 };
 
 struct WrappedSource {
-  std::string text;      // the full fragment shader, starting with "#version 300 es"
-  int user_first_line;   // line of `text` holding the user's line 1 (right after `#line 1`)
-  LineMap line_map;      // the user's region: line i after `#line 1` -> file/line
+  std::string text;     // the full fragment shader, starting with "#version 300 es"
+  int user_first_line;  // line of `text` holding the user's line 1 (right after `#line 1`)
+  LineMap line_map;     // the user's region: line i after `#line 1` -> file/line
 };
 
 // `common` may be empty. The user's region is common's lines followed by code's lines.

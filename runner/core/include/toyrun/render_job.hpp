@@ -35,7 +35,7 @@ struct RenderJob {
   SceneOptions scene;
   ContextOptions context;
   TargetOptions target;
-  std::string output;  // .png (RGBA8) or .exr etc.; may hold %04d for sequences
+  std::string output;                // .png (RGBA8) or .exr etc.; may hold %04d for sequences
   std::optional<FrameRange> frames;  // unset: one frame
   std::optional<int> frame;
   std::optional<double> time;

@@ -18,7 +18,7 @@
 namespace toyrun {
 
 struct DeviceInfo {
-  std::string backend;   // "egl-surfaceless", "osmesa", ...
+  std::string backend;  // "egl-surfaceless", "osmesa", ...
   std::string vendor, renderer, version, glsl_version;
   int max_width = 0, max_height = 0;  // the largest framebuffer the driver allows
 };
@@ -26,14 +26,15 @@ struct DeviceInfo {
 // What the compiled program really reads (the driver's active uniforms: the preprocessor and
 // dead code count as the compiler sees them).
 struct ShaderUsage {
-  std::vector<std::string> uniforms;  // active uniform names, sorted
+  std::vector<std::string> uniforms;           // active uniform names, sorted
   std::array<bool, kChannelCount> channels{};  // iChannelN sampled
   bool time = false, time_delta = false, frame = false, frame_rate = false, mouse = false,
        date = false, channel_time = false, channel_resolution = false, resolution = false;
   bool stateful = false;  // buffer passes carry state from frame to frame
   // The image can change between two frames of the same size.
-  bool animated() const { return time || time_delta || frame || frame_rate || mouse || date ||
-                                 channel_time || stateful; }
+  bool animated() const {
+    return time || time_delta || frame || frame_rate || mouse || date || channel_time || stateful;
+  }
 };
 
 struct FrameInput {

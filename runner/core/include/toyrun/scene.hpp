@@ -24,7 +24,7 @@ struct Scene {
   std::vector<PassDesc> passes;        // in execution order: buffers A-D, Cube A, Image last
   std::optional<LoadedSource> common;  // pasted before every pass's code
   std::vector<Define> defines;
-  std::vector<Diagnostic> warnings;    // from loading (unknown directive options...)
+  std::vector<Diagnostic> warnings;  // from loading (unknown directive options...)
 
   // Every file the scene was read from (shaders and includes), for live reload.
   std::vector<std::string> source_files() const;

@@ -14,8 +14,8 @@ struct Session {
   Scene scene;
   std::unique_ptr<GlContext> context;
   std::unique_ptr<Renderer> renderer;  // declared after the context: destroyed before it
-  double load_ms = 0;     // reading the shader files
-  double context_ms = 0;  // context and renderer creation
+  double load_ms = 0;                  // reading the shader files
+  double context_ms = 0;               // context and renderer creation
 };
 
 // Loads `shader` (files are read before a context is created, so a missing file costs no GL

@@ -21,15 +21,15 @@ struct ChannelInfo {
   ChannelType type = ChannelType::kNone;
   std::string sampler_type;  // "sampler2D" or "samplerCube", as the prelude declares it
   std::string source, origin;
-  Sampler sampler;           // effective filter / wrap / vflip (when configured)
-  bool mipmapped = false;    // read and sampled with the mipmap filter
-  bool loaded = false;       // decoded and uploaded (read, or iChannelResolution is read)
+  Sampler sampler;         // effective filter / wrap / vflip (when configured)
+  bool mipmapped = false;  // read and sampled with the mipmap filter
+  bool loaded = false;     // decoded and uploaded (read, or iChannelResolution is read)
 };
 
 struct ShaderInfo {
   std::string shader;
-  ShaderUsage usage;                    // the driver's active uniforms
-  std::set<std::string> reflection;     // glslang's active uniforms (empty if it objected)
+  ShaderUsage usage;                 // the driver's active uniforms
+  std::set<std::string> reflection;  // glslang's active uniforms (empty if it objected)
   bool reflection_ok = false;
   std::array<ChannelInfo, kChannelCount> channels;
   std::vector<Knob> knobs;

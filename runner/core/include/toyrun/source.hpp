@@ -33,10 +33,10 @@ class LineMap {
 };
 
 struct LoadedSource {
-  std::string code;             // expanded user code, ends with '\n'
-  LineMap line_map;             // one entry per line of `code`
+  std::string code;                // expanded user code, ends with '\n'
+  LineMap line_map;                // one entry per line of `code`
   std::vector<std::string> files;  // every file read (the main file first), for watching
-  ChannelSpecs channels;        // from the in-file directives (paths resolved to the file's dir)
+  ChannelSpecs channels;           // from the in-file directives (paths resolved to the file's dir)
   std::vector<Diagnostic> warnings;  // e.g. an unknown ::Option
 };
 

@@ -28,21 +28,21 @@ const char* to_string(Verdict verdict);
 
 // Defaults are documented in docs/stability.md; each is a `toyrun stress` option.
 struct StressThresholds {
-  uint64_t max_non_finite = 0;       // fail above this many NaN/Inf channel values
-  double time_change = 0;            // static shader: max |f(t) - f(0)| allowed
-  double motion_warn = 0.5;          // animated: warn when the share of pixels that change
-  double motion_fail = 0.1;          //   between t and t + 1/60 falls below this x (at t = 0)
-  double time_horizon = 1e4;         // beyond this iTime a loss of motion only warns
-  double jitter_offset = 1.0 / 64;   // pixels
-  double jump = 0.1;                 // a pixel jumps when a channel changes by more than this
-  double jitter_warn = 0.002;        // fraction of pixels that jump: warn above
-  double jitter_fail = 0.01;         //   fail above
-  double converge = 0.002;           // knob sweeps: neighbours "agree" below this fraction of
-                                     //   pixels differing by more than 1/255
-  double mean_warn = 0.01;           // resolution: |mean - base mean| (same aspect) warn above
-  double mean_fail = 0.05;           //   fail above
+  uint64_t max_non_finite = 0;            // fail above this many NaN/Inf channel values
+  double time_change = 0;                 // static shader: max |f(t) - f(0)| allowed
+  double motion_warn = 0.5;               // animated: warn when the share of pixels that change
+  double motion_fail = 0.1;               //   between t and t + 1/60 falls below this x (at t = 0)
+  double time_horizon = 1e4;              // beyond this iTime a loss of motion only warns
+  double jitter_offset = 1.0 / 64;        // pixels
+  double jump = 0.1;                      // a pixel jumps when a channel changes by more than this
+  double jitter_warn = 0.002;             // fraction of pixels that jump: warn above
+  double jitter_fail = 0.01;              //   fail above
+  double converge = 0.002;                // knob sweeps: neighbours "agree" below this fraction of
+                                          //   pixels differing by more than 1/255
+  double mean_warn = 0.01;                // resolution: |mean - base mean| (same aspect) warn above
+  double mean_fail = 0.05;                //   fail above
   int64_t max_pixels = int64_t{1} << 24;  // cap on one render's pixel count
-  int large_factor = 4;              // the large same-aspect render is base x this (capped)
+  int large_factor = 4;                   // the large same-aspect render is base x this (capped)
 };
 
 struct StressOptions {
@@ -67,12 +67,12 @@ struct StressRow {
 };
 
 struct StressCheck {
-  std::string name;     // "non_finite", "time", "jitter", "knob:MAX_STEPS", "resolution"
+  std::string name;  // "non_finite", "time", "jitter", "knob:MAX_STEPS", "resolution"
   Verdict verdict = Verdict::kPass;
   std::string summary;  // one line
   Figures figures;
   std::vector<StressRow> rows;
-  Image heatmap;        // RGBA8; empty when there is nothing to show
+  Image heatmap;  // RGBA8; empty when there is nothing to show
 };
 
 struct StressReport {

@@ -22,9 +22,9 @@ struct Mouse {
 // viewer; the offline renderer takes a Mouse directly (--mouse x,y,z,w).
 class MouseTracker {
  public:
-  void move(float x, float y);            // pointer moved (only tracked while held)
-  void press(float x, float y);           // button went down
-  void release();                         // button went up
+  void move(float x, float y);   // pointer moved (only tracked while held)
+  void press(float x, float y);  // button went down
+  void release();                // button went up
   // The value for the frame about to be drawn. Call once per frame: the click frame's w > 0 is
   // reported once, then w < 0.
   Mouse next_frame();

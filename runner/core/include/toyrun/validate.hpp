@@ -18,10 +18,10 @@ struct Reflection {
 };
 
 struct ValidationResult {
-  bool ok = false;                  // compiled and linked
-  std::vector<RawDiagnostic> raw;   // as parsed from glslang's info log
-  std::string info_log;             // glslang's log, verbatim
-  Reflection reflection;            // filled only when ok
+  bool ok = false;                 // compiled and linked
+  std::vector<RawDiagnostic> raw;  // as parsed from glslang's info log
+  std::string info_log;            // glslang's log, verbatim
+  Reflection reflection;           // filled only when ok
 };
 
 // `wrapped` is a full fragment shader from wrap_source(). Thread-safe (glslang's process

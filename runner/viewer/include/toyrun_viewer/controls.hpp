@@ -13,15 +13,15 @@ namespace toyrun::viewer {
 
 // JavaScript KeyboardEvent.keyCode values (letters are 'A'..'Z', digits '0'..'9').
 namespace keys {
-inline constexpr int kBackspace = 8, kTab = 9, kEnter = 13, kShift = 16, kControl = 17,
-                     kAlt = 18, kPause = 19, kCapsLock = 20, kEscape = 27, kSpace = 32,
-                     kPageUp = 33, kPageDown = 34, kEnd = 35, kHome = 36, kLeft = 37, kUp = 38,
-                     kRight = 39, kDown = 40, kInsert = 45, kDelete = 46, kNumpad0 = 96,
-                     kNumpadMultiply = 106, kNumpadAdd = 107, kNumpadSubtract = 109,
-                     kNumpadDecimal = 110, kNumpadDivide = 111, kF1 = 112, kF5 = 116,
-                     kF10 = 121, kF12 = 123, kSemicolon = 186, kEqual = 187, kComma = 188,
-                     kMinus = 189, kPeriod = 190, kSlash = 191, kBackquote = 192,
-                     kBracketLeft = 219, kBackslash = 220, kBracketRight = 221, kQuote = 222;
+inline constexpr int kBackspace = 8, kTab = 9, kEnter = 13, kShift = 16, kControl = 17, kAlt = 18,
+                     kPause = 19, kCapsLock = 20, kEscape = 27, kSpace = 32, kPageUp = 33,
+                     kPageDown = 34, kEnd = 35, kHome = 36, kLeft = 37, kUp = 38, kRight = 39,
+                     kDown = 40, kInsert = 45, kDelete = 46, kNumpad0 = 96, kNumpadMultiply = 106,
+                     kNumpadAdd = 107, kNumpadSubtract = 109, kNumpadDecimal = 110,
+                     kNumpadDivide = 111, kF1 = 112, kF5 = 116, kF10 = 121, kF12 = 123,
+                     kSemicolon = 186, kEqual = 187, kComma = 188, kMinus = 189, kPeriod = 190,
+                     kSlash = 191, kBackquote = 192, kBracketLeft = 219, kBackslash = 220,
+                     kBracketRight = 221, kQuote = 222;
 }  // namespace keys
 
 struct Modifiers {

@@ -20,7 +20,7 @@ struct ViewerOptions {
   // Machine-readable JSON lines: start, load (ok or failed with diagnostics), frame, screenshot,
   // control, exit. Empty: none.
   std::string event_log;
-  std::string screenshot_dir = ".";  // where Ctrl+S / F12 write
+  std::string screenshot_dir = ".";   // where Ctrl+S / F12 write
   bool screenshot_on_reload = false;  // also write the first frame after every reload attempt
   bool start_paused = false;
   double exit_after_s = 0;  // > 0: quit after this many seconds (wall clock)
