@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "toyrun/golden.hpp"
+#include "xml.hpp"
 
 #ifndef TOYRUN_VERSION
 #define TOYRUN_VERSION "unknown"
@@ -23,37 +24,6 @@ json number(double v) {
 
 json four(const std::array<double, 4>& v) {
   return json::array({number(v[0]), number(v[1]), number(v[2]), number(v[3])});
-}
-
-std::string xml_escape(const std::string& s) {
-  std::string out;
-  for (char ch : s) {
-    switch (ch) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:
-        // Control characters other than tab/newline are not allowed in XML 1.0.
-        if (static_cast<unsigned char>(ch) < 0x20 && ch != '\n' && ch != '\t') {
-          out += ' ';
-        } else {
-          out += ch;
-        }
-    }
-  }
-  return out;
 }
 
 std::string worst_text(const CaseReport& c) {

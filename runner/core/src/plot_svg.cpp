@@ -8,35 +8,13 @@
 #include <sstream>
 
 #include "toyrun/bench.hpp"
+#include "xml.hpp"
 
 namespace toyrun {
 namespace {
 
 constexpr double kWidth = 820, kHeight = 520;
 constexpr double kLeft = 80, kRight = 30, kTop = 50, kBottom = 60;
-
-std::string esc(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '&':
-        out += "&amp;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
 
 std::string fmt(double v, const char* f = "%.4g") {
   char buf[48];
@@ -115,8 +93,8 @@ std::string bench_svg(const BenchResult& r) {
   std::string title = std::filesystem::path(r.shader).filename().string() + "  " +
                       std::to_string(r.size.first) + "x" + std::to_string(r.size.second) +
                       "  error (" + to_string(r.metric) + ") vs " + r.reference_label;
-  s << "<text x=\"" << kLeft << "\" y=\"24\" font-size=\"15\">" << esc(title) << "</text>\n";
-  s << "<text x=\"" << kLeft << "\" y=\"40\" fill=\"#666\">" << esc(r.device.renderer)
+  s << "<text x=\"" << kLeft << "\" y=\"24\" font-size=\"15\">" << xml_escape(title) << "</text>\n";
+  s << "<text x=\"" << kLeft << "\" y=\"40\" fill=\"#666\">" << xml_escape(r.device.renderer)
     << "; red: Pareto front (no other configuration both faster and more accurate)</text>\n";
   // Grid and ticks.
   for (double t : xa.ticks()) {
@@ -166,7 +144,7 @@ std::string bench_svg(const BenchResult& r) {
       continue;
     }
     s << "<circle cx=\"" << fmt(X(times[i])) << "\" cy=\"" << fmt(y)
-      << "\" r=\"4\" fill=\"#999\"><title>" << esc(p.label) << ": " << fmt(p.frame_ms.median)
+      << "\" r=\"4\" fill=\"#999\"><title>" << xml_escape(p.label) << ": " << fmt(p.frame_ms.median)
       << " ms, " << to_string(r.metric) << " " << fmt(error_value(p.error, r.metric))
       << "</title></circle>\n";
   }
@@ -180,10 +158,10 @@ std::string bench_svg(const BenchResult& r) {
     const BenchPoint& p = r.points[i];
     double x = X(times[i]), y = Y(errors[i]);
     s << "<circle cx=\"" << fmt(x) << "\" cy=\"" << fmt(y) << "\" r=\"5\" fill=\"#d33\"><title>"
-      << esc(p.label) << ": " << fmt(p.frame_ms.median) << " ms, " << to_string(r.metric) << " "
-      << fmt(error_value(p.error, r.metric)) << "</title></circle>\n"
+      << xml_escape(p.label) << ": " << fmt(p.frame_ms.median) << " ms, " << to_string(r.metric)
+      << " " << fmt(error_value(p.error, r.metric)) << "</title></circle>\n"
       << "<text x=\"" << fmt(x + 7) << "\" y=\"" << fmt(y - 6)
-      << "\" font-size=\"10\" fill=\"#a22\">" << esc(p.label) << "</text>\n";
+      << "\" font-size=\"10\" fill=\"#a22\">" << xml_escape(p.label) << "</text>\n";
   }
   s << "</svg>\n";
   return s.str();
