@@ -140,6 +140,21 @@ int32_t write_impl(const char* path, const char* format_hint, int32_t width, int
   return 0;
 }
 
+// Runs `body`; no exception crosses the C ABI: it becomes an error string and 1.
+template <typename Body>
+int32_t guarded(char** error, Body body) {
+  try {
+    return body();
+  } catch (const std::bad_alloc&) {
+    set_error(error, "out of memory");
+  } catch (const std::exception& e) {
+    set_error(error, e.what());
+  } catch (...) {
+    set_error(error, "unknown exception in OpenImageIO");
+  }
+  return 1;
+}
+
 }  // namespace
 
 extern "C" {
@@ -154,16 +169,7 @@ TOYRUN_OIIO_EXPORT int32_t toyrun_oiio_read(const char* path, int32_t want, Toyr
     return 1;
   }
   *out = ToyrunOiioImage{0, 0, kToyrunOiioRgba8, nullptr};
-  try {
-    return read_impl(path, want, out, error);
-  } catch (const std::bad_alloc&) {
-    set_error(error, "out of memory");
-  } catch (const std::exception& e) {
-    set_error(error, e.what());
-  } catch (...) {
-    set_error(error, "unknown exception in OpenImageIO");
-  }
-  return 1;
+  return guarded(error, [&] { return read_impl(path, want, out, error); });
 }
 
 TOYRUN_OIIO_EXPORT int32_t toyrun_oiio_write(const char* path, const char* format_hint,
@@ -174,17 +180,10 @@ TOYRUN_OIIO_EXPORT int32_t toyrun_oiio_write(const char* path, const char* forma
     set_error(error, "invalid arguments");
     return 1;
   }
-  try {
+  return guarded(error, [&] {
     return write_impl(path, format_hint != nullptr ? format_hint : path, width, height, pixels,
                       data, error);
-  } catch (const std::bad_alloc&) {
-    set_error(error, "out of memory");
-  } catch (const std::exception& e) {
-    set_error(error, e.what());
-  } catch (...) {
-    set_error(error, "unknown exception in OpenImageIO");
-  }
-  return 1;
+  });
 }
 
 TOYRUN_OIIO_EXPORT void toyrun_oiio_free(void* pointer) { std::free(pointer); }
