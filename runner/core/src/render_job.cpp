@@ -4,7 +4,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <future>
 #include <iterator>
 
 #include "toyrun/image_io.hpp"
@@ -103,13 +102,13 @@ Result<RenderStats> run_render_job(const RenderJob& job, const ProgressFn& progr
                                              ": a sequence needs a frame pattern such as "
                                              "frames/f%04d.png");
   }
-  // The output image's memory is touched on the other core while this one starts the context:
+  // The output image's memory is touched on the idle core while the other creates the context:
   // first-touching fresh memory is slow here (~2.5 ms per MB), and context creation is serial.
   PixelFormat format = job.target.float_target ? PixelFormat::kRGBA32F : PixelFormat::kRGBA8;
-  auto prefaulted = std::async(std::launch::async, [&job, format] {
-    return Image::make(job.target.width, job.target.height, format);
+  Image image;
+  auto session = open_session(job.shader, job.scene, job.context, [&] {
+    image = Image::make(job.target.width, job.target.height, format);
   });
-  auto session = open_session(job.shader, job.scene, job.context);
   if (!session) return std::move(session).error();
   Renderer& renderer = *session->renderer;
   stats.load_ms = session->load_ms;
@@ -128,7 +127,6 @@ Result<RenderStats> run_render_job(const RenderJob& job, const ProgressFn& progr
   FrameRange range = sequence ? *job.frames : FrameRange{0, 0};
   // A shader that depends on nothing that changes between frames is drawn once.
   bool draw_once = !report->usage.animated();
-  Image image = prefaulted.get();
   std::string first_file, encoded;  // a static sequence encodes its one frame once
   bool have_image = false;
   for (int f = range.first; f <= range.last; ++f) {

@@ -92,4 +92,9 @@ ValidationResult validate_fragment(const std::string& wrapped) {
   return result;
 }
 
+void warm_up_validator() {
+  (void)validate_fragment(
+      "#version 300 es\nprecision highp float;\nout vec4 o;\nvoid main() { o = vec4(1.0); }\n");
+}
+
 }  // namespace toyrun

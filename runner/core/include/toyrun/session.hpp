@@ -1,6 +1,7 @@
 // What every offline front end starts with: the scene loaded, a context and a renderer on it.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -20,7 +21,10 @@ struct Session {
 
 // Loads `shader` (files are read before a context is created, so a missing file costs no GL
 // start-up), then creates the context and renderer. Nothing is compiled yet: Renderer::load.
+// Context creation keeps one core busy for ~90 ms; meanwhile the other runs glslang's one-time
+// set-up and then `also_in_background`, if given (it has finished when this returns).
 Result<Session> open_session(const std::string& shader, const SceneOptions& scene_options,
-                             const ContextOptions& context_options);
+                             const ContextOptions& context_options,
+                             const std::function<void()>& also_in_background = {});
 
 }  // namespace toyrun

@@ -28,4 +28,9 @@ struct ValidationResult {
 // initialisation is done once).
 ValidationResult validate_fragment(const std::string& wrapped);
 
+// Does glslang's one-time set-up (process init and the ES 3.00 fragment symbol tables, ~20 ms)
+// now, so that a later validate_fragment takes ~1 ms. Thread-safe; run it on an idle core while
+// something else (context creation) keeps the first one busy.
+void warm_up_validator();
+
 }  // namespace toyrun
