@@ -1,4 +1,6 @@
 // toyrun: a Shadertoy-compatible GLSL runner. Each subcommand lives in its own cmd_*.cpp.
+#include <cstdio>
+#include <cstdlib>
 #include <iostream>
 
 #include "cli_common.hpp"
@@ -28,5 +30,8 @@ int main(int argc, char** argv) {
     app.exit(e);  // prints the message and usage
     return static_cast<int>(toyrun::ExitCode::kUsage);
   }
-  return exit_code;
+  // Every output is written and closed by now. Skip the libraries' exit-time teardown (Mesa's
+  // and LLVM's static destructors): it changes nothing on disk and costs a one-shot render time.
+  std::fflush(nullptr);
+  std::_Exit(exit_code);
 }
