@@ -25,7 +25,7 @@ int run(const ValidateFlags& f) {
   for (const PassDesc& pass : scene->passes) {
     PreludeOptions opt;
     opt.pass = pass.kind;
-    for (int i = 0; i < kChannelCount; ++i) opt.channel_types[i] = pass.channels[i].type;
+    opt.channel_types = scene->sampler_types(pass);
     opt.defines = scene->defines;
     const LoadedSource* common = scene->common ? &*scene->common : nullptr;
     WrappedSource wrapped = wrap_source(pass.source, common, opt);

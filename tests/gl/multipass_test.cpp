@@ -101,6 +101,27 @@ TEST_F(Multipass, ShadertoyJsonExportWithCommonAndABuffer) {
   EXPECT_EQ(img.at(0, 0, 0), 0.375f);
 }
 
+TEST_F(Multipass, CubeAPassIsDrawnPerFaceAndSampledByDirection) {
+  // Cube A writes its ray direction; the Image pass samples it in 14 directions (axes and
+  // diagonals) and returns the largest error against the direction it asked for. A face drawn
+  // with the wrong orientation or order returns another direction.
+  tmp_.write("cube.json", R"json({"Shader": {"renderpass": [
+      {"name": "Cube A", "type": "cubemap", "inputs": [], "outputs": [{"id": "4dX3Rr", "channel": 0}],
+       "code": "void mainCubemap(out vec4 c, in vec2 f, in vec3 ro, in vec3 rd) { c = vec4(rd, iResolution.x); }"},
+      {"name": "Image", "type": "image", "outputs": [{"id": 37, "channel": 0}],
+       "inputs": [{"id": "4dX3Rr", "channel": 0, "ctype": "cubemap",
+                   "sampler": {"filter": "linear", "wrap": "clamp", "vflip": "false"}}],
+       "code": "void mainImage(out vec4 c, in vec2 f) {  vec3 d[14] = vec3[14](vec3(1,0,0), vec3(-1,0,0), vec3(0,1,0), vec3(0,-1,0), vec3(0,0,1), vec3(0,0,-1), vec3(1,1,1), vec3(-1,1,1), vec3(1,-1,1), vec3(1,1,-1), vec3(-1,-1,1), vec3(-1,1,-1), vec3(1,-1,-1), vec3(-1,-1,-1));  float worst = 0.0;  for (int i = 0; i < 14; i++) { vec3 n = normalize(d[i]); worst = max(worst, length(texture(iChannel0, n).xyz - n)); }  c = vec4(worst, texture(iChannel0, vec3(1,0,0)).w, iChannelResolution[0].x, 1.0); }"}
+    ]}})json");
+  Image img = run(tmp_.file("cube.json"), 1);
+  ASSERT_EQ(img.width, 2);
+  // Sampling returns the directions of the nearest texel centres (1024 per face: within about
+  // 1/1024) rounded to RGBA16F (11-bit mantissa); a wrong face would be off by more than 1.
+  EXPECT_LT(img.at(0, 0, 0), 0.004f);
+  EXPECT_EQ(img.at(0, 0, 1), 1024.0f);  // iResolution of the cube pass
+  EXPECT_EQ(img.at(0, 0, 2), 1024.0f);  // iChannelResolution of a cube input
+}
+
 TEST_F(Multipass, ErrorsInABufferNameItsFile) {
   tmp_.write("a.glsl", "void mainImage(out vec4 c, in vec2 f) {\n  c = vec4(nope);\n}\n");
   tmp_.write("image.glsl",

@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "renderer_impl.hpp"
+#include "toyrun/builtin_assets.hpp"
 
 namespace toyrun {
 
@@ -45,10 +46,9 @@ Status Renderer::Impl::init() {
   return {};
 }
 
-void Renderer::Impl::set_uniforms(const Pass& pass, const FrameInput& in) {
+void Renderer::Impl::set_uniforms(const Pass& pass, const FrameInput& in, int width, int height) {
   const Locations& l = pass.program->loc;
-  std::array<float, 3> res = {static_cast<float>(target.width), static_cast<float>(target.height),
-                              1.0f};
+  std::array<float, 3> res = {static_cast<float>(width), static_cast<float>(height), 1.0f};
   if (l.resolution >= 0) gl.Uniform3fv(l.resolution, 1, res.data());
   if (l.time >= 0) gl.Uniform1f(l.time, in.timing.time);
   if (l.channel_time >= 0) gl.Uniform1fv(l.channel_time, 4, in.channel_time.data());
@@ -65,9 +65,10 @@ void Renderer::Impl::set_uniforms(const Pass& pass, const FrameInput& in) {
     float r[kChannelCount * 3] = {};
     for (int i = 0; i < kChannelCount; ++i) {
       if (pass.inputs[i]) std::copy_n(pass.inputs[i]->resolution.data(), 3, r + i * 3);
-      if (pass.buffer_inputs[i] >= 0) {
-        r[i * 3] = static_cast<float>(target.width);
-        r[i * 3 + 1] = static_cast<float>(target.height);
+      if (int b = pass.buffer_inputs[i]; b >= 0) {
+        bool cube = passes[b].targets->cube;
+        r[i * 3] = static_cast<float>(cube ? kCubePassSize : target.width);
+        r[i * 3 + 1] = static_cast<float>(cube ? kCubePassSize : target.height);
         r[i * 3 + 2] = 1.0f;
       }
     }
@@ -151,7 +152,7 @@ Result<CompileReport> Renderer::load(const Scene& scene) {
       }
       if (spec.type == ChannelType::kBuffer) {
         int b = scene.pass_index(spec.source);
-        if (b < 0 || scene.passes[b].kind != PassKind::kBuffer) {
+        if (b < 0 || scene.passes[b].kind == PassKind::kImage) {
           return make_error(ErrorKind::kInput,
                             spec.origin + ": '" + spec.source + "' is not a buffer pass");
         }
@@ -170,6 +171,7 @@ Result<CompileReport> Renderer::load(const Scene& scene) {
                                s.filter == Filter::kNearest ? GL_NEAREST : GL_LINEAR);
         m.gl.SamplerParameteri(id, GL_TEXTURE_WRAP_S, wrap);
         m.gl.SamplerParameteri(id, GL_TEXTURE_WRAP_T, wrap);
+        m.gl.SamplerParameteri(id, GL_TEXTURE_WRAP_R, wrap);
         continue;
       }
       auto tex = m.texture_for(spec);
@@ -188,10 +190,12 @@ Result<CompileReport> Renderer::load(const Scene& scene) {
     report.usage.mouse |= u.mouse;
     report.usage.date |= u.date;
     report.usage.channel_time |= u.channel_time;
-    report.usage.stateful |= pass.kind == PassKind::kBuffer;
+    report.usage.stateful |= pass.kind != PassKind::kImage;
   }
   for (Pass& pass : passes) {
-    if (pass.kind == PassKind::kBuffer) pass.targets.emplace();
+    if (pass.kind == PassKind::kImage) continue;
+    pass.targets.emplace();
+    pass.targets->cube = pass.kind == PassKind::kCubeMap;
   }
   m.passes = std::move(passes);
   m.usage = report.usage;
@@ -254,9 +258,9 @@ void Renderer::Impl::bind_inputs(Pass& pass) {
       // A buffer that already ran this frame shows this frame; itself or a later one, the last.
       BufferTargets& t = *passes[b].targets;
       GLuint tex = t.textures[t.current].get();
-      gl.BindTexture(GL_TEXTURE_2D, tex);
+      gl.BindTexture(t.target(), tex);
       if (pass.buffer_filters[i] == Filter::kMipmap && t.mipmaps_stale) {
-        gl.GenerateMipmap(GL_TEXTURE_2D);  // only when some reader samples it with mipmaps
+        gl.GenerateMipmap(t.target());  // only when some reader samples it with mipmaps
         t.mipmaps_stale = false;
       }
       gl.BindSampler(i, pass.samplers[i].get());
@@ -271,28 +275,62 @@ void Renderer::Impl::bind_inputs(Pass& pass) {
   }
 }
 
+// Cube A: each face is drawn with the rays through its texels (the direction of texel (s, t) of
+// face f is cube_face_direction(f, 2s - 1, 2t - 1): GL's cube-map rules, so that sampling the
+// result in a direction finds the texel drawn for it).
+void Renderer::Impl::draw_cube_faces(Pass& pass, const FrameInput& in) {
+  BufferTargets& t = *pass.targets;
+  set_uniforms(pass, in, kCubePassSize, kCubePassSize);
+  gl.Viewport(0, 0, kCubePassSize, kCubePassSize);
+  for (int face = 0; face < 6; ++face) {
+    gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0,
+                            GL_TEXTURE_CUBE_MAP_POSITIVE_X + face, t.textures[1 - t.current].get(),
+                            0);
+    std::array<float, 3> forward = cube_face_direction(face, 0, 0);
+    std::array<float, 3> s_axis = cube_face_direction(face, 1, 0);
+    std::array<float, 3> t_axis = cube_face_direction(face, 0, 1);
+    float axes[9];
+    for (int c = 0; c < 3; ++c) {
+      axes[c] = forward[c];
+      axes[3 + c] = s_axis[c] - forward[c];
+      axes[6 + c] = t_axis[c] - forward[c];
+    }
+    if (pass.program->loc.cube_face >= 0) gl.Uniform3fv(pass.program->loc.cube_face, 3, axes);
+    gl.DrawArrays(GL_TRIANGLES, 0, 3);
+  }
+  gl.Viewport(0, 0, target.width, target.height);
+}
+
 Status Renderer::Impl::allocate_buffers() {
   for (Pass& pass : passes) {
     if (!pass.targets) continue;
     BufferTargets& t = *pass.targets;
+    const int w = t.cube ? kCubePassSize : target.width, h = t.cube ? kCubePassSize : target.height;
     for (int k = 0; k < 2; ++k) {
       t.textures[k] = make_texture(gl);
-      gl.BindTexture(GL_TEXTURE_2D, t.textures[k].get());
-      gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, target.width, target.height, 0, GL_RGBA, GL_FLOAT,
-                    nullptr);
-      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+      gl.BindTexture(t.target(), t.textures[k].get());
+      for (int face = 0; face < (t.cube ? 6 : 1); ++face) {
+        GLenum image = t.cube ? GL_TEXTURE_CUBE_MAP_POSITIVE_X + face : GL_TEXTURE_2D;
+        gl.TexImage2D(image, 0, t.cube ? GL_RGBA16F : GL_RGBA32F, w, h, 0, GL_RGBA, GL_FLOAT,
+                      nullptr);
+      }
+      gl.TexParameteri(t.target(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+      gl.TexParameteri(t.target(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
       t.framebuffers[k] = make_framebuffer(gl);
       gl.BindFramebuffer(GL_FRAMEBUFFER, t.framebuffers[k].get());
-      gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D,
-                              t.textures[k].get(), 0);
-      if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-        return make_error(ErrorKind::kRender, "cannot render into an RGBA32F buffer of " +
-                                                  std::to_string(target.width) + "x" +
-                                                  std::to_string(target.height));
+      for (int face = 0; face < (t.cube ? 6 : 1); ++face) {
+        GLenum image = t.cube ? GL_TEXTURE_CUBE_MAP_POSITIVE_X + face : GL_TEXTURE_2D;
+        gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, image, t.textures[k].get(),
+                                0);
+        if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+          return make_error(ErrorKind::kRender,
+                            std::string("cannot render into an ") +
+                                (t.cube ? "RGBA16F cube map" : "RGBA32F buffer") + " of " +
+                                std::to_string(w) + "x" + std::to_string(h));
+        }
+        gl.ClearColor(0, 0, 0, 0);  // frame 0 reads zeros
+        gl.Clear(GL_COLOR_BUFFER_BIT);
       }
-      gl.ClearColor(0, 0, 0, 0);  // frame 0 reads zeros
-      gl.Clear(GL_COLOR_BUFFER_BIT);
     }
     t.current = 0;
     t.mipmaps_stale = true;
@@ -318,9 +356,13 @@ Status Renderer::draw(const FrameInput& input, double timeout_s) {
       m.gl.BindFramebuffer(GL_FRAMEBUFFER, m.fbo.get());
     }
     m.gl.UseProgram(pass.program->handle.get());
-    m.set_uniforms(pass, input);
     m.bind_inputs(pass);
-    m.gl.DrawArrays(GL_TRIANGLES, 0, 3);
+    if (pass.kind == PassKind::kCubeMap) {
+      m.draw_cube_faces(pass, input);
+    } else {
+      m.set_uniforms(pass, input, m.target.width, m.target.height);
+      m.gl.DrawArrays(GL_TRIANGLES, 0, 3);
+    }
     if (pass.targets) {  // this frame's output becomes what later passes (and next frame) read
       pass.targets->current = 1 - pass.targets->current;
       pass.targets->mipmaps_stale = true;

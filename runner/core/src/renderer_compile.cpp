@@ -39,7 +39,7 @@ ShaderUsage usage_from_uniforms(std::vector<std::string> names) {
 Result<std::shared_ptr<Program>> Renderer::Impl::compile(const PassDesc& pass, const Scene& scene) {
   PreludeOptions opt;
   opt.pass = pass.kind;
-  for (int i = 0; i < kChannelCount; ++i) opt.channel_types[i] = pass.channels[i].type;
+  opt.channel_types = scene.sampler_types(pass);
   opt.defines = scene.defines;
   const LoadedSource* common = scene.common ? &*scene.common : nullptr;
   WrappedSource wrapped = wrap_source(pass.source, common, opt);
@@ -136,6 +136,7 @@ Result<std::shared_ptr<Program>> Renderer::Impl::compile(const PassDesc& pass, c
   l.time_delta = loc("iTimeDelta");
   l.frame_rate = loc("iFrameRate");
   l.frag_offset = loc("toyrun_FragOffset");
+  l.cube_face = loc("toyrun_CubeFace");
   gl.UseProgram(p);
   for (int i = 0; i < kChannelCount; ++i) {
     l.channel[i] = loc(("iChannel" + std::to_string(i)).c_str());

@@ -30,7 +30,8 @@ struct Texture {
 
 struct Locations {
   GLint resolution = -1, time = -1, channel_time = -1, mouse = -1, date = -1, sample_rate = -1,
-        channel_resolution = -1, frame = -1, time_delta = -1, frame_rate = -1, frag_offset = -1;
+        channel_resolution = -1, frame = -1, time_delta = -1, frame_rate = -1, frag_offset = -1,
+        cube_face = -1;
   std::array<GLint, kChannelCount> channel{-1, -1, -1, -1};
 };
 
@@ -49,7 +50,11 @@ struct BufferTargets {
   std::array<GlHandle, 2> textures, framebuffers;
   int current = 0;
   bool mipmaps_stale = true;
+  bool cube = false;  // Cube A: two RGBA16F cube maps of kCubePassSize, drawn face by face
+  GLenum target() const { return cube ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_2D; }
 };
+
+inline constexpr int kCubePassSize = 1024;  // the site's Cube A faces
 
 struct Pass {
   PassKind kind = PassKind::kImage;
@@ -88,7 +93,8 @@ struct Renderer::Impl {
   Result<std::shared_ptr<Program>> compile(const PassDesc& pass, const Scene& scene);
   Result<std::shared_ptr<Texture>> texture_for(const ChannelSpec& spec);
   std::shared_ptr<Texture> upload(const ChannelData& data, const Sampler& sampler);
-  void set_uniforms(const Pass& pass, const FrameInput& in);
+  void set_uniforms(const Pass& pass, const FrameInput& in, int width, int height);
+  void draw_cube_faces(Pass& pass, const FrameInput& in);
 };
 
 }  // namespace toyrun

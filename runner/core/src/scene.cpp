@@ -25,6 +25,19 @@ int Scene::pass_index(const std::string& name) const {
   return -1;
 }
 
+std::array<ChannelType, kChannelCount> Scene::sampler_types(const PassDesc& pass) const {
+  std::array<ChannelType, kChannelCount> types{};
+  for (int i = 0; i < kChannelCount; ++i) {
+    const ChannelSpec& spec = pass.channels[i];
+    types[i] = spec.type;
+    if (spec.type == ChannelType::kBuffer) {
+      int b = pass_index(spec.source);
+      if (b >= 0 && passes[b].kind == PassKind::kCubeMap) types[i] = ChannelType::kCubeMap;
+    }
+  }
+  return types;
+}
+
 namespace {
 
 inline constexpr int kMaxBuffers = 4;

@@ -59,16 +59,21 @@ class JsonLoader {
     }
     // Buffers are named by their output id; collect them first so inputs can refer to them.
     std::array<int, 4> buffer_pass{-1, -1, -1, -1};
+    cube_id_ = json();  // the Cube A pass's output id, which its readers name
     for (size_t i = 0; i < passes->size(); ++i) {
       const json& p = (*passes)[i];
       if (str(p, "type") == "buffer" && p.contains("outputs") && !p["outputs"].empty()) {
         int b = buffer_index(p["outputs"][0].value("id", json()));
         if (b >= 0) buffer_pass[b] = static_cast<int>(i);
       }
+      if (str(p, "type") == "cubemap" && p.contains("outputs") && !p["outputs"].empty()) {
+        cube_id_ = p["outputs"][0].value("id", json());
+      }
     }
     Scene scene;
     std::optional<PassDesc> image;
     std::array<std::optional<PassDesc>, 4> buffers;
+    std::optional<PassDesc> cube;
     for (size_t i = 0; i < passes->size(); ++i) {
       const json& p = (*passes)[i];
       std::string type = str(p, "type");
@@ -85,10 +90,13 @@ class JsonLoader {
                                   "the Sound pass is not run (toyrun renders images)", "toyrun"});
         continue;
       }
-      if (type == "cubemap") return fail("Cube A passes are not supported yet");
-      if (type != "image" && type != "buffer") return fail("unknown pass type '" + type + "'");
+      if (type != "image" && type != "buffer" && type != "cubemap") {
+        return fail("unknown pass type '" + type + "'");
+      }
       PassDesc pass;
-      pass.kind = type == "image" ? PassKind::kImage : PassKind::kBuffer;
+      pass.kind = type == "image"     ? PassKind::kImage
+                  : type == "cubemap" ? PassKind::kCubeMap
+                                      : PassKind::kBuffer;
       pass.source = std::move(loaded).value();
       int b = -1;
       if (pass.kind == PassKind::kBuffer) {
@@ -96,7 +104,7 @@ class JsonLoader {
         if (b < 0) return fail("buffer pass '" + name + "' has no output id 257-260");
         pass.name = std::string("Buffer ") + static_cast<char>('A' + b);
       } else {
-        pass.name = "Image";
+        pass.name = pass.kind == PassKind::kImage ? "Image" : "Cube A";
       }
       if (p.contains("inputs")) {
         for (const json& input : p["inputs"]) {
@@ -105,6 +113,8 @@ class JsonLoader {
       }
       if (pass.kind == PassKind::kImage) {
         image = std::move(pass);
+      } else if (pass.kind == PassKind::kCubeMap) {
+        cube = std::move(pass);
       } else {
         buffers[b] = std::move(pass);
       }
@@ -113,9 +123,10 @@ class JsonLoader {
     for (int i = 0; i < kChannelCount; ++i) {
       if (options_.channel_overrides[i]) image->channels[i] = *options_.channel_overrides[i];
     }
-    for (auto& b : buffers) {
+    for (auto& b : buffers) {  // the site's order: A, B, C, D, Cube A, Image
       if (b) scene.passes.push_back(std::move(*b));
     }
+    if (cube) scene.passes.push_back(std::move(*cube));
     scene.passes.push_back(std::move(*image));
     scene.defines = options_.defines;
     return scene;
@@ -143,6 +154,9 @@ class JsonLoader {
     } else if (ctype == "keyboard") {
       spec.type = ChannelType::kKeyboard;
       spec.source = "keyboard";
+    } else if (ctype == "cubemap" && !cube_id_.is_null() && input.value("id", json()) == cube_id_) {
+      spec.type = ChannelType::kBuffer;  // the Cube A pass
+      spec.source = "Cube A";
     } else if (ctype == "texture" || ctype == "cubemap") {
       spec.type = ctype == "cubemap" ? ChannelType::kCubeMap : ChannelType::kTexture2D;
       auto found = find_media(src, spec.type);
@@ -190,6 +204,7 @@ class JsonLoader {
 
   std::string path_;
   fs::path dir_;
+  json cube_id_;
   const SceneOptions& options_;
 };
 

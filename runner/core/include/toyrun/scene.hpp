@@ -1,5 +1,5 @@
-// A scene: the passes of one shader (the Image pass now; Buffers A-D, Common and Cube A use the
-// same structure), its -D defines and its channel configuration.
+// A scene: the passes of one shader (Buffers A-D, Cube A, Image), the Common code pasted before
+// each, its -D defines and each pass's channel configuration.
 #pragma once
 
 #include <array>
@@ -30,6 +30,8 @@ struct Scene {
   std::vector<std::string> source_files() const;
   // The index of the pass called `name`, or -1.
   int pass_index(const std::string& name) const;
+  // How `pass` declares iChannel0..3: a channel reading the Cube A pass is a cube map.
+  std::array<ChannelType, kChannelCount> sampler_types(const PassDesc& pass) const;
 };
 
 struct SceneOptions {
@@ -45,7 +47,7 @@ struct SceneOptions {
 Result<Scene> load_scene(const std::string& path, const SceneOptions& options = {});
 
 // The site's JSON export ({"Shader": {"renderpass": [...]}}) or its save format (a top-level
-// array of passes): Image, Buffers A-D and Common. Media inputs ("/media/a/<hash>.png") are
+// array of passes): Image, Buffers A-D, Cube A and Common. Media inputs ("/media/a/<hash>.png") are
 // looked up beside the JSON file (as media/a/<hash>.png or <hash>.png); --channelN overrides
 // apply to the Image pass.
 Result<Scene> load_shadertoy_json(const std::string& path, const SceneOptions& options = {});
