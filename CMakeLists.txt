@@ -42,6 +42,7 @@ if(TOYRUN_BUILD_TESTS)
 endif()
 
 add_subdirectory(runner/core)
+add_subdirectory(runner/harness)
 add_subdirectory(runner/cli)
 if(TOYRUN_BUILD_VIEWER)
   add_subdirectory(runner/viewer)

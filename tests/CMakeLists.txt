@@ -2,18 +2,17 @@
 # CLI tests (label cli; also gl, since they render): the toyrun binary's exit codes and output.
 add_library(test_support STATIC support/test_support.cpp)
 target_include_directories(test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_link_libraries(test_support PUBLIC toyrun_core GTest::gtest nlohmann_json::nlohmann_json)
+target_link_libraries(test_support PUBLIC toyrun_harness toyrun_core GTest::gtest nlohmann_json::nlohmann_json)
 target_compile_definitions(test_support PUBLIC
   TOYRUN_BINARY="$<TARGET_FILE:toyrun>"
   TOYRUN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-file(GLOB gl_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gl/*_test.cpp)
-add_executable(gl_tests ${gl_tests})
+add_executable(gl_tests gl/channels_test.cpp gl/course_scenes_test.cpp gl/multipass_test.cpp
+                        gl/semantics_test.cpp)
 target_link_libraries(gl_tests PRIVATE test_support GTest::gtest_main)
 toyrun_discover_tests(gl_tests LABELS gl TIMEOUT 120)
 
-file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
-add_executable(cli_tests ${cli_tests})
+add_executable(cli_tests cli/render_cli_test.cpp)
 target_link_libraries(cli_tests PRIVATE test_support GTest::gtest_main)
 add_dependencies(cli_tests toyrun)
 toyrun_discover_tests(cli_tests LABELS cli gl TIMEOUT 120)

@@ -1,6 +1,17 @@
-file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_executable(toyrun ${cli_sources})
-target_link_libraries(toyrun PRIVATE toyrun_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+# The command line: one file per subcommand, each a thin layer over the core and the harness.
+add_executable(toyrun
+  cli_common.cpp
+  cmd_bench.cpp
+  cmd_compare.cpp
+  cmd_info.cpp
+  cmd_render.cpp
+  cmd_stress.cpp
+  cmd_test.cpp
+  cmd_validate.cpp
+  cmd_view.cpp
+  main.cpp)
+target_link_libraries(toyrun PRIVATE toyrun_harness toyrun_core CLI11::CLI11
+                                     nlohmann_json::nlohmann_json)
 target_compile_definitions(toyrun PRIVATE TOYRUN_VERSION_STRING="${PROJECT_VERSION}")
 if(TOYRUN_BUILD_VIEWER)
   target_link_libraries(toyrun PRIVATE toyrun_viewer)

@@ -5,6 +5,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <mutex>
+
+#include "toyrun/watchdog.hpp"
 
 namespace toyrun::cli {
 
@@ -27,13 +30,62 @@ void add_scene_flags(CLI::App& app, SceneFlags& flags, bool with_size) {
   }
 }
 
-Result<std::pair<int, int>> parse_size(const std::string& text) {
-  int w = 0, h = 0;
-  char extra = 0;
-  if (std::sscanf(text.c_str(), "%dx%d%c", &w, &h, &extra) != 2 || w < 1 || h < 1) {
-    return make_error(ErrorKind::kUsage, "--size " + text + ": expected WxH, e.g. 800x450");
-  }
-  return std::pair{w, h};
+namespace {
+std::mutex& before_exit_mutex() {
+  static std::mutex m;
+  return m;
+}
+std::function<void()>& before_exit() {
+  static std::function<void()> f;
+  return f;
+}
+}  // namespace
+
+void set_before_timeout_exit(std::function<void()> f) {
+  std::lock_guard<std::mutex> lock(before_exit_mutex());
+  before_exit() = std::move(f);
+}
+
+void install_timeout_exit() {
+  set_timeout_handler([](const TimeoutEvent& e) {
+    std::fprintf(stderr, "error: %s (--timeout); stopped\n", e.message.c_str());
+    std::fflush(stderr);
+    {
+      std::lock_guard<std::mutex> lock(before_exit_mutex());
+      if (before_exit()) before_exit()();
+    }
+    std::fflush(nullptr);
+    _exit(static_cast<int>(ExitCode::kTimeout));
+  });
+}
+
+Error flag_error(Error error, const std::string& flag) {
+  error.message = flag + " " + error.message;
+  return error;
+}
+
+Result<RenderSpec> resolve_spec(const std::string& shader, const SceneFlags& flags) {
+  RenderSpec spec;
+  spec.shader = shader;
+  auto scene = resolve_scene_options(flags);
+  if (!scene) return std::move(scene).error();
+  spec.scene = std::move(scene).value();
+  auto backend = from_flag(parse_backend(flags.backend), "--backend");
+  if (!backend) return std::move(backend).error();
+  spec.context.backend = *backend;
+  auto size = from_flag(parse_size(flags.size), "--size");
+  if (!size) return std::move(size).error();
+  spec.target.width = size->first;
+  spec.target.height = size->second;
+  return spec;
+}
+
+Result<OpenedSpec> open_spec(const RenderSpec& spec) {
+  auto scene = load_scene(spec.shader, spec.scene);
+  if (!scene) return std::move(scene).error();
+  auto session = Session::open(spec.context);
+  if (!session) return std::move(session).error();
+  return OpenedSpec{std::move(scene).value(), std::move(session).value()};
 }
 
 Result<SceneOptions> resolve_scene_options(const SceneFlags& flags) {

@@ -2,12 +2,14 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "toyrun/render_job.hpp"
 #include "toyrun/result.hpp"
+#include "toyrun/session.hpp"
 
 namespace toyrun::cli {
 
@@ -21,7 +23,26 @@ struct SceneFlags {
 
 void add_scene_flags(CLI::App& app, SceneFlags& flags, bool with_size = true);
 Result<SceneOptions> resolve_scene_options(const SceneFlags& flags);
-Result<std::pair<int, int>> parse_size(const std::string& text);
+
+// A core error names the value; the front end adds the flag it came from:
+// "9x: expected WxH" -> "--size 9x: expected WxH".
+Error flag_error(Error error, const std::string& flag);
+template <typename T>
+Result<T> from_flag(Result<T> result, const std::string& flag) {
+  if (!result) return flag_error(std::move(result).error(), flag);
+  return result;
+}
+
+// The shader and its scene flags (defines, channels, backend, size) as a spec; the frame fields
+// keep their defaults for the subcommand to set.
+Result<RenderSpec> resolve_spec(const std::string& shader, const SceneFlags& flags);
+
+// A spec's scene loaded (first: a missing file costs no GL start-up) and a session to render it.
+struct OpenedSpec {
+  Scene scene;
+  Session session;
+};
+Result<OpenedSpec> open_spec(const RenderSpec& spec);
 
 nlohmann::json to_json(const Diagnostic& d);
 nlohmann::json to_json(const std::vector<Diagnostic>& ds);
@@ -32,6 +53,12 @@ nlohmann::json to_json(const DeviceInfo& d);
 // error goes to stdout as {"ok": false, ...}.
 int report_error(const Error& error, bool json);
 void print_warnings(const std::vector<Diagnostic>& warnings);
+
+// Makes a timeout end the process (exit code 6) with the core's message: a hung GPU frame or
+// driver compile cannot be interrupted in-process. `before_exit`, when set, runs first (the
+// golden runner writes its report so far there).
+void install_timeout_exit();
+void set_before_timeout_exit(std::function<void()> before_exit);
 
 // One subcommand: registers its flags; the callback runs it and stores the exit code.
 using Register = void (*)(CLI::App& app, int& exit_code);

@@ -6,7 +6,7 @@
 #include <memory>
 
 #include "cli_common.hpp"
-#include "toyrun/bench.hpp"
+#include "toyrun/harness/bench.hpp"
 
 namespace toyrun::cli {
 namespace {
@@ -16,6 +16,7 @@ struct BenchFlags {
   std::vector<std::string> sweeps;
   SceneFlags scene;
   int reference_supersample = 1;
+  double time = 0, timeout = kDefaultTimeoutSeconds;
   BenchOptions o;  // the numeric options, filled by CLI11 directly
   bool json = false;
 };
@@ -35,16 +36,14 @@ Result<std::vector<int>> parse_int_list(const std::string& text, const std::stri
 
 Result<BenchOptions> make_options(const BenchFlags& f) {
   BenchOptions o = f.o;
-  o.shader = f.shader;
-  auto scene = resolve_scene_options(f.scene);
-  if (!scene) return std::move(scene).error();
-  o.scene = *scene;
-  auto backend = parse_backend(f.scene.backend);
-  if (!backend) return std::move(backend).error();
-  o.context.backend = *backend;
+  auto spec = resolve_spec(f.shader, f.scene);
+  if (!spec) return std::move(spec).error();
+  o.spec = std::move(spec).value();
+  o.spec.time = f.time;
+  o.spec.timeout_s = f.timeout;
   o.sizes.clear();
   for (const std::string& s : split_top_level(f.sizes.empty() ? f.scene.size : f.sizes)) {
-    auto size = parse_size(s);
+    auto size = from_flag(parse_size(s), f.sizes.empty() ? "--size" : "--sizes");
     if (!size) return std::move(size).error();
     o.sizes.push_back(*size);
   }
@@ -108,7 +107,9 @@ int run(const BenchFlags& f) {
       std::fflush(stderr);
     };
   }
-  auto result = run_bench(*options, progress);
+  auto opened = open_spec(options->spec);
+  if (!opened) return report_error(opened.error(), f.json);
+  auto result = run_bench(opened->session, opened->scene, *options, progress);
   if (!result) return report_error(result.error(), f.json);
   print_warnings(result->warnings);
   if (!f.out.empty()) {
@@ -152,7 +153,7 @@ void register_bench(CLI::App& app, int& exit_code) {
   cmd->add_option("--threshold", f->o.threshold,
                   "A pixel counts in fraction_over when a channel differs by more")
       ->capture_default_str();
-  cmd->add_option("--time", f->o.time, "iTime of the benchmarked frame")->capture_default_str();
+  cmd->add_option("--time", f->time, "iTime of the benchmarked frame")->capture_default_str();
   cmd->add_option("--warmup", f->o.warmup_frames, "Untimed frames per configuration")
       ->capture_default_str();
   cmd->add_option("--budget", f->o.budget_s, "Seconds of timed frames per configuration")
@@ -161,7 +162,7 @@ void register_bench(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--max-repeats", f->o.max_repeats, "At most this many timed frames")
       ->capture_default_str();
-  cmd->add_option("--timeout", f->o.timeout_s, "Seconds a frame may take (0: no limit)")
+  cmd->add_option("--timeout", f->timeout, "Seconds a frame may take (0: no limit)")
       ->capture_default_str();
   cmd->add_option("--out", f->out, "Write PREFIX.csv, PREFIX.json and PREFIX.svg");
   cmd->add_flag("--json", f->json, "Print the full result as JSON");

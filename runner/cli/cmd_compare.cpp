@@ -5,7 +5,7 @@
 #include <memory>
 
 #include "cli_common.hpp"
-#include "toyrun/golden_check.hpp"
+#include "toyrun/harness/golden_check.hpp"
 #include "toyrun/image_io.hpp"
 #include "toyrun/metrics.hpp"
 

@@ -102,13 +102,11 @@ void print_info(const ShaderInfo& info) {
 }
 
 int run(const InfoFlags& f) {
-  auto options = resolve_scene_options(f.scene);
-  if (!options) return report_error(options.error(), f.json);
-  auto backend = parse_backend(f.scene.backend);
-  if (!backend) return report_error(backend.error(), f.json);
-  ContextOptions context;
-  context.backend = *backend;
-  auto info = inspect_shader(f.shader, *options, context);
+  auto spec = resolve_spec(f.shader, f.scene);
+  if (!spec) return report_error(spec.error(), f.json);
+  auto opened = open_spec(*spec);
+  if (!opened) return report_error(opened.error(), f.json);
+  auto info = inspect_shader(opened->session, opened->scene);
   if (!info) return report_error(info.error(), f.json);
   print_warnings(info->warnings);
   if (f.json) {

@@ -21,38 +21,31 @@ struct RenderFlags {
 };
 
 Result<RenderJob> make_job(const RenderFlags& f) {
-  RenderJob job;
-  job.shader = f.shader;
-  job.output = f.output;
-  auto scene = resolve_scene_options(f.scene);
-  if (!scene) return std::move(scene).error();
-  job.scene = *scene;
-  auto backend = parse_backend(f.scene.backend);
-  if (!backend) return std::move(backend).error();
-  job.context.backend = *backend;
-  auto size = parse_size(f.scene.size);
-  if (!size) return std::move(size).error();
-  job.target = {size->first, size->second, f.float_target};
+  auto spec = resolve_spec(f.shader, f.scene);
+  if (!spec) return std::move(spec).error();
+  RenderJob job{std::move(spec).value(), f.output};
+  RenderSpec& s = job.spec;
+  s.target.float_target = f.float_target;
   if (!f.frames.empty()) {
-    auto r = parse_frame_range(f.frames);
+    auto r = from_flag(parse_frame_range(f.frames), "--frames");
     if (!r) return std::move(r).error();
-    job.frames = *r;
+    s.frames = *r;
   }
   if (!(f.fps > 0)) return make_error(ErrorKind::kUsage, "--fps must be positive");
   if (!(f.timeout >= 0)) return make_error(ErrorKind::kUsage, "--timeout must be >= 0");
-  job.frame = f.frame;
-  job.time = f.time;
-  job.fps = f.fps;
-  job.timeout_s = f.timeout;
+  s.frame = f.frame;
+  s.time = f.time;
+  s.fps = f.fps;
+  s.timeout_s = f.timeout;
   if (!f.mouse.empty()) {
-    auto m = parse_mouse(f.mouse);
+    auto m = from_flag(parse_mouse(f.mouse), "--mouse");
     if (!m) return std::move(m).error();
-    job.mouse = *m;
+    s.mouse = *m;
   }
   if (!f.date.empty()) {
-    auto d = parse_date(f.date);
+    auto d = from_flag(parse_date(f.date), "--date");
     if (!d) return std::move(d).error();
-    job.date = *d;
+    s.date = *d;
   }
   return job;
 }
@@ -82,14 +75,14 @@ int run(const RenderFlags& f) {
   if (!job) return report_error(job.error(), f.json);
   bool tty = isatty(STDERR_FILENO) && !f.json;
   ProgressFn progress;
-  if (tty && job->frames && job->frames->count() > 1) {
+  if (tty && job->spec.frames && job->spec.frames->count() > 1) {
     progress = [](int done, int total) {
       std::fprintf(stderr, "\rrendering frame %d/%d", done, total);
       if (done == total) std::fputc('\n', stderr);
       std::fflush(stderr);
     };
   }
-  auto stats = run_render_job(*job, progress);
+  auto stats = render_once(*job, progress);
   if (!stats) return report_error(stats.error(), f.json);
   print_warnings(stats->warnings);
   if (f.stats) print_stats(*stats);

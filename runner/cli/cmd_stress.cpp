@@ -6,7 +6,7 @@
 #include <memory>
 
 #include "cli_common.hpp"
-#include "toyrun/stress.hpp"
+#include "toyrun/harness/stress.hpp"
 
 namespace toyrun::cli {
 namespace {
@@ -15,23 +15,18 @@ struct StressFlags {
   std::string shader, out, times;
   std::vector<std::string> sweeps;
   SceneFlags scene;
+  double time = 0, timeout = kDefaultTimeoutSeconds;
   StressOptions o;
   bool json = false, no_knobs = false;
 };
 
 Result<StressOptions> make_options(StressFlags& f) {
   StressOptions o = f.o;
-  o.shader = f.shader;
-  auto scene = resolve_scene_options(f.scene);
-  if (!scene) return std::move(scene).error();
-  o.scene = *scene;
-  auto backend = parse_backend(f.scene.backend);
-  if (!backend) return std::move(backend).error();
-  o.context.backend = *backend;
-  auto size = parse_size(f.scene.size);
-  if (!size) return std::move(size).error();
-  o.width = size->first;
-  o.height = size->second;
+  auto spec = resolve_spec(f.shader, f.scene);
+  if (!spec) return std::move(spec).error();
+  o.spec = std::move(spec).value();
+  o.spec.time = f.time;
+  o.spec.timeout_s = f.timeout;
   for (const std::string& s : f.sweeps) {
     auto axis = parse_sweep(s);
     if (!axis) return std::move(axis).error();
@@ -92,7 +87,9 @@ int run(StressFlags& f) {
       std::fflush(stderr);
     };
   }
-  auto report = run_stress(*options, progress);
+  auto opened = open_spec(options->spec);
+  if (!opened) return report_error(opened.error(), f.json);
+  auto report = run_stress(opened->session, opened->scene, *options, progress);
   if (tty) std::fprintf(stderr, "\r\033[K");
   if (!report) return report_error(report.error(), f.json);
   print_warnings(report->warnings);
@@ -124,7 +121,7 @@ void register_stress(CLI::App& app, int& exit_code) {
                   "NAME=V1,V2,... coarse to fine (repeatable); default: the shader's #ifndef "
                   "step and epsilon knobs");
   cmd->add_flag("--no-knobs", f->no_knobs, "Do not sweep the shader's knobs");
-  cmd->add_option("--time", f->o.time, "iTime of the checks other than `time`")
+  cmd->add_option("--time", f->time, "iTime of the checks other than `time`")
       ->capture_default_str();
   cmd->add_option("--times", f->times,
                   "iTime values of the time check (default 0,1e2,1e4,1e5,"
@@ -160,7 +157,7 @@ void register_stress(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--large-factor", t.large_factor, "The large render is size x this (capped)")
       ->capture_default_str();
-  cmd->add_option("--timeout", f->o.timeout_s, "Seconds a frame may take (0: no limit)")
+  cmd->add_option("--timeout", f->timeout, "Seconds a frame may take (0: no limit)")
       ->capture_default_str();
   cmd->add_option("--out", f->out, "Folder for report.json and one heatmap PNG per check");
   cmd->add_flag("--json", f->json, "Print the report as JSON");

@@ -3,9 +3,10 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <mutex>
 
 #include "cli_common.hpp"
-#include "toyrun/golden.hpp"
+#include "toyrun/harness/golden.hpp"
 #include "toyrun/image_io.hpp"
 
 namespace toyrun::cli {
@@ -14,9 +15,32 @@ namespace {
 struct TestFlags {
   std::vector<std::string> paths;
   std::vector<std::string> filters, cases;
+  std::optional<double> timeout;
   std::string shard, artifacts = "artifacts/golden", json, junit, require_renderer;
   bool update = false, list = false, quiet = false;
 };
+
+struct PartialRun {
+  std::mutex mutex;
+  SuiteReport report;  // the cases finished so far
+  std::string running, running_backend;
+};
+
+// Writes the --json and --junit files; 0 or the exit code of a write error.
+int write_reports(const SuiteReport& run, const TestFlags& f) {
+  int code = 0;
+  if (!f.json.empty()) {
+    if (Status s = write_file_atomic(f.json, report_json(run)); !s) {
+      code = report_error(s.error(), false);
+    }
+  }
+  if (!f.junit.empty()) {
+    if (Status s = write_file_atomic(f.junit, junit_xml(run)); !s) {
+      code = report_error(s.error(), false);
+    }
+  }
+  return code;
+}
 
 void print_case(const CaseReport& c, bool quiet) {
   if (c.result == CaseResult::kPass && quiet) return;
@@ -51,6 +75,7 @@ int run(const TestFlags& f) {
       continue;
     }
     for (GoldenCase& c : manifest->cases) {
+      if (f.timeout) c.spec.timeout_s = *f.timeout;
       if (is_selected(c, selection)) cases.push_back(std::move(c));
     }
   }
@@ -68,22 +93,41 @@ int run(const TestFlags& f) {
   options.require_renderer = f.require_renderer;
   options.version = TOYRUN_VERSION_STRING;
   const bool quiet = f.quiet;
-  options.on_case = [quiet](const CaseReport& c) { print_case(c, quiet); };
-  SuiteReport run = run_golden_suite(cases, options);
+  // A case that hangs ends the process (a GPU frame cannot be interrupted), but only after the
+  // reports hold every finished case and the hung one as an error.
+  PartialRun partial;
+  partial.report.manifest_errors = suite.manifest_errors;
+  options.on_case_start = [&partial](const GoldenCase& c) {
+    std::lock_guard<std::mutex> lock(partial.mutex);
+    partial.running = c.name;
+    partial.running_backend = to_string(c.spec.context.backend);
+  };
+  options.on_case = [quiet, &partial](const CaseReport& c) {
+    print_case(c, quiet);
+    std::lock_guard<std::mutex> lock(partial.mutex);
+    partial.report.cases.push_back(c);
+    partial.running.clear();
+  };
+  set_before_timeout_exit([&partial, &f] {
+    std::lock_guard<std::mutex> lock(partial.mutex);
+    SuiteReport run = partial.report;
+    if (!partial.running.empty()) {
+      CaseReport hung;
+      hung.name = partial.running;
+      hung.backend = partial.running_backend;
+      hung.result = CaseResult::kError;
+      hung.messages.push_back("timeout: the case did not finish within its time limit");
+      run.cases.push_back(hung);
+    }
+    write_reports(run, f);
+  });
+  SessionPool sessions;
+  SuiteReport run = run_golden_suite(sessions, cases, options);
+  set_before_timeout_exit({});
   run.manifest_errors = suite.manifest_errors;
   std::cerr << "\n" << summary_table(run);
-  int code = run.exit_code();
-  if (!f.json.empty()) {
-    if (Status s = write_file_atomic(f.json, report_json(run)); !s) {
-      code = report_error(s.error(), false);
-    }
-  }
-  if (!f.junit.empty()) {
-    if (Status s = write_file_atomic(f.junit, junit_xml(run)); !s) {
-      code = report_error(s.error(), false);
-    }
-  }
-  return code;
+  const int code = write_reports(run, f);
+  return code == 0 ? run.exit_code() : code;
 }
 
 }  // namespace
@@ -109,6 +153,9 @@ void register_test(CLI::App& app, int& exit_code) {
   cmd->add_option("--junit", flags->junit, "Write a JUnit XML report to this file");
   cmd->add_option("--require-renderer", flags->require_renderer,
                   "Fail the cases unless GL_RENDERER contains this (e.g. softpipe)");
+  cmd->add_option("--timeout", flags->timeout,
+                  "Seconds each case's frame may take, instead of the manifests' (0: no limit)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_flag("-q,--quiet", flags->quiet, "Print only cases that did not pass");
   cmd->callback([flags, &exit_code] { exit_code = run(*flags); });
 }

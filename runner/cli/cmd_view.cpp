@@ -22,9 +22,9 @@ struct ViewFlags {
 int run(ViewFlags& f) {
   auto scene = resolve_scene_options(f.scene);
   if (!scene) return report_error(scene.error(), false);
-  auto backend = parse_backend(f.scene.backend);
+  auto backend = from_flag(parse_backend(f.scene.backend), "--backend");
   if (!backend) return report_error(backend.error(), false);
-  auto size = parse_size(f.scene.size);
+  auto size = from_flag(parse_size(f.scene.size), "--size");
   if (!size) return report_error(size.error(), false);
   if (!(f.options.scale > 0)) {
     return report_error(make_error(ErrorKind::kUsage, "--scale must be positive"), false);

@@ -9,6 +9,7 @@ int main(int argc, char** argv) {
   CLI::App app{"toyrun: render, view and test Shadertoy-style GLSL shaders without a browser"};
   app.set_version_flag("--version", "toyrun " TOYRUN_VERSION_STRING);
   app.require_subcommand(1);
+  toyrun::cli::install_timeout_exit();
   int exit_code = 0;
   toyrun::cli::register_render(app, exit_code);
   toyrun::cli::register_validate(app, exit_code);

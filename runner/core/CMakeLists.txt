@@ -1,9 +1,34 @@
-# The render core: one static library every front end links. Sources are globbed so that each
-# module is one .cpp (+ its _test.cpp beside it) with no list to edit.
-file(GLOB core_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-list(FILTER core_sources EXCLUDE REGEX "_test\\.cpp$")
-
-add_library(toyrun_core STATIC ${core_sources})
+# The render core: sources and directives, prelude, validation and diagnostics, scenes and passes,
+# inputs, contexts, the renderer, image I/O and metrics. It knows no command line, manifest or
+# report. Every module is one .cpp (+ its _test.cpp beside it when it needs no GL).
+add_library(toyrun_core STATIC
+  src/builtin_assets.cpp
+  src/channel.cpp
+  src/channel_loader.cpp
+  src/context.cpp
+  src/diagnostics.cpp
+  src/egl_context.cpp
+  src/gl_api.cpp
+  src/image.cpp
+  src/image_io.cpp
+  src/knobs.cpp
+  src/metrics.cpp
+  src/mipmap.cpp
+  src/osmesa_context.cpp
+  src/prelude.cpp
+  src/render_job.cpp
+  src/renderer.cpp
+  src/renderer_compile.cpp
+  src/renderer_textures.cpp
+  src/result.cpp
+  src/scene.cpp
+  src/scene_json.cpp
+  src/session.cpp
+  src/shader_info.cpp
+  src/source.cpp
+  src/uniforms.cpp
+  src/validate.cpp
+  src/watchdog.cpp)
 target_include_directories(toyrun_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                        PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_definitions(toyrun_core PRIVATE TOYRUN_VERSION="${PROJECT_VERSION}")
@@ -22,8 +47,19 @@ set_target_properties(toyrun_oiio PROPERTIES PREFIX "lib" OUTPUT_NAME toyrun_oii
 add_dependencies(toyrun_core toyrun_oiio)
 
 if(TOYRUN_BUILD_TESTS)
-  file(GLOB core_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*_test.cpp)
-  add_executable(core_tests ${core_tests})
+  add_executable(core_tests
+    src/channel_test.cpp
+    src/diagnostics_test.cpp
+    src/image_io_test.cpp
+    src/image_test.cpp
+    src/knobs_test.cpp
+    src/metrics_test.cpp
+    src/mipmap_test.cpp
+    src/prelude_test.cpp
+    src/result_test.cpp
+    src/source_test.cpp
+    src/uniforms_test.cpp
+    src/validate_test.cpp)
   target_include_directories(core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_link_libraries(core_tests PRIVATE toyrun_core GTest::gtest GTest::gtest_main
                                            nlohmann_json::nlohmann_json)

@@ -11,6 +11,7 @@
 
 #include "event_log.hpp"
 #include "scene_session.hpp"
+#include "toyrun/clock.hpp"
 #include "toyrun/image_io.hpp"
 #include "toyrun_viewer/controls.hpp"
 #include "toyrun_viewer/file_watcher.hpp"
@@ -19,7 +20,6 @@
 namespace toyrun::viewer {
 namespace {
 
-using Clock = std::chrono::steady_clock;
 // How long the loop sleeps in glfwWaitEventsTimeout when nothing needs drawing: the latency of
 // noticing a saved file while idle (inotify cannot wake GLFW's wait itself).
 constexpr double kIdleWaitSeconds = 0.05;

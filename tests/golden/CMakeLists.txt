@@ -49,17 +49,17 @@ add_test(NAME golden/softpipe
 set_tests_properties(golden/softpipe PROPERTIES LABELS "golden;gl" TIMEOUT 300
                      ENVIRONMENT "GALLIUM_DRIVER=softpipe")
 
-# softpipe at full size takes about 8 s a frame: one time and one backend of each scene.
+# softpipe at full size takes about 8 s a frame (more on a loaded machine, past the manifests'
+# 10 s limit): one time and one backend of each scene, with a longer limit.
 add_test(NAME golden/softpipe_800x450
          COMMAND toyrun test ${CMAKE_CURRENT_SOURCE_DIR}/course.golden.json
-                 --filter "*/800x450/t0/egl" --require-renderer softpipe -q
+                 --filter "*/800x450/t0/egl" --require-renderer softpipe -q --timeout 120
                  --artifacts ${CMAKE_BINARY_DIR}/artifacts/golden-softpipe
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(golden/softpipe_800x450 PROPERTIES LABELS "golden;gl" TIMEOUT 300
                      ENVIRONMENT "GALLIUM_DRIVER=softpipe")
 
-file(GLOB golden_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-add_executable(golden_tests ${golden_test_sources})
+add_executable(golden_tests bad_input_test.cpp mutation_test.cpp)
 target_link_libraries(golden_tests PRIVATE test_support GTest::gtest_main)
 add_dependencies(golden_tests toyrun)
 toyrun_discover_tests(golden_tests LABELS golden gl TIMEOUT 300)

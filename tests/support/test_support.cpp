@@ -31,18 +31,13 @@ GlFixture make_gl(Backend backend) {
   GlFixture f;
   ContextOptions options;
   options.backend = backend;
-  auto ctx = create_context(options);
-  if (!ctx) {
-    f.error = ctx.error().format();
+  auto session = Session::open(options);
+  if (!session) {
+    f.error = session.error().format();
     return f;
   }
-  f.context = std::move(ctx).value();
-  auto r = Renderer::create(*f.context);
-  if (!r) {
-    f.error = r.error().format();
-    return f;
-  }
-  f.renderer = std::move(r).value();
+  f.session.emplace(std::move(session).value());
+  f.renderer = &f.session->renderer();
   return f;
 }
 

@@ -2,12 +2,14 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "toyrun/gl_context.hpp"
 #include "toyrun/image.hpp"
 #include "toyrun/render_job.hpp"
 #include "toyrun/renderer.hpp"
+#include "toyrun/session.hpp"
 
 namespace toyrun::testing {
 
@@ -24,11 +26,11 @@ class TempDir {
   std::string path_;
 };
 
-// A context and renderer for one test. Skips nothing: a missing backend fails the test.
+// A session for one test. Skips nothing: a missing backend fails the test.
 struct GlFixture {
-  std::unique_ptr<GlContext> context;
-  std::unique_ptr<Renderer> renderer;
-  std::string error;  // set when creation failed
+  std::optional<Session> session;
+  Renderer* renderer = nullptr;  // the session's; null when creation failed
+  std::string error;             // set when creation failed
 };
 GlFixture make_gl(Backend backend = Backend::kEgl);
 

@@ -7,7 +7,7 @@ const char* to_string(Backend backend) { return backend == Backend::kEgl ? "egl"
 Result<Backend> parse_backend(const std::string& name) {
   if (name == "egl") return Backend::kEgl;
   if (name == "osmesa") return Backend::kOsmesa;
-  return make_error(ErrorKind::kUsage, "--backend " + name + ": expected egl or osmesa");
+  return make_error(ErrorKind::kUsage, name + ": expected egl or osmesa");
 }
 
 Result<std::unique_ptr<GlContext>> create_context(const ContextOptions& options) {

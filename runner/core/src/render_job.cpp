@@ -6,16 +6,11 @@
 #include <fstream>
 #include <iterator>
 
+#include "toyrun/clock.hpp"
 #include "toyrun/image_io.hpp"
-#include "toyrun/session.hpp"
 
 namespace toyrun {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
 
 Date advance(Date d, double seconds) {
   d.seconds = static_cast<float>(static_cast<double>(d.seconds) + seconds);
@@ -36,8 +31,16 @@ Result<FrameRange> parse_frame_range(const std::string& text) {
       (std::sscanf(text.c_str(), "%d%c", &r.first, &extra) == 1 && (r.last = r.first, true))) {
     if (r.first >= 0 && r.last >= r.first) return r;
   }
-  return make_error(ErrorKind::kUsage,
-                    "--frames " + text + ": expected N or FIRST:LAST with 0 <= FIRST <= LAST");
+  return make_error(ErrorKind::kUsage, text + ": expected N or FIRST:LAST with 0 <= FIRST <= LAST");
+}
+
+Result<std::pair<int, int>> parse_size(const std::string& text) {
+  int w = 0, h = 0;
+  char extra = 0;
+  if (std::sscanf(text.c_str(), "%dx%d%c", &w, &h, &extra) != 2 || w < 1 || h < 1) {
+    return make_error(ErrorKind::kUsage, text + ": expected WxH, e.g. 800x450");
+  }
+  return std::pair{w, h};
 }
 
 bool has_frame_conversion(const std::string& pattern) {
@@ -83,7 +86,7 @@ Result<std::string> format_frame_path(const std::string& pattern, int frame) {
   return out;
 }
 
-FrameInput frame_input(const RenderJob& job, std::optional<int> frame_index) {
+FrameInput frame_input(const RenderSpec& job, std::optional<int> frame_index) {
   FrameInput in;
   std::optional<int> frame = frame_index ? frame_index : job.frame;
   std::optional<double> time = frame_index ? std::nullopt : job.time;
@@ -93,50 +96,42 @@ FrameInput frame_input(const RenderJob& job, std::optional<int> frame_index) {
   return in;
 }
 
-Result<RenderStats> run_render_job(const RenderJob& job, const ProgressFn& progress) {
-  auto t_start = Clock::now();
+Result<RenderStats> run_render_job(Session& session, const Scene& scene, const RenderJob& job,
+                                   const ProgressFn& progress, Image* image_storage) {
+  const auto t_start = Clock::now();
+  const RenderSpec& spec = job.spec;
   RenderStats stats;
-  bool sequence = job.frames.has_value();
-  if (sequence && job.frames->count() > 1 && !has_frame_conversion(job.output)) {
+  const bool sequence = spec.frames.has_value();
+  if (sequence && spec.frames->count() > 1 && !has_frame_conversion(job.output)) {
     return make_error(ErrorKind::kUsage, "-o " + job.output +
                                              ": a sequence needs a frame pattern such as "
                                              "frames/f%04d.png");
   }
-  // The output image's memory is touched on the idle core while the other creates the context:
-  // first-touching fresh memory is slow here (~2.5 ms per MB), and context creation is serial.
-  PixelFormat format = job.target.float_target ? PixelFormat::kRGBA32F : PixelFormat::kRGBA8;
-  Image image;
-  auto session = open_session(job.shader, job.scene, job.context, [&] {
-    image = Image::make(job.target.width, job.target.height, format);
-  });
-  if (!session) return std::move(session).error();
-  Renderer& renderer = *session->renderer;
-  stats.load_ms = session->load_ms;
-  stats.context_ms = session->context_ms;
-  stats.warnings = session->scene.warnings;
+  const PixelFormat format = spec.target.float_target ? PixelFormat::kRGBA32F : PixelFormat::kRGBA8;
+  Image local;
+  Image& image = image_storage ? *image_storage : local;
+  Renderer& renderer = session.renderer();
+  stats.warnings = scene.warnings;
   stats.device = renderer.device();
 
-  auto report = renderer.load(session->scene);
+  auto report = renderer.load(scene);
   if (!report) return std::move(report).error();
   stats.compile_ms = report->compile_ms;
   stats.upload_ms = report->upload_ms;
   stats.usage = report->usage;
   for (const Diagnostic& d : report->warnings) stats.warnings.push_back(d);
-  if (Status s = renderer.set_target(job.target); !s) return std::move(s).error();
+  if (Status s = renderer.set_target(spec.target); !s) return std::move(s).error();
 
-  FrameRange range = sequence ? *job.frames : FrameRange{0, 0};
+  const FrameRange range = sequence ? *spec.frames : FrameRange{0, 0};
   // A shader that depends on nothing that changes between frames is drawn once.
-  bool draw_once = !report->usage.animated();
+  const bool draw_once = !report->usage.animated();
   std::string first_file, encoded;  // a static sequence encodes its one frame once
   bool have_image = false;
   for (int f = range.first; f <= range.last; ++f) {
     if (!have_image || !draw_once) {
       auto t0 = Clock::now();
-      if (Status s = renderer.draw(
-              frame_input(job, sequence ? std::optional<int>(f) : std::nullopt), job.timeout_s);
-          !s) {
-        return std::move(s).error();
-      }
+      const FrameInput input = frame_input(spec, sequence ? std::optional<int>(f) : std::nullopt);
+      if (Status s = renderer.draw(input, spec.timeout_s); !s) return std::move(s).error();
       stats.draw_ms += ms_since(t0);
       ++stats.frames_drawn;
       t0 = Clock::now();
@@ -165,6 +160,28 @@ Result<RenderStats> run_render_job(const RenderJob& job, const ProgressFn& progr
     if (progress) progress(f - range.first + 1, range.count());
   }
   stats.total_ms = ms_since(t_start);
+  return stats;
+}
+
+Result<RenderStats> render_once(const RenderJob& job, const ProgressFn& progress) {
+  const auto t_start = Clock::now();
+  const RenderSpec& spec = job.spec;
+  auto t0 = Clock::now();
+  auto scene = load_scene(spec.shader, spec.scene);
+  if (!scene) return std::move(scene).error();
+  const double load_ms = ms_since(t0);
+  // The output image's memory is touched on the idle core while the other creates the context:
+  // first-touching fresh memory is slow here (~2.5 ms per MB), and context creation is serial.
+  const PixelFormat format = spec.target.float_target ? PixelFormat::kRGBA32F : PixelFormat::kRGBA8;
+  Image image;
+  auto session = Session::open(
+      spec.context, [&] { image = Image::make(spec.target.width, spec.target.height, format); });
+  if (!session) return std::move(session).error();
+  auto stats = run_render_job(*session, *scene, job, progress, &image);
+  if (!stats) return stats;
+  stats->load_ms = load_ms;
+  stats->context_ms = session->open_ms();
+  stats->total_ms = ms_since(t_start);
   return stats;
 }
 

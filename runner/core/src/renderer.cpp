@@ -204,6 +204,7 @@ Result<CompileReport> Renderer::load(const Scene& scene) {
   }
   const PassDesc& image = scene.passes.back();
   m.label = image.source.files.empty() ? image.name : image.source.files[0];
+  m.drawn_since_load = false;
   return report;
 }
 
@@ -212,7 +213,7 @@ Status Renderer::set_target(const TargetOptions& target) {
   if (target.width < 1 || target.height < 1 || target.width > m.device.max_width ||
       target.height > m.device.max_height) {
     return make_error(ErrorKind::kUsage,
-                      "--size " + std::to_string(target.width) + "x" +
+                      "target size " + std::to_string(target.width) + "x" +
                           std::to_string(target.height) + ": must be between 1x1 and " +
                           std::to_string(m.device.max_width) + "x" +
                           std::to_string(m.device.max_height) + " (the driver's maximum)");
@@ -345,6 +346,17 @@ Status Renderer::draw(const FrameInput& input, double timeout_s) {
   if (!m.have_target) {
     if (Status s = set_target(m.target); !s) return s;
   }
+  // Armed before the first draw call: llvmpipe compiles the shader's code inside it, and that
+  // compile can take minutes on shaders LLVM's optimiser blows up on.
+  const bool first = !m.drawn_since_load;
+  if (timeout_s > 0) {
+    if (!m.watchdog) m.watchdog.emplace();
+    char msg[512];
+    std::snprintf(msg, sizeof msg, "%s: the shader did not finish a frame within %.3g s%s",
+                  m.label.c_str(), timeout_s,
+                  first ? " (its first: the driver's compile and the draw)" : "");
+    m.watchdog->arm(timeout_s, msg);
+  }
   m.gl.BindFramebuffer(GL_FRAMEBUFFER, m.fbo.get());
   m.gl.Viewport(0, 0, m.target.width, m.target.height);
   m.gl.BindVertexArray(m.vao.get());
@@ -368,16 +380,15 @@ Status Renderer::draw(const FrameInput& input, double timeout_s) {
       pass.targets->mipmaps_stale = true;
     }
   }
-  if (timeout_s > 0) {
-    if (!m.watchdog) m.watchdog.emplace();
-    char msg[512];
-    std::snprintf(msg, sizeof msg,
-                  "error: %s: the shader did not finish a frame within %.3g s (--timeout); stopped",
-                  m.label.c_str(), timeout_s);
-    m.watchdog->arm(timeout_s, msg);
-  }
   m.gl.Finish();
-  if (m.watchdog) m.watchdog->disarm();
+  m.drawn_since_load = true;
+  if (m.watchdog && m.watchdog->disarm()) {
+    char msg[512];
+    std::snprintf(msg, sizeof msg, "%s: the shader did not finish a frame within %.3g s%s",
+                  m.label.c_str(), timeout_s,
+                  first ? " (its first: the driver's compile and the draw)" : "");
+    return make_error(ErrorKind::kTimeout, msg);
+  }
   if (GLenum e = m.gl.GetError(); e != GL_NO_ERROR) {
     char msg[64];
     std::snprintf(msg, sizeof msg, "GL error 0x%x while drawing", e);

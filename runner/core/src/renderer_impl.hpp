@@ -12,15 +12,11 @@
 
 #include "channel_loader.hpp"
 #include "gl_api.hpp"
+#include "toyrun/clock.hpp"
 #include "toyrun/renderer.hpp"
 #include "toyrun/watchdog.hpp"
 
 namespace toyrun {
-
-using Clock = std::chrono::steady_clock;
-inline double ms_since(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
 
 struct Texture {
   GlHandle handle;
@@ -76,6 +72,7 @@ struct Renderer::Impl {
   GlApi gl;
   DeviceInfo device;
   std::optional<Watchdog> watchdog;  // started on the first draw with a time limit
+  bool drawn_since_load = false;     // the next draw is the first of the loaded programs
   TargetOptions target;
   bool have_target = false;
   // GL objects: declared after `gl`, so destroyed before it.

@@ -48,13 +48,10 @@ ShaderInfo describe_loaded(const Scene& scene, const CompileReport& report,
   return info;
 }
 
-Result<ShaderInfo> inspect_shader(const std::string& path, const SceneOptions& options,
-                                  const ContextOptions& context_options) {
-  auto session = open_session(path, options, context_options);
-  if (!session) return std::move(session).error();
-  auto report = session->renderer->load(session->scene);
+Result<ShaderInfo> inspect_shader(Session& session, const Scene& scene) {
+  auto report = session.renderer().load(scene);
   if (!report) return std::move(report).error();
-  return describe_loaded(session->scene, *report, session->renderer->device());
+  return describe_loaded(scene, *report, session.device());
 }
 
 }  // namespace toyrun

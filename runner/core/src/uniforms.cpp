@@ -50,7 +50,7 @@ int days_in_month(int year, int month_1_12) {
 }
 
 Error date_error(const std::string& text, const std::string& why) {
-  return make_error(ErrorKind::kUsage, "--date '" + text + "': " + why);
+  return make_error(ErrorKind::kUsage, "'" + text + "': " + why);
 }
 
 }  // namespace
@@ -184,7 +184,7 @@ Result<Mouse> parse_mouse(const std::string& text) {
         std::string_view(text).substr(start, comma == std::string::npos ? comma : comma - start);
     const std::optional<float> v = parse_float(part);
     if (!v) {
-      return make_error(ErrorKind::kUsage, "--mouse '" + text + "': '" + std::string(part) +
+      return make_error(ErrorKind::kUsage, "'" + text + "': '" + std::string(part) +
                                                "' is not a number (expected x,y or x,y,z,w)");
     }
     values.push_back(*v);
@@ -193,7 +193,7 @@ Result<Mouse> parse_mouse(const std::string& text) {
   }
   if (values.size() == 2) return Mouse{values[0], values[1], values[0], -values[1]};
   if (values.size() == 4) return Mouse{values[0], values[1], values[2], values[3]};
-  return make_error(ErrorKind::kUsage, "--mouse '" + text +
+  return make_error(ErrorKind::kUsage, "'" + text +
                                            "': expected 2 or 4 numbers (x,y or "
                                            "x,y,z,w), got " +
                                            std::to_string(values.size()));

@@ -108,7 +108,9 @@ TEST(DateParse, Errors) {
     Result<Date> d = parse_date(bad);
     ASSERT_FALSE(d.ok()) << bad;
     EXPECT_EQ(d.error().kind, ErrorKind::kUsage) << bad;
-    EXPECT_NE(d.error().message.find("--date"), std::string::npos) << bad;
+    // The core names the value; the front end adds the flag or field it came from.
+    EXPECT_EQ(d.error().message.rfind("'" + std::string(bad) + "': ", 0), 0u) << d.error().message;
+    EXPECT_EQ(d.error().message.find("--"), std::string::npos) << d.error().message;
   }
   EXPECT_NE(parse_date("2024-13-01").error().message.find("month 13"), std::string::npos);
 }
@@ -175,7 +177,9 @@ TEST(UniformParseMouse, Errors) {
     Result<Mouse> m = parse_mouse(bad);
     ASSERT_FALSE(m.ok()) << bad;
     EXPECT_EQ(m.error().kind, ErrorKind::kUsage) << bad;
-    EXPECT_NE(m.error().message.find("--mouse"), std::string::npos) << bad;
+    // The core names the value; the front end adds the flag or field it came from.
+    EXPECT_EQ(m.error().message.rfind("'" + std::string(bad) + "': ", 0), 0u) << m.error().message;
+    EXPECT_EQ(m.error().message.find("--"), std::string::npos) << m.error().message;
   }
 }
 

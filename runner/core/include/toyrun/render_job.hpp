@@ -1,4 +1,4 @@
-// `toyrun render` as a library call: load, compile, draw a frame range, write the images.
+// `toyrun render` as a library call: compile, draw a frame range, write the images.
 #pragma once
 
 #include <functional>
@@ -6,24 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "toyrun/gl_context.hpp"
-#include "toyrun/renderer.hpp"
-#include "toyrun/scene.hpp"
+#include "toyrun/render_spec.hpp"
+#include "toyrun/session.hpp"
 
 namespace toyrun {
-
-inline constexpr double kDefaultTimeoutSeconds = 10.0;
-// Offline renders use a fixed date so that the same command gives the same bytes; iDate then
-// advances with iTime. 2025-01-01 00:00:00.
-inline constexpr Date kDefaultOfflineDate{2025.0f, 0.0f, 1.0f, 0.0f};
-
-struct FrameRange {
-  int first = 0;
-  int last = 0;  // inclusive
-  int count() const { return last - first + 1; }
-};
-// "N" or "A:B" (inclusive).
-Result<FrameRange> parse_frame_range(const std::string& text);
 
 // Expands a printf-style frame pattern ("f%04d.png"); a name without a conversion is used as is.
 // Anything other than one %d / %0Nd (and %%) is ErrorKind::kUsage.
@@ -31,18 +17,8 @@ Result<std::string> format_frame_path(const std::string& pattern, int frame);
 bool has_frame_conversion(const std::string& pattern);
 
 struct RenderJob {
-  std::string shader;
-  SceneOptions scene;
-  ContextOptions context;
-  TargetOptions target;
-  std::string output;                // .png (RGBA8) or .exr etc.; may hold %04d for sequences
-  std::optional<FrameRange> frames;  // unset: one frame
-  std::optional<int> frame;
-  std::optional<double> time;
-  double fps = 60.0;
-  Mouse mouse;
-  std::optional<Date> date;  // unset: kDefaultOfflineDate advanced by iTime
-  double timeout_s = kDefaultTimeoutSeconds;
+  RenderSpec spec;
+  std::string output;  // .png (RGBA8) or .exr etc.; may hold %04d for sequences
 };
 
 // Where the time went, in milliseconds.
@@ -58,9 +34,14 @@ struct RenderStats {
 // Called after each written frame: (index within the range, count).
 using ProgressFn = std::function<void(int, int)>;
 
-// The uniforms of frame `frame_index` (or of the job's single frame when unset).
-FrameInput frame_input(const RenderJob& job, std::optional<int> frame_index);
+// Draws the job's frames through `session` and writes them. `scene` was loaded from
+// job.spec.shader; `image`, when given, is storage for the read-back (prefaulted by the caller).
+Result<RenderStats> run_render_job(Session& session, const Scene& scene, const RenderJob& job,
+                                   const ProgressFn& progress = {}, Image* image = nullptr);
 
-Result<RenderStats> run_render_job(const RenderJob& job, const ProgressFn& progress = {});
+// The one-shot path of `toyrun render`: loads the scene (before any GL start-up, so a missing
+// file costs none), opens a session while the other core prefaults the output image, then runs
+// the job. RenderStats::load_ms and context_ms include those steps.
+Result<RenderStats> render_once(const RenderJob& job, const ProgressFn& progress = {});
 
 }  // namespace toyrun

@@ -81,9 +81,10 @@ class Renderer {
   Status set_target(const TargetOptions& target);
   const TargetOptions& target() const;
 
-  // Runs every pass once and waits for the GPU. `timeout_s` > 0 ends the process with
-  // ExitCode::kTimeout (and a message) if the frame has not finished by then: a GPU hang cannot
-  // be interrupted any other way.
+  // Runs every pass once and waits for the GPU. With `timeout_s` > 0 a watchdog times the
+  // frame, the driver's compile inside the first draw included: past the limit it calls the
+  // process's timeout handler (watchdog.hpp; a GPU hang cannot be interrupted any other way), and
+  // a frame that does finish late is ErrorKind::kTimeout.
   Status draw(const FrameInput& input, double timeout_s = 0);
 
   // The output of the last draw, top row first. RGBA32F reads need a float target.

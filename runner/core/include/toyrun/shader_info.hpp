@@ -9,9 +9,10 @@
 #include <vector>
 
 #include "toyrun/gl_context.hpp"
+#include "toyrun/knobs.hpp"
 #include "toyrun/renderer.hpp"
 #include "toyrun/scene.hpp"
-#include "toyrun/sweep.hpp"
+#include "toyrun/session.hpp"
 
 namespace toyrun {
 
@@ -42,8 +43,7 @@ struct ShaderInfo {
 ShaderInfo describe_loaded(const Scene& scene, const CompileReport& report,
                            const DeviceInfo& device);
 
-// Loads the shader, creates a context and compiles it. Errors as `render` has them.
-Result<ShaderInfo> inspect_shader(const std::string& path, const SceneOptions& options,
-                                  const ContextOptions& context);
+// Compiles a loaded scene through `session`. Errors as `render` has them.
+Result<ShaderInfo> inspect_shader(Session& session, const Scene& scene);
 
 }  // namespace toyrun

@@ -3,7 +3,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
-#include "toyrun/golden.hpp"
+#include "toyrun/harness/golden.hpp"
 
 namespace toyrun {
 namespace {

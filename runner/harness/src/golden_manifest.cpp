@@ -1,4 +1,4 @@
-#include "toyrun/golden_manifest.hpp"
+#include "toyrun/harness/golden_manifest.hpp"
 
 #include <fnmatch.h>
 
@@ -12,7 +12,7 @@
 #include <set>
 #include <sstream>
 
-#include "toyrun/render_job.hpp"
+#include "toyrun/render_spec.hpp"
 
 namespace toyrun {
 namespace {
@@ -132,7 +132,7 @@ std::optional<FieldError> parse_common(const json& e, const fs::path& dir, Golde
     return FieldError{"shader", "missing or not a string (a path relative to the manifest)"};
   }
   c.shader_text = e["shader"].get<std::string>();
-  c.shader = (dir / c.shader_text).lexically_normal().string();
+  c.spec.shader = (dir / c.shader_text).lexically_normal().string();
   if (e.contains("golden")) {
     if (!e["golden"].is_string() || !valid_name(e["golden"].get<std::string>())) {
       return FieldError{"golden", "expected a relative path of letters, digits, _ - . /"};
@@ -143,30 +143,30 @@ std::optional<FieldError> parse_common(const json& e, const fs::path& dir, Golde
     if (!e["fps"].is_number() || !(e["fps"].get<double>() > 0)) {
       return FieldError{"fps", "expected a positive number"};
     }
-    c.fps = e["fps"].get<double>();
+    c.spec.fps = e["fps"].get<double>();
   }
   if (e.contains("timeout")) {
     if (!e["timeout"].is_number() || !(e["timeout"].get<double>() >= 0)) {
       return FieldError{"timeout", "expected a number of seconds >= 0"};
     }
-    c.timeout_s = e["timeout"].get<double>();
+    c.spec.timeout_s = e["timeout"].get<double>();
   }
   for (const char* flag : {"float", "allow_non_finite"}) {
     if (!e.contains(flag)) continue;
     if (!e[flag].is_boolean()) return FieldError{flag, "expected true or false"};
-    (std::string(flag) == "float" ? c.target.float_target : c.allow_non_finite) = e[flag];
+    (std::string(flag) == "float" ? c.spec.target.float_target : c.allow_non_finite) = e[flag];
   }
   if (e.contains("mouse")) {
     if (!e["mouse"].is_string()) return FieldError{"mouse", "expected a string \"x,y,z,w\""};
     auto m = parse_mouse(e["mouse"].get<std::string>());
     if (!m) return FieldError{"mouse", m.error().message};
-    c.mouse = *m;
+    c.spec.mouse = *m;
   }
   if (e.contains("date")) {
     if (!e["date"].is_string()) return FieldError{"date", "expected \"YYYY-MM-DD[THH:MM:SS]\""};
     auto d = parse_date(e["date"].get<std::string>());
     if (!d) return FieldError{"date", d.error().message};
-    c.date = *d;
+    c.spec.date = *d;
   }
   if (e.contains("defines")) {
     if (!e["defines"].is_array()) return FieldError{"defines", "expected an array of strings"};
@@ -174,7 +174,7 @@ std::optional<FieldError> parse_common(const json& e, const fs::path& dir, Golde
       if (!d.is_string()) return FieldError{"defines", "expected \"NAME\" or \"NAME=VALUE\""};
       auto def = parse_define(d.get<std::string>());
       if (!def) return FieldError{"defines", def.error().message};
-      c.scene.defines.push_back(*def);
+      c.spec.scene.defines.push_back(*def);
       c.define_flags.push_back(d.get<std::string>());
     }
   }
@@ -190,7 +190,7 @@ std::optional<FieldError> parse_common(const json& e, const fs::path& dir, Golde
       if (!v.is_string()) return FieldError{field, "expected a --channelN style string"};
       auto spec = parse_channel_flag(v.get<std::string>(), dir.string(), c.manifest + ": " + field);
       if (!spec) return FieldError{field, spec.error().message};
-      c.scene.channel_overrides[key[0] - '0'] = *spec;
+      c.spec.scene.channel_overrides[key[0] - '0'] = *spec;
       c.channel_flags.push_back(key + ":" + v.get<std::string>());
     }
   }
@@ -228,24 +228,21 @@ std::optional<FieldError> expand(const json& e, const GoldenCase& proto,
   }
   if (whens.empty()) whens.push_back({0.0, std::nullopt});
   for (const json& s : sizes) {
-    int w = 0, h = 0;
-    char extra = 0;
-    if (!s.is_string() ||
-        std::sscanf(s.get<std::string>().c_str(), "%dx%d%c", &w, &h, &extra) != 2 || w < 1 ||
-        h < 1) {
-      return FieldError{"sizes", "expected \"WxH\" strings such as \"800x450\""};
-    }
+    auto size = s.is_string() ? parse_size(s.get<std::string>())
+                              : Result<std::pair<int, int>>(make_error(ErrorKind::kInput, ""));
+    if (!size) return FieldError{"sizes", "expected \"WxH\" strings such as \"800x450\""};
+    const auto [w, h] = *size;
     for (const When& when : whens) {
       for (const json& b : backends) {
         if (!b.is_string()) return FieldError{"backends", "expected \"egl\" or \"osmesa\""};
         auto backend = parse_backend(b.get<std::string>());
         if (!backend) return FieldError{"backends", backend.error().message};
         GoldenCase c = proto;
-        c.target.width = w;
-        c.target.height = h;
-        c.time = when.time;
-        c.frame = when.frame;
-        c.backend = *backend;
+        c.spec.target.width = w;
+        c.spec.target.height = h;
+        c.spec.time = when.time;
+        c.spec.frame = when.frame;
+        c.spec.context.backend = *backend;
         c.name = c.base + "/" + c.size_tag() + "/" + c.time_tag() + "/" + to_string(*backend);
         out.push_back(std::move(c));
       }
@@ -281,17 +278,17 @@ Error file_error(const std::string& path, const std::string& message) {
 }  // namespace
 
 std::string GoldenCase::size_tag() const {
-  return std::to_string(target.width) + "x" + std::to_string(target.height);
+  return std::to_string(spec.target.width) + "x" + std::to_string(spec.target.height);
 }
 
 std::string GoldenCase::time_tag() const {
-  if (frame) return "f" + std::to_string(*frame);
-  return "t" + format_time(time.value_or(0.0));
+  if (spec.frame) return "f" + std::to_string(*spec.frame);
+  return "t" + format_time(spec.time.value_or(0.0));
 }
 
 std::string GoldenCase::golden_path() const {
   return (fs::path(golden_dir) / golden_base / size_tag() /
-          (time_tag() + (target.float_target ? ".exr" : ".png")))
+          (time_tag() + (spec.target.float_target ? ".exr" : ".png")))
       .string();
 }
 

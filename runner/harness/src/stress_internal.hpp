@@ -1,8 +1,8 @@
 // Shared between the stress checks (stress.cpp, stress_sweeps.cpp).
 #pragma once
 
+#include "toyrun/harness/stress.hpp"
 #include "toyrun/metrics.hpp"
-#include "toyrun/stress.hpp"
 
 namespace toyrun::stress_detail {
 

@@ -33,10 +33,10 @@ Result<StressCheck> check_knob(Ctx& ctx, const SweepAxis& axis, const std::strin
   std::vector<Image> images;
   std::vector<uint64_t> non_finite;
   for (const std::string& v : axis.values) {
-    std::vector<Define> defines = o.scene.defines;
+    std::vector<Define> defines = o.spec.scene.defines;
     set_define(defines, {axis.name, v});
     if (Status s = load(ctx, defines); !s) return std::move(s).error();
-    auto img = render(ctx, o.width, o.height, ctx.input);
+    auto img = render(ctx, o.spec.target.width, o.spec.target.height, ctx.input);
     if (!img) return std::move(img).error();
     NonFinite nf = compute_stats(*img).non_finite;
     non_finite.push_back(nf.nan_count + nf.inf_count);
@@ -114,8 +114,9 @@ Result<StressCheck> check_resolution(Ctx& ctx) {
   c.name = "resolution";
   double base_mean = mean_rgb(compute_stats(ctx.base));
   int k = std::max(2, t.large_factor);
-  while (k > 2 && (int64_t{o.width} * k * o.height * k > t.max_pixels ||
-                   o.width * k > dev.max_width || o.height * k > dev.max_height)) {
+  while (k > 2 &&
+         (int64_t{o.spec.target.width} * k * o.spec.target.height * k > t.max_pixels ||
+          o.spec.target.width * k > dev.max_width || o.spec.target.height * k > dev.max_height)) {
     --k;
   }
   struct Size {
@@ -130,8 +131,9 @@ Result<StressCheck> check_resolution(Ctx& ctx) {
       {2, std::min(4096, dev.max_height), false, "very tall"},
       {dev.max_width, 2, false, "the driver's largest width"},
       {2, dev.max_height, false, "the driver's largest height"},
-      {std::max(1, o.width / 2), std::max(1, o.height / 2), true, "half size"},
-      {o.width * k, o.height * k, true, "large, x" + std::to_string(k)},
+      {std::max(1, o.spec.target.width / 2), std::max(1, o.spec.target.height / 2), true,
+       "half size"},
+      {o.spec.target.width * k, o.spec.target.height * k, true, "large, x" + std::to_string(k)},
   };
   int64_t max_area = int64_t{dev.max_width} * dev.max_height;
   std::string cap_note;
@@ -161,7 +163,7 @@ Result<StressCheck> check_resolution(Ctx& ctx) {
       worsen(c.verdict, dm > t.mean_fail   ? Verdict::kFail
                         : dm > t.mean_warn ? Verdict::kWarn
                                            : Verdict::kPass);
-      if (s.w == o.width * k) {
+      if (s.w == o.spec.target.width * k) {
         c.heatmap =
             difference_heatmap(box_downsample(img->to_rgba8(), k), ctx.base.to_rgba8(), 0.1);
       }

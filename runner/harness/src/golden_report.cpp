@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
-#include "toyrun/golden.hpp"
+#include "toyrun/harness/golden.hpp"
 #include "xml.hpp"
 
 #ifndef TOYRUN_VERSION

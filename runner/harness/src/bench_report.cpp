@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "toyrun/bench.hpp"
+#include "toyrun/harness/bench.hpp"
 #include "toyrun/image_io.hpp"
 
 namespace toyrun {

@@ -16,10 +16,12 @@
 #include <vector>
 
 #include "toyrun/gl_context.hpp"
+#include "toyrun/harness/sweep.hpp"
 #include "toyrun/image.hpp"
+#include "toyrun/render_spec.hpp"
 #include "toyrun/renderer.hpp"
 #include "toyrun/scene.hpp"
-#include "toyrun/sweep.hpp"
+#include "toyrun/session.hpp"
 
 namespace toyrun {
 
@@ -46,16 +48,19 @@ struct StressThresholds {
 };
 
 struct StressOptions {
-  std::string shader;
-  SceneOptions scene;
-  ContextOptions context;
-  int width = 400, height = 225;
-  double time = 0;  // iTime of every check but `time`
+  // The shader, its scene options, the base size (target), iTime of every check but `time`,
+  // and the per-frame time limit.
+  RenderSpec spec = default_spec();
   StressThresholds thresholds;
   std::vector<SweepAxis> sweeps;  // user sweeps, coarse to fine; empty: found from the knobs
   bool auto_knobs = true;
   std::vector<double> times{0, 1e2, 1e4, 1e5, 1e6, 16777216.0};
-  double timeout_s = 10.0;
+
+  static RenderSpec default_spec() {
+    RenderSpec s;
+    s.target = {400, 225, false};
+    return s;
+  }
 };
 
 using Figures = std::vector<std::pair<std::string, double>>;
@@ -87,7 +92,8 @@ struct StressReport {
 
 using StressProgressFn = std::function<void(const std::string& check)>;
 
-Result<StressReport> run_stress(const StressOptions& options,
+// Runs the battery on `scene` (loaded from options.spec.shader) through `session`.
+Result<StressReport> run_stress(Session& session, const Scene& scene, const StressOptions& options,
                                 const StressProgressFn& progress = {});
 
 // The sweep values tried for a knob without --sweep, coarse to fine: step counts (integers)

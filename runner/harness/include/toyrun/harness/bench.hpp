@@ -11,10 +11,12 @@
 #include <vector>
 
 #include "toyrun/gl_context.hpp"
+#include "toyrun/harness/sweep.hpp"
 #include "toyrun/metrics.hpp"
+#include "toyrun/render_spec.hpp"
 #include "toyrun/renderer.hpp"
 #include "toyrun/scene.hpp"
-#include "toyrun/sweep.hpp"
+#include "toyrun/session.hpp"
 
 namespace toyrun {
 
@@ -26,9 +28,9 @@ Result<ErrorMetric> parse_error_metric(const std::string& name);
 double error_value(const Comparison& c, ErrorMetric metric);
 
 struct BenchOptions {
-  std::string shader;
-  SceneOptions scene;  // its defines are the base of every configuration
-  ContextOptions context;
+  // The shader, its scene options (whose defines are the base of every configuration), iTime of
+  // the benchmarked frame and the per-frame time limit. Its target is not used: `sizes` is.
+  RenderSpec spec;
   std::vector<SweepAxis> sweeps;
   std::vector<std::pair<int, int>> sizes{{800, 450}};
   std::vector<int> supersample{1};
@@ -37,14 +39,12 @@ struct BenchOptions {
   std::vector<Define> reference_defines;
   int reference_supersample = 1;
   std::string reference_image;
-  double time = 0;                 // iTime of the benchmarked frame
   int warmup_frames = 2;           // drawn and not timed
   double budget_s = 0.5;           // timed frames per configuration: until this much time...
   int min_repeats = 5;             // ... but at least this many
   int max_repeats = 200;           // ... and at most this many
   double threshold = 1.0 / 255.0;  // for fraction_over
   ErrorMetric metric = ErrorMetric::kRmse;
-  double timeout_s = 10.0;
 };
 
 struct BenchPoint {
@@ -77,7 +77,9 @@ struct BenchProgress {
   std::function<void(int, int, const BenchPoint&)> done;
 };
 
-Result<BenchResult> run_bench(const BenchOptions& options, const BenchProgress& progress = {});
+// Measures every configuration of `scene` (loaded from options.spec.shader) through `session`.
+Result<BenchResult> run_bench(Session& session, const Scene& scene, const BenchOptions& options,
+                              const BenchProgress& progress = {});
 
 // Marks BenchPoint::pareto on (median frame time, error_value(metric)).
 void mark_pareto(std::vector<BenchPoint>& points, ErrorMetric metric);

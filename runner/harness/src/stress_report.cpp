@@ -3,8 +3,8 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "toyrun/harness/stress.hpp"
 #include "toyrun/image_io.hpp"
-#include "toyrun/stress.hpp"
 
 namespace toyrun {
 namespace {

@@ -10,7 +10,8 @@
 #include <vector>
 
 #include "toyrun/gl_context.hpp"
-#include "toyrun/golden_check.hpp"
+#include "toyrun/harness/golden_check.hpp"
+#include "toyrun/render_spec.hpp"
 #include "toyrun/renderer.hpp"
 #include "toyrun/result.hpp"
 #include "toyrun/scene.hpp"
@@ -25,21 +26,12 @@ struct GoldenCase {
   std::string name;         // BASE/WxH/tTIME/BACKEND
   std::string base;         // the entry's "name"
   std::string manifest;     // the file it came from
-  std::string shader;       // resolved path
+  RenderSpec spec;          // spec.shader: the resolved path
   std::string shader_text;  // as written in the manifest (for records)
   std::string golden_dir;   // resolved
   std::string golden_base;  // path under golden_dir (the entry's "golden", default its name)
-  SceneOptions scene;
   std::vector<std::string> define_flags;   // as written, for records
   std::vector<std::string> channel_flags;  // "N:SPEC" as written, for records
-  Backend backend = Backend::kEgl;
-  TargetOptions target;
-  std::optional<double> time;
-  std::optional<int> frame;
-  double fps = 60.0;
-  Mouse mouse;
-  std::optional<Date> date;
-  double timeout_s = 10.0;
   bool allow_non_finite = false;
   std::vector<Check> checks;
   // Set when the entry could not be read: the case is reported as errored with this message

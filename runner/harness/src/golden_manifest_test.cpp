@@ -1,4 +1,4 @@
-#include "toyrun/golden_manifest.hpp"
+#include "toyrun/harness/golden_manifest.hpp"
 
 #include <gtest/gtest.h>
 
@@ -25,9 +25,9 @@ TEST(GoldenManifest, ExpandsTheMatrixInOrder) {
   EXPECT_EQ(m.cases[1].name, "s/800x450/t0/osmesa");
   EXPECT_EQ(m.cases[2].name, "s/800x450/t1.5/egl");
   EXPECT_EQ(m.cases[7].name, "s/160x90/t1.5/osmesa");
-  EXPECT_EQ(m.cases[0].shader, "/m/shaders/s.glsl");
-  EXPECT_EQ(m.cases[7].target.width, 160);
-  EXPECT_EQ(m.cases[7].backend, Backend::kOsmesa);
+  EXPECT_EQ(m.cases[0].spec.shader, "/m/shaders/s.glsl");
+  EXPECT_EQ(m.cases[7].spec.target.width, 160);
+  EXPECT_EQ(m.cases[7].spec.context.backend, Backend::kOsmesa);
   // Both backends share one golden; the time is part of its path.
   EXPECT_EQ(m.cases[0].golden_path(), "/m/golden/s/800x450/t0.png");
   EXPECT_EQ(m.cases[1].golden_path(), m.cases[0].golden_path());
@@ -44,14 +44,14 @@ TEST(GoldenManifest, CaseFieldsReplaceDefaultGroups) {
   const GoldenCase& c = m.cases[0];
   EXPECT_TRUE(c.error.empty()) << c.error;
   EXPECT_EQ(c.name, "a/2x2/f7/osmesa");
-  EXPECT_DOUBLE_EQ(c.fps, 30);
-  EXPECT_EQ(*c.frame, 7);
+  EXPECT_DOUBLE_EQ(c.spec.fps, 30);
+  EXPECT_EQ(*c.spec.frame, 7);
   EXPECT_EQ(c.golden_path(), "/m/tests/golden/golden/shared/a/2x2/f7.exr");
-  ASSERT_EQ(c.scene.defines.size(), 1u);
-  EXPECT_EQ(c.scene.defines[0].name, "K");
-  EXPECT_FLOAT_EQ(c.mouse.w, 4);
-  ASSERT_TRUE(c.scene.channel_overrides[0].has_value());
-  EXPECT_EQ(c.scene.channel_overrides[0]->source, "builtin://checker");
+  ASSERT_EQ(c.spec.scene.defines.size(), 1u);
+  EXPECT_EQ(c.spec.scene.defines[0].name, "K");
+  EXPECT_FLOAT_EQ(c.spec.mouse.w, 4);
+  ASSERT_TRUE(c.spec.scene.channel_overrides[0].has_value());
+  EXPECT_EQ(c.spec.scene.channel_overrides[0]->source, "builtin://checker");
   ASSERT_EQ(c.checks.size(), 1u);
 }
 

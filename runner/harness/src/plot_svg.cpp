@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <sstream>
 
-#include "toyrun/bench.hpp"
+#include "toyrun/harness/bench.hpp"
 #include "xml.hpp"
 
 namespace toyrun {

@@ -10,9 +10,11 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
-#include "toyrun/golden.hpp"
+#include "toyrun/clock.hpp"
+#include "toyrun/harness/golden.hpp"
 #include "toyrun/image_io.hpp"
-#include "toyrun/render_job.hpp"
+#include "toyrun/render_spec.hpp"
+#include "toyrun/session.hpp"
 
 #ifndef TOYRUN_VERSION
 #define TOYRUN_VERSION "unknown"
@@ -22,25 +24,15 @@ namespace toyrun {
 namespace {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
-
-double ms_since(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
 
 std::string quote(const std::string& s) {
   return s.find_first_of(" '\"*?[]$") == std::string::npos ? s : "'" + s + "'";
 }
 
-struct BackendState {
-  std::unique_ptr<GlContext> context;
-  std::unique_ptr<Renderer> renderer;
-  std::string error;
-};
-
 class SuiteRunner {
  public:
-  explicit SuiteRunner(const SuiteOptions& options) : options_(options) {}
+  SuiteRunner(SessionPool& sessions, const SuiteOptions& options)
+      : sessions_(sessions), options_(options) {}
 
   CaseReport run(const GoldenCase& c, SuiteReport& suite) {
     const auto t0 = Clock::now();
@@ -48,7 +40,7 @@ class SuiteRunner {
     r.name = c.name;
     r.manifest = c.manifest;
     r.golden = c.error.empty() ? c.golden_path() : "";
-    r.backend = to_string(c.backend);
+    r.backend = to_string(c.spec.context.backend);
     run_case(c, r, suite);
     r.time_ms = ms_since(t0);
     return r;
@@ -58,29 +50,6 @@ class SuiteRunner {
   void error(CaseReport& r, const std::string& message) {
     r.result = CaseResult::kError;
     r.messages.push_back(message);
-  }
-
-  BackendState* backend(Backend b, SuiteReport& suite) {
-    auto it = states_.find(b);
-    if (it != states_.end()) return &it->second;
-    BackendState& s = states_[b];
-    ContextOptions options;
-    options.backend = b;
-    auto context = create_context(options);
-    if (!context) {
-      s.error = context.error().format();
-      return &s;
-    }
-    s.context = std::move(context).value();
-    auto renderer = Renderer::create(*s.context);
-    if (!renderer) {
-      s.error = renderer.error().format();
-      return &s;
-    }
-    s.renderer = std::move(renderer).value();
-    current_ = s.context.get();
-    suite.devices[to_string(b)] = s.renderer->device();
-    return &s;
   }
 
   std::string artifact_dir(const GoldenCase& c) const {
@@ -110,19 +79,19 @@ class SuiteRunner {
         {"case", c.name},
         {"manifest", fs::path(c.manifest).filename().string()},
         {"shader", c.shader_text},
-        {"backend", to_string(c.backend)},
+        {"backend", to_string(c.spec.context.backend)},
         {"gl_backend", device.backend},
         {"gl_vendor", device.vendor},
         {"gl_renderer", device.renderer},
         {"gl_version", device.version},
         {"size", c.size_tag()},
-        {"fps", c.fps},
-        {"float", c.target.float_target},
+        {"fps", c.spec.fps},
+        {"float", c.spec.target.float_target},
         {"defines", c.define_flags},
         {"channels", c.channel_flags},
-        {"mouse", {c.mouse.x, c.mouse.y, c.mouse.z, c.mouse.w}}};
-    if (c.time) record["time"] = *c.time;
-    if (c.frame) record["frame"] = *c.frame;
+        {"mouse", {c.spec.mouse.x, c.spec.mouse.y, c.spec.mouse.z, c.spec.mouse.w}}};
+    if (c.spec.time) record["time"] = *c.spec.time;
+    if (c.spec.frame) record["frame"] = *c.spec.frame;
     return write_file_atomic(c.record_path(), record.dump(2) + "\n");
   }
 
@@ -137,27 +106,31 @@ class SuiteRunner {
 
   // The identity of a render: two cases with equal keys draw the same pixels.
   static std::string render_key(const GoldenCase& c, const ShaderUsage& usage) {
-    std::string key = std::string(to_string(c.backend)) + "|" + c.shader + "|" + c.size_tag() +
-                      (c.target.float_target ? "|f" : "|8");
+    std::string key = std::string(to_string(c.spec.context.backend)) + "|" + c.spec.shader + "|" +
+                      c.size_tag() + (c.spec.target.float_target ? "|f" : "|8");
     for (const std::string& d : c.define_flags) key += "|D" + d;
     for (const std::string& ch : c.channel_flags) key += "|C" + ch;
     if (usage.animated()) {
       char buf[160];
-      std::snprintf(buf, sizeof buf, "|%s|%.9g|%g,%g,%g,%g|%d", c.time_tag().c_str(), c.fps,
-                    c.mouse.x, c.mouse.y, c.mouse.z, c.mouse.w, c.date ? 1 : 0);
+      std::snprintf(buf, sizeof buf, "|%s|%.9g|%g,%g,%g,%g|%d", c.time_tag().c_str(), c.spec.fps,
+                    c.spec.mouse.x, c.spec.mouse.y, c.spec.mouse.z, c.spec.mouse.w,
+                    c.spec.date ? 1 : 0);
       key += buf;
-      if (c.date) key += "|" + std::to_string(c.date->year) + std::to_string(c.date->seconds);
+      if (c.spec.date)
+        key += "|" + std::to_string(c.spec.date->year) + std::to_string(c.spec.date->seconds);
     }
     return key;
   }
 
   std::optional<Image> render(const GoldenCase& c, CaseReport& r, SuiteReport& suite) {
-    BackendState* state = backend(c.backend, suite);
-    if (!state->error.empty()) {
-      error(r, "no " + std::string(to_string(c.backend)) + " context: " + state->error);
+    auto session = sessions_.get(c.spec.context.backend);
+    if (!session) {
+      error(r, "no " + std::string(to_string(c.spec.context.backend)) +
+                   " context: " + session.error().format());
       return std::nullopt;
     }
-    Renderer& renderer = *state->renderer;
+    suite.devices[to_string(c.spec.context.backend)] = (*session)->device();
+    Renderer& renderer = (*session)->renderer();
     r.renderer = renderer.device().renderer;
     if (!options_.require_renderer.empty() &&
         r.renderer.find(options_.require_renderer) == std::string::npos) {
@@ -165,14 +138,7 @@ class SuiteRunner {
                    " (--require-renderer)");
       return std::nullopt;
     }
-    if (current_ != state->context.get()) {
-      if (Status s = state->context->make_current(); !s) {
-        error(r, s.error().format());
-        return std::nullopt;
-      }
-      current_ = state->context.get();
-    }
-    auto scene = load_scene(c.shader, c.scene);
+    auto scene = load_scene(c.spec.shader, c.spec.scene);
     if (!scene) {
       error(r, scene.error().format());
       return std::nullopt;
@@ -188,25 +154,19 @@ class SuiteRunner {
       return it->second;
     }
     const TargetOptions& t = renderer.target();
-    if (t.width != c.target.width || t.height != c.target.height ||
-        t.float_target != c.target.float_target) {
-      if (Status s = renderer.set_target(c.target); !s) {
+    if (t.width != c.spec.target.width || t.height != c.spec.target.height ||
+        t.float_target != c.spec.target.float_target) {
+      if (Status s = renderer.set_target(c.spec.target); !s) {
         error(r, s.error().format());
         return std::nullopt;
       }
     }
-    RenderJob job;
-    job.time = c.time;
-    job.frame = c.frame;
-    job.fps = c.fps;
-    job.mouse = c.mouse;
-    job.date = c.date;
-    if (Status s = renderer.draw(frame_input(job, std::nullopt), c.timeout_s); !s) {
+    if (Status s = renderer.draw(frame_input(c.spec, std::nullopt), c.spec.timeout_s); !s) {
       error(r, s.error().format());
       return std::nullopt;
     }
-    auto pixels =
-        renderer.read_pixels(c.target.float_target ? PixelFormat::kRGBA32F : PixelFormat::kRGBA8);
+    auto pixels = renderer.read_pixels(c.spec.target.float_target ? PixelFormat::kRGBA32F
+                                                                  : PixelFormat::kRGBA8);
     if (!pixels) {
       error(r, pixels.error().format());
       return std::nullopt;
@@ -227,8 +187,8 @@ class SuiteRunner {
     std::optional<Image> actual = render(c, r, suite);
     if (!actual) return;
     r.result = CaseResult::kPass;
-    const std::string ext = c.target.float_target ? ".exr" : ".png";
-    if (c.target.float_target && !c.allow_non_finite) {
+    const std::string ext = c.spec.target.float_target ? ".exr" : ".png";
+    if (c.spec.target.float_target && !c.allow_non_finite) {
       const NonFinite nf = compute_stats(*actual).non_finite;
       if (nf.nan_count + nf.inf_count > 0) {
         fail(r, "the render holds " + std::to_string(nf.nan_count) + " NaN and " +
@@ -254,7 +214,7 @@ class SuiteRunner {
         r.messages.push_back("unchanged " + golden);
         return;
       }
-      const DeviceInfo& device = suite.devices[to_string(c.backend)];
+      const DeviceInfo& device = suite.devices[to_string(c.spec.context.backend)];
       if (Status s = write_golden(c, *actual, device); !s) return error(r, s.error().format());
       r.messages.push_back("wrote " + golden);
       return;
@@ -264,7 +224,8 @@ class SuiteRunner {
       return fail(r, "missing golden " + golden + "; create it with: toyrun test " +
                          quote(c.manifest) + " --update --case " + quote(c.name));
     }
-    auto expected = read_image(golden, c.target.float_target ? ReadAs::kRGBA32F : ReadAs::kRGBA8);
+    auto expected =
+        read_image(golden, c.spec.target.float_target ? ReadAs::kRGBA32F : ReadAs::kRGBA8);
     if (!expected) {
       write_artifact(c, r, "actual" + ext, *actual);
       return fail(r, "unreadable golden: " + expected.error().message);
@@ -292,9 +253,8 @@ class SuiteRunner {
     }
   }
 
+  SessionPool& sessions_;
   const SuiteOptions& options_;
-  std::map<Backend, BackendState> states_;
-  GlContext* current_ = nullptr;
   std::map<std::string, Image> images_;
   std::set<std::string> written_;  // goldens written by this run (--update)
 };
@@ -339,12 +299,14 @@ int SuiteReport::exit_code() const {
   return 0;
 }
 
-SuiteReport run_golden_suite(const std::vector<GoldenCase>& cases, const SuiteOptions& options) {
+SuiteReport run_golden_suite(SessionPool& sessions, const std::vector<GoldenCase>& cases,
+                             const SuiteOptions& options) {
   const auto t0 = Clock::now();
   SuiteReport suite;
   // Images are cached per render key and not needed after the run; the runner lives only here.
-  SuiteRunner runner(options);
+  SuiteRunner runner(sessions, options);
   for (const GoldenCase& c : cases) {
+    if (options.on_case_start) options.on_case_start(c);
     suite.cases.push_back(runner.run(c, suite));
     if (options.on_case) options.on_case(suite.cases.back());
   }

@@ -1,4 +1,4 @@
-#include "toyrun/golden_check.hpp"
+#include "toyrun/harness/golden_check.hpp"
 
 #include <algorithm>
 #include <array>

@@ -1,13 +1,12 @@
 // The stress battery's driver and its first checks: non-finite values, large iTime, jitter.
-#include "toyrun/stress.hpp"
+#include "toyrun/harness/stress.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 #include "stress_internal.hpp"
-#include "toyrun/render_job.hpp"
-#include "toyrun/session.hpp"
+#include "toyrun/render_spec.hpp"
 
 namespace toyrun {
 namespace stress_detail {
@@ -29,7 +28,8 @@ Status load(Ctx& ctx, const std::vector<Define>& defines) {
 
 Result<Image> render(Ctx& ctx, int width, int height, const FrameInput& input) {
   if (Status s = ctx.renderer.set_target({width, height, true}); !s) return std::move(s).error();
-  if (Status s = ctx.renderer.draw(input, ctx.options.timeout_s); !s) return std::move(s).error();
+  if (Status s = ctx.renderer.draw(input, ctx.options.spec.timeout_s); !s)
+    return std::move(s).error();
   return ctx.renderer.read_pixels(PixelFormat::kRGBA32F);
 }
 
@@ -114,12 +114,13 @@ Result<StressCheck> check_time(Ctx& ctx) {
   c.name = "time";
   const double dt = 1.0 / 60.0;
   bool animated = ctx.renderer.usage().animated();
-  auto first = render(ctx, o.width, o.height, input_at(o.times.empty() ? 0 : o.times[0]));
+  auto first = render(ctx, o.spec.target.width, o.spec.target.height,
+                      input_at(o.times.empty() ? 0 : o.times[0]));
   if (!first) return std::move(first).error();
   if (!animated) {
     double worst = -1;
     for (double time : o.times) {
-      auto img = render(ctx, o.width, o.height, input_at(time));
+      auto img = render(ctx, o.spec.target.width, o.spec.target.height, input_at(time));
       if (!img) return std::move(img).error();
       auto cmp = compare_images(*img, *first);
       if (!cmp) return std::move(cmp).error();
@@ -144,9 +145,9 @@ Result<StressCheck> check_time(Ctx& ctx) {
   double base_changed = -1, worst_ratio = 2;
   std::string first_loss;
   for (double time : o.times) {
-    auto a = render(ctx, o.width, o.height, input_at(time));
+    auto a = render(ctx, o.spec.target.width, o.spec.target.height, input_at(time));
     if (!a) return std::move(a).error();
-    auto b = render(ctx, o.width, o.height, input_at(time + dt));
+    auto b = render(ctx, o.spec.target.width, o.spec.target.height, input_at(time + dt));
     if (!b) return std::move(b).error();
     Image diff = max_rgb_difference(*a, *b);
     double changed = fraction_over(diff, 0.5 / 255.0);
@@ -194,7 +195,7 @@ Result<StressCheck> check_jitter(Ctx& ctx) {
   for (const auto& off : offsets) {
     FrameInput in = ctx.input;
     in.frag_offset = off;
-    auto img = render(ctx, o.width, o.height, in);
+    auto img = render(ctx, o.spec.target.width, o.spec.target.height, in);
     if (!img) return std::move(img).error();
     Image diff = max_rgb_difference(*img, ctx.base);
     double f = fraction_over(diff, t.jump);
@@ -228,30 +229,30 @@ Verdict StressReport::overall() const {
   return v;
 }
 
-Result<StressReport> run_stress(const StressOptions& o, const StressProgressFn& progress) {
-  if (o.width < 1 || o.height < 1) return make_error(ErrorKind::kUsage, "stress: bad --size");
-  auto session = open_session(o.shader, o.scene, o.context);
-  if (!session) return std::move(session).error();
-  Renderer& renderer = *session->renderer;
-  const Scene& scene = session->scene;
+Result<StressReport> run_stress(Session& session, const Scene& scene, const StressOptions& o,
+                                const StressProgressFn& progress) {
+  if (o.spec.target.width < 1 || o.spec.target.height < 1) {
+    return make_error(ErrorKind::kUsage, "stress: the size must be at least 1x1");
+  }
+  Renderer& renderer = session.renderer();
   auto loaded = renderer.load(scene);
   if (!loaded) return std::move(loaded).error();
 
   StressReport report;
-  report.shader = o.shader;
+  report.shader = o.spec.shader;
   report.device = renderer.device();
   report.usage = loaded->usage;
-  report.width = o.width;
-  report.height = o.height;
+  report.width = o.spec.target.width;
+  report.height = o.spec.target.height;
   report.warnings = scene.warnings;
   for (const Diagnostic& d : loaded->warnings) report.warnings.push_back(d);
 
-  Ctx ctx{o, renderer, scene, input_at(o.time), {}};
+  Ctx ctx{o, renderer, scene, input_at(o.spec.time.value_or(0.0)), {}};
   auto step = [&](const std::string& name) {
     if (progress) progress(name);
   };
   step("non_finite");
-  auto base = render(ctx, o.width, o.height, ctx.input);
+  auto base = render(ctx, o.spec.target.width, o.spec.target.height, ctx.input);
   if (!base) return std::move(base).error();
   ctx.base = std::move(base).value();
   report.checks.push_back(check_non_finite(ctx));
@@ -269,7 +270,7 @@ Result<StressReport> run_stress(const StressOptions& o, const StressProgressFn& 
   std::vector<Knob> knobs = find_knobs(scene.passes.back().source);
   std::vector<std::pair<SweepAxis, std::string>> axes;  // with the knob's default
   auto default_of = [&](const std::string& name) {
-    for (const Define& d : o.scene.defines) {
+    for (const Define& d : o.spec.scene.defines) {
       if (d.name == name) return d.value;
     }
     for (const Knob& k : knobs) {
@@ -280,7 +281,7 @@ Result<StressReport> run_stress(const StressOptions& o, const StressProgressFn& 
   for (const SweepAxis& a : o.sweeps) axes.emplace_back(a, default_of(a.name));
   if (o.sweeps.empty() && o.auto_knobs) {
     for (const Knob& k : knobs) {
-      bool overridden = std::any_of(o.scene.defines.begin(), o.scene.defines.end(),
+      bool overridden = std::any_of(o.spec.scene.defines.begin(), o.spec.scene.defines.end(),
                                     [&](const Define& d) { return d.name == k.name; });
       std::vector<std::string> values = auto_sweep_values(k);
       if (!values.empty() && !overridden) axes.push_back({{k.name, values}, k.value});
@@ -292,7 +293,7 @@ Result<StressReport> run_stress(const StressOptions& o, const StressProgressFn& 
     if (!knob) return std::move(knob).error();
     report.checks.push_back(std::move(knob).value());
   }
-  if (Status s = load(ctx, o.scene.defines); !s) return std::move(s).error();
+  if (Status s = load(ctx, o.spec.scene.defines); !s) return std::move(s).error();
 
   step("resolution");
   auto res = check_resolution(ctx);

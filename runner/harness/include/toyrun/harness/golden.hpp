@@ -9,10 +9,11 @@
 #include <string>
 #include <vector>
 
-#include "toyrun/golden_check.hpp"
-#include "toyrun/golden_manifest.hpp"
+#include "toyrun/harness/golden_check.hpp"
+#include "toyrun/harness/golden_manifest.hpp"
 #include "toyrun/metrics.hpp"
 #include "toyrun/renderer.hpp"
+#include "toyrun/session.hpp"
 
 namespace toyrun {
 
@@ -41,8 +42,9 @@ struct SuiteOptions {
   // When set, a context whose GL_RENDERER does not contain this fails its cases (guards
   // calibration runs, e.g. "softpipe" under GALLIUM_DRIVER=softpipe).
   std::string require_renderer;
-  std::string version = "";                        // toyrun version for records; empty: the core's
-  std::function<void(const CaseReport&)> on_case;  // called after each case
+  std::string version = "";  // toyrun version for records; empty: the core's
+  std::function<void(const GoldenCase&)> on_case_start;  // called before each case
+  std::function<void(const CaseReport&)> on_case;        // called after each case
 };
 
 struct SuiteReport {
@@ -56,7 +58,9 @@ struct SuiteReport {
   int exit_code() const;
 };
 
-SuiteReport run_golden_suite(const std::vector<GoldenCase>& cases, const SuiteOptions& options);
+// Renders every case through the caller's sessions (one per backend, opened on first use).
+SuiteReport run_golden_suite(SessionPool& sessions, const std::vector<GoldenCase>& cases,
+                             const SuiteOptions& options);
 
 // Reports (golden_report.cpp).
 std::string summary_table(const SuiteReport& report);

@@ -1,4 +1,4 @@
-#include "toyrun/stress.hpp"
+#include "toyrun/harness/stress.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "toyrun/bench.hpp"
+#include "toyrun/harness/bench.hpp"
 
 namespace toyrun {
 namespace {

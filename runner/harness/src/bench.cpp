@@ -1,19 +1,14 @@
-#include "toyrun/bench.hpp"
+#include "toyrun/harness/bench.hpp"
 
 #include <chrono>
 #include <map>
 
+#include "toyrun/clock.hpp"
 #include "toyrun/image_io.hpp"
-#include "toyrun/render_job.hpp"
-#include "toyrun/session.hpp"
+#include "toyrun/render_spec.hpp"
 
 namespace toyrun {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
 
 std::string size_text(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
 
@@ -132,15 +127,13 @@ void mark_pareto(std::vector<BenchPoint>& points, ErrorMetric metric) {
   for (size_t i = 0; i < points.size(); ++i) points[i].pareto = front[i];
 }
 
-Result<BenchResult> run_bench(const BenchOptions& o, const BenchProgress& progress) {
+Result<BenchResult> run_bench(Session& session, const Scene& scene, const BenchOptions& o,
+                              const BenchProgress& progress) {
   if (Status st = check_options(o); !st) return std::move(st).error();
-  auto session = open_session(o.shader, o.scene, o.context);
-  if (!session) return std::move(session).error();
-  Renderer& renderer = *session->renderer;
-  const Scene& scene = session->scene;
+  Renderer& renderer = session.renderer();
 
   BenchResult result;
-  result.shader = o.shader;
+  result.shader = o.spec.shader;
   result.device = renderer.device();
   result.metric = o.metric;
   result.threshold = o.threshold;
@@ -148,10 +141,10 @@ Result<BenchResult> run_bench(const BenchOptions& o, const BenchProgress& progre
   result.warnings = scene.warnings;
   for (const SweepAxis& a : o.sweeps) result.axes.push_back(a.name);
 
-  BenchState s{renderer, scene, {}, o.timeout_s};
-  s.input.timing = fixed_timestep(std::nullopt, o.time, 60.0);
+  BenchState s{renderer, scene, {}, o.spec.timeout_s};
+  s.input.timing = fixed_timestep(std::nullopt, o.spec.time.value_or(0.0), 60.0);
   s.input.date = kDefaultOfflineDate;
-  s.input.date.seconds += static_cast<float>(o.time);
+  s.input.date.seconds += static_cast<float>(o.spec.time.value_or(0.0));
 
   // The reference, per output size.
   std::map<std::pair<int, int>, Image> references;
@@ -171,7 +164,7 @@ Result<BenchResult> run_bench(const BenchOptions& o, const BenchProgress& progre
     for (const auto& [w, h] : o.sizes) {
       if (references.count({w, h})) continue;
       BenchConfig ref;
-      ref.defines = o.scene.defines;
+      ref.defines = o.spec.scene.defines;
       for (const Define& d : o.reference_defines) set_define(ref.defines, d);
       ref.width = w;
       ref.height = h;
@@ -190,7 +183,7 @@ Result<BenchResult> run_bench(const BenchOptions& o, const BenchProgress& progre
   }
 
   std::vector<BenchConfig> configs =
-      expand_configs(o.scene.defines, o.sweeps, o.sizes, o.supersample);
+      expand_configs(o.spec.scene.defines, o.sweeps, o.sizes, o.supersample);
   bool show_size = o.sizes.size() > 1, show_ss = o.supersample.size() > 1;
   const int n = static_cast<int>(configs.size());
   for (int i = 0; i < n; ++i) {

@@ -1,0 +1,50 @@
+// What to render, as one value: the shader, its scene options, the backend, the target and the
+// frame (or frames) with their inputs. A front end resolves its flags into one RenderSpec; golden
+// cases, bench and stress options hold one instead of copies of its fields.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <utility>
+
+#include "toyrun/gl_context.hpp"
+#include "toyrun/renderer.hpp"
+#include "toyrun/scene.hpp"
+#include "toyrun/uniforms.hpp"
+
+namespace toyrun {
+
+inline constexpr double kDefaultTimeoutSeconds = 10.0;
+// Offline renders use a fixed date so that the same command gives the same bytes; iDate then
+// advances with iTime. 2025-01-01 00:00:00.
+inline constexpr Date kDefaultOfflineDate{2025.0f, 0.0f, 1.0f, 0.0f};
+
+struct FrameRange {
+  int first = 0;
+  int last = 0;  // inclusive
+  int count() const { return last - first + 1; }
+};
+// "N" or "A:B" (inclusive). Errors name the text, not where it came from.
+Result<FrameRange> parse_frame_range(const std::string& text);
+
+// "WxH", both at least 1. Errors name the text, not where it came from.
+Result<std::pair<int, int>> parse_size(const std::string& text);
+
+struct RenderSpec {
+  std::string shader;  // a .glsl file or a shadertoy.com .json export
+  SceneOptions scene;
+  ContextOptions context;
+  TargetOptions target;
+  std::optional<FrameRange> frames;  // a sequence; unset: one frame
+  std::optional<int> frame;          // the single frame's iFrame (default 0 or time * fps)
+  std::optional<double> time;        // the single frame's iTime (default frame / fps)
+  double fps = 60.0;
+  Mouse mouse;
+  std::optional<Date> date;  // unset: kDefaultOfflineDate advanced by iTime
+  double timeout_s = kDefaultTimeoutSeconds;
+};
+
+// The uniforms of frame `frame_index` of a sequence, or of the spec's single frame when unset.
+FrameInput frame_input(const RenderSpec& spec, std::optional<int> frame_index);
+
+}  // namespace toyrun

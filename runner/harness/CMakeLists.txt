@@ -1,0 +1,36 @@
+# The harness: golden manifests, the suite runner, checks, reports, bench, sweeps, stress and
+# plots. It renders through a caller-owned toyrun::Session (or SessionPool) and never creates a
+# context itself.
+add_library(toyrun_harness STATIC
+  src/bench.cpp
+  src/bench_report.cpp
+  src/golden_check.cpp
+  src/golden_manifest.cpp
+  src/golden_report.cpp
+  src/golden_runner.cpp
+  src/plot_svg.cpp
+  src/stress.cpp
+  src/stress_report.cpp
+  src/stress_sweeps.cpp
+  src/sweep.cpp
+  src/xml.cpp)
+target_include_directories(toyrun_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                          PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_definitions(toyrun_harness PRIVATE TOYRUN_VERSION="${PROJECT_VERSION}")
+target_link_libraries(toyrun_harness PUBLIC toyrun_core PRIVATE nlohmann_json::nlohmann_json)
+
+if(TOYRUN_BUILD_TESTS)
+  add_executable(harness_tests
+    src/bench_report_test.cpp
+    src/golden_check_test.cpp
+    src/golden_manifest_test.cpp
+    src/golden_report_test.cpp
+    src/stress_test.cpp
+    src/sweep_test.cpp)
+  target_include_directories(harness_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_link_libraries(harness_tests PRIVATE toyrun_harness GTest::gtest GTest::gtest_main
+                                              nlohmann_json::nlohmann_json)
+  target_compile_definitions(harness_tests PRIVATE
+    TOYRUN_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+  toyrun_discover_tests(harness_tests LABELS unit TIMEOUT 60)
+endif()
