@@ -1,0 +1,39 @@
+#!/usr/bin/env node
+// Writes the small textures the probes sample (tests/webgl/probes/media/a/). They are committed;
+// run this only to change them (then regenerate the references: regen-refs.sh).
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { writePng } from './lib/png.mjs';
+
+const here = path.dirname(fileURLToPath(import.meta.url));
+const out = path.join(here, '..', '..', 'tests', 'webgl', 'probes', 'media', 'a');
+
+function image(w, h, fn) {
+  const data = new Uint8Array(w * h * 4);
+  for (let y = 0; y < h; y++) {
+    for (let x = 0; x < w; x++) data.set(fn(x, y).map((v) => Math.max(0, Math.min(255, Math.round(v)))), (y * w + x) * 4);
+  }
+  return { w, h, data };
+}
+const put = (name, img) => writePng(path.join(out, name), img.w, img.h, img.data);
+
+// 8x8: every texel distinct (row y from the top of the file); texel-exact nearest lookups.
+put('grid8.png', image(8, 8, (x, y) => [x * 32 + 16, y * 32 + 16, ((x + y) & 1) * 200 + 40, 255]));
+// 12x5, not a power of two: iChannelResolution and repeat on NPOT textures.
+put('npot12x5.png', image(12, 5, (x, y) => [x * 20 + 10, y * 50 + 25, 128, 255]));
+// 16x16 of four constant 8x8 quadrants whose averages are exact at every mip level.
+const quad = [[0, 255, 40], [64, 0, 80], [128, 1, 120], [192, 0, 160]];
+put('blocks16.png', image(16, 16, (x, y) => [...quad[(y >> 3) * 2 + (x >> 3)], 255]));
+// 32x32 smooth gradient with some structure: general linear and mipmap filtering.
+put('gradient32.png', image(32, 32, (x, y) => [x * 8, y * 8, ((x ^ y) & 31) * 8, 255]));
+// Cube map faces 8x8: a colour per face plus a texel pattern (px..nz, and the site's "", _1.._5).
+const faceColour = [[230, 40, 40], [40, 200, 200], [40, 220, 40], [200, 40, 200], [40, 40, 230], [210, 210, 40]];
+['px', 'nx', 'py', 'ny', 'pz', 'nz'].forEach((n, f) => {
+  const img = image(8, 8, (x, y) => {
+    const c = faceColour[f];
+    return [c[0] * (0.5 + x / 16), c[1] * (0.5 + y / 16), c[2] * (((x >> 1) + (y >> 1)) & 1 ? 1 : 0.6), 255];
+  });
+  put(`cube_${n}.png`, img);
+  put(`cubesite${f ? '_' + f : ''}.png`, img);
+});
+console.log(`textures written to ${out}`);
