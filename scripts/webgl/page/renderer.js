@@ -302,7 +302,22 @@
       gl.samplerParameteri(s, gl.TEXTURE_WRAP_R, wrap);
       return { sampler: s, source: src };
     }));
+    // The keyboard: 256x3, one byte per key code (rows: down, pressed, toggled); nothing held.
+    let keyboard = null;
+    function keyboardTexture() {
+      if (keyboard) return keyboard;
+      const tex = gl.createTexture();
+      gl.bindTexture(gl.TEXTURE_2D, tex);
+      gl.texImage2D(gl.TEXTURE_2D, 0, gl.R8, 256, 3, 0, gl.RED, gl.UNSIGNED_BYTE, new Uint8Array(256 * 3));
+      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);
+      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
+      keyboard = { tex, target: gl.TEXTURE_2D, resolution: [256, 3, 1] };
+      return keyboard;
+    }
     const inputs = scene.passes.map((pass) => pass.channels.map((ch) => {
+      if (ch && ch.type === 'keyboard') return keyboardTexture();
       if (!ch || (ch.type !== 'texture' && ch.type !== 'cube')) return null;
       return imageTexture(ch);
     }));
@@ -319,7 +334,6 @@
     gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, imageTex, 0);
 
     function bindInputs(p) {
-      const pass = scene.passes[p];
       const res = new Float32Array(12);
       for (let i = 0; i < 4; i++) {
         gl.activeTexture(gl.TEXTURE0 + i);
@@ -341,7 +355,6 @@
         } else {
           gl.bindSampler(i, null);
         }
-        void pass;
       }
       return res;
     }
