@@ -51,11 +51,18 @@ Result<RenderJob> make_job(const RenderFlags& f) {
 }
 
 nlohmann::json stats_json(const RenderStats& s) {
-  return {{"context_ms", s.context_ms},     {"load_ms", s.load_ms},
-          {"compile_ms", s.compile_ms},     {"upload_ms", s.upload_ms},
-          {"draw_ms", s.draw_ms},           {"readback_ms", s.readback_ms},
-          {"encode_ms", s.encode_ms},       {"total_ms", s.total_ms},
-          {"frames_drawn", s.frames_drawn}, {"frames_written", s.frames_written}};
+  return {{"context_ms", s.context_ms},
+          {"load_ms", s.load_ms},
+          {"compile_ms", s.compile_ms},
+          {"upload_ms", s.upload_ms},
+          {"draw_ms", s.draw_ms},
+          {"readback_ms", s.readback_ms},
+          {"encode_ms", s.encode_ms},
+          {"total_ms", s.total_ms},
+          {"frames_drawn", s.frames_drawn},
+          {"frames_written", s.frames_written},
+          {"frames_simulated", s.frames_simulated},
+          {"simulate_ms", s.simulate_ms}};
 }
 
 void print_stats(const RenderStats& s) {
@@ -63,11 +70,12 @@ void print_stats(const RenderStats& s) {
                "device    %s (%s)\n"
                "load      %8.2f ms\ncontext   %8.2f ms\ncompile   %8.2f ms  (GL + glslang in "
                "parallel)\nupload    %8.2f ms\ndraw      %8.2f ms  (%d frame%s)\n"
+               "simulate  %8.2f ms  (%d frame%s before the first: buffers with feedback)\n"
                "readback  %8.2f ms\nencode    %8.2f ms  (%d file%s)\ntotal     %8.2f ms\n",
                s.device.renderer.c_str(), s.device.backend.c_str(), s.load_ms, s.context_ms,
                s.compile_ms, s.upload_ms, s.draw_ms, s.frames_drawn, s.frames_drawn == 1 ? "" : "s",
-               s.readback_ms, s.encode_ms, s.frames_written, s.frames_written == 1 ? "" : "s",
-               s.total_ms);
+               s.simulate_ms, s.frames_simulated, s.frames_simulated == 1 ? "" : "s", s.readback_ms,
+               s.encode_ms, s.frames_written, s.frames_written == 1 ? "" : "s", s.total_ms);
 }
 
 int run(const RenderFlags& f) {

@@ -163,3 +163,32 @@ TEST(RenderCli, SequenceWritesEveryFrameOfThePattern) {
 
 }  // namespace
 }  // namespace toyrun::testing
+
+namespace toyrun::testing {
+namespace {
+
+// `--frame 12` of a buffer scene with feedback gives the same bytes as the 13th file of
+// `--frames 0:12`, and --stats --json says how many frames were simulated.
+TEST(RenderCli, FrameOfAStatefulSceneEqualsTheSequencesFrame) {
+  TempDir tmp;
+  tmp.write("a.glsl",
+            "#iChannel0 \"self\"\n"
+            "void mainImage(out vec4 c, in vec2 f) {\n"
+            "  c = texelFetch(iChannel0, ivec2(f), 0) * 0.9 + vec4(0.1, f.x / 40.0, 0.0, 0.0)"
+            " * (1.0 + sin(iTime));\n"
+            "}\n");
+  tmp.write("image.glsl",
+            "#iChannel0 \"file://a.glsl\"\n"
+            "void mainImage(out vec4 c, in vec2 f) { c = texelFetch(iChannel0, ivec2(f), 0); }\n");
+  auto seq =
+      run_toyrun("render image.glsl -o 'seq/f%02d.png' --size 16x8 --frames 0:12", tmp.path());
+  ASSERT_EQ(seq.exit_code, 0) << seq.err;
+  auto one = run_toyrun("render image.glsl -o one.png --size 16x8 --frame 12 --json", tmp.path());
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  EXPECT_EQ(read_file(tmp.file("one.png")), read_file(tmp.file("seq/f12.png")));
+  EXPECT_NE(read_file(tmp.file("one.png")), read_file(tmp.file("seq/f11.png")));
+  EXPECT_NE(one.out.find("\"frames_simulated\": 12"), std::string::npos) << one.out;
+}
+
+}  // namespace
+}  // namespace toyrun::testing

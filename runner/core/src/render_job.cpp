@@ -96,6 +96,28 @@ FrameInput frame_input(const RenderSpec& job, std::optional<int> frame_index) {
   return in;
 }
 
+int first_frame(const RenderSpec& spec) {
+  return spec.frames ? spec.frames->first : frame_input(spec, std::nullopt).timing.frame;
+}
+
+Result<int> simulate_frames_before(Renderer& renderer, const RenderSpec& spec) {
+  const int first = first_frame(spec);
+  if (!renderer.usage().feedback || first <= 0) return 0;
+  if (first > kMaxSimulatedFrames) {
+    return make_error(ErrorKind::kUsage,
+                      "frame " + std::to_string(first) +
+                          " of a scene whose buffers read their last frame needs every frame "
+                          "before it drawn first; at most " +
+                          std::to_string(kMaxSimulatedFrames) + " are");
+  }
+  for (int f = 0; f < first; ++f) {
+    if (Status s = renderer.simulate(frame_input(spec, f), spec.timeout_s); !s) {
+      return std::move(s).error();
+    }
+  }
+  return first;
+}
+
 Result<RenderStats> run_render_job(Session& session, const Scene& scene, const RenderJob& job,
                                    const ProgressFn& progress, Image* image_storage) {
   const auto t_start = Clock::now();
@@ -121,6 +143,12 @@ Result<RenderStats> run_render_job(Session& session, const Scene& scene, const R
   stats.usage = report->usage;
   for (const Diagnostic& d : report->warnings) stats.warnings.push_back(d);
   if (Status s = renderer.set_target(spec.target); !s) return std::move(s).error();
+
+  auto t_sim = Clock::now();
+  auto simulated = simulate_frames_before(renderer, spec);
+  if (!simulated) return std::move(simulated).error();
+  stats.frames_simulated = *simulated;
+  stats.simulate_ms = ms_since(t_sim);
 
   const FrameRange range = sequence ? *spec.frames : FrameRange{0, 0};
   // A shader that depends on nothing that changes between frames is drawn once.

@@ -80,7 +80,7 @@ void Renderer::Impl::set_uniforms(const Pass& pass, const FrameInput& in, int wi
   if (l.frag_offset >= 0) gl.Uniform2fv(l.frag_offset, 1, in.frag_offset.data());
 }
 
-Renderer::Renderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Renderer::Renderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) { impl_->owner = this; }
 Renderer::~Renderer() = default;
 
 Result<std::unique_ptr<Renderer>> Renderer::create(GlContext& context) {
@@ -191,6 +191,14 @@ Result<CompileReport> Renderer::load(const Scene& scene) {
     report.usage.date |= u.date;
     report.usage.channel_time |= u.channel_time;
     report.usage.stateful |= pass.kind != PassKind::kImage;
+  }
+  for (size_t p = 0; p < passes.size(); ++p) {
+    for (int i = 0; i < kChannelCount; ++i) {
+      const int read = passes[p].buffer_inputs[i];
+      if (read >= static_cast<int>(p) && passes[p].program->usage.channels[i]) {
+        report.usage.feedback = true;
+      }
+    }
   }
   for (Pass& pass : passes) {
     if (pass.kind == PassKind::kImage) continue;
@@ -341,10 +349,18 @@ Status Renderer::Impl::allocate_buffers() {
 }
 
 Status Renderer::draw(const FrameInput& input, double timeout_s) {
-  Impl& m = *impl_;
+  return impl_->draw(input, timeout_s, true);
+}
+
+Status Renderer::simulate(const FrameInput& input, double timeout_s) {
+  return impl_->draw(input, timeout_s, false);
+}
+
+Status Renderer::Impl::draw(const FrameInput& input, double timeout_s, bool image_pass) {
+  Impl& m = *this;
   if (m.passes.empty()) return make_error(ErrorKind::kRender, "draw() before a successful load()");
   if (!m.have_target) {
-    if (Status s = set_target(m.target); !s) return s;
+    if (Status s = owner->set_target(m.target); !s) return s;
   }
   // Armed before the first draw call: llvmpipe compiles the shader's code inside it, and that
   // compile can take minutes on shaders LLVM's optimiser blows up on.
@@ -361,6 +377,7 @@ Status Renderer::draw(const FrameInput& input, double timeout_s) {
   m.gl.Viewport(0, 0, m.target.width, m.target.height);
   m.gl.BindVertexArray(m.vao.get());
   for (Pass& pass : m.passes) {
+    if (!image_pass && pass.kind == PassKind::kImage) continue;
     if (pass.targets) {
       BufferTargets& t = *pass.targets;
       m.gl.BindFramebuffer(GL_FRAMEBUFFER, t.framebuffers[1 - t.current].get());

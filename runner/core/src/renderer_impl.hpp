@@ -73,6 +73,10 @@ struct Renderer::Impl {
   DeviceInfo device;
   std::optional<Watchdog> watchdog;  // started on the first draw with a time limit
   bool drawn_since_load = false;     // the next draw is the first of the loaded programs
+  Renderer* owner = nullptr;
+
+  // Renderer::draw (image_pass) and Renderer::simulate (buffers only).
+  Status draw(const FrameInput& input, double timeout_s, bool image_pass);
   TargetOptions target;
   bool have_target = false;
   // GL objects: declared after `gl`, so destroyed before it.

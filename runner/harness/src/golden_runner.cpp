@@ -161,6 +161,11 @@ class SuiteRunner {
         return std::nullopt;
       }
     }
+    // Frame N of a scene with feedback is what frames 0..N give, as on the site.
+    if (auto simulated = simulate_frames_before(renderer, c.spec); !simulated) {
+      error(r, simulated.error().format());
+      return std::nullopt;
+    }
     if (Status s = renderer.draw(frame_input(c.spec, std::nullopt), c.spec.timeout_s); !s) {
       error(r, s.error().format());
       return std::nullopt;

@@ -25,7 +25,9 @@ struct RenderJob {
 struct RenderStats {
   double context_ms = 0, load_ms = 0, validate_ms = 0, compile_ms = 0, upload_ms = 0;
   double draw_ms = 0, readback_ms = 0, encode_ms = 0, total_ms = 0;
+  double simulate_ms = 0;  // the frames before the first one asked for (buffers with feedback)
   int frames_drawn = 0, frames_written = 0;
+  int frames_simulated = 0;
   DeviceInfo device;
   ShaderUsage usage;
   std::vector<Diagnostic> warnings;

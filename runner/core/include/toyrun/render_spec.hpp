@@ -47,4 +47,15 @@ struct RenderSpec {
 // The uniforms of frame `frame_index` of a sequence, or of the spec's single frame when unset.
 FrameInput frame_input(const RenderSpec& spec, std::optional<int> frame_index);
 
+// The first frame the spec draws: its sequence's first, or its single frame's iFrame.
+int first_frame(const RenderSpec& spec);
+
+// On shadertoy.com frame N of a scene whose passes read last frame's output is what N+1 frames
+// of accumulation give. When the loaded scene has such feedback (ShaderUsage::feedback), this
+// runs frames 0..first_frame(spec)-1 with the fixed timestep, buffers only, and returns how
+// many it ran; a scene without feedback needs none (0). More than kMaxSimulatedFrames is
+// ErrorKind::kUsage.
+inline constexpr int kMaxSimulatedFrames = 1000000;
+Result<int> simulate_frames_before(Renderer& renderer, const RenderSpec& spec);
+
 }  // namespace toyrun

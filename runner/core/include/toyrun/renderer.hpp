@@ -31,6 +31,9 @@ struct ShaderUsage {
   bool time = false, time_delta = false, frame = false, frame_rate = false, mouse = false,
        date = false, channel_time = false, channel_resolution = false, resolution = false;
   bool stateful = false;  // buffer passes carry state from frame to frame
+  // A pass reads itself or a later pass (last frame's output): frame N depends on frames 0..N-1,
+  // so a render of frame N must run the frames before it.
+  bool feedback = false;
   // The image can change between two frames of the same size.
   bool animated() const {
     return time || time_delta || frame || frame_rate || mouse || date || channel_time || stateful;
@@ -86,6 +89,9 @@ class Renderer {
   // process's timeout handler (watchdog.hpp; a GPU hang cannot be interrupted any other way), and
   // a frame that does finish late is ErrorKind::kTimeout.
   Status draw(const FrameInput& input, double timeout_s = 0);
+  // The same without the Image pass: advances the buffers (and Cube A) by one frame. Frames
+  // before the one wanted are run this way.
+  Status simulate(const FrameInput& input, double timeout_s = 0);
 
   // The output of the last draw, top row first. RGBA32F reads need a float target.
   Result<Image> read_pixels(PixelFormat format);
