@@ -11,15 +11,12 @@
 #include <mutex>
 #include <string_view>
 
+#include "glslang_parse.hpp"
+
 namespace toyrun {
 namespace {
 
 constexpr int kEsVersion = 300;
-
-void ensure_glslang_initialised() {
-  static std::once_flag once;
-  std::call_once(once, [] { glslang::InitializeProcess(); });
-}
 
 // Records a reflected uniform name: the name without array subscripts
 // ("iChannelResolution[0]" -> "iChannelResolution"), and for members of a
@@ -50,20 +47,34 @@ void append_log(std::string& log, const char* part) {
 
 }  // namespace
 
-ValidationResult validate_fragment(const std::string& wrapped) {
-  ensure_glslang_initialised();
-  ValidationResult result;
+void ensure_glslang_initialised() {
+  static std::once_flag once;
+  std::call_once(once, [] { glslang::InitializeProcess(); });
+}
 
-  glslang::TShader shader(EShLangFragment);
+bool parse_fragment(glslang::TShader& shader, const std::string& wrapped) {
+  ensure_glslang_initialised();
   const char* text = wrapped.c_str();
   const int length = static_cast<int>(wrapped.size());
   shader.setStringsWithLengths(&text, &length, 1);
   // No setEnvInput(..., EShClientOpenGL, ...): that selects SPIR-V-for-OpenGL rules, which
   // demand layout(location=...) on every uniform. Plain ES 300 matches WebGL2.
-  const bool parsed = shader.parse(GetDefaultResources(), kEsVersion, EEsProfile,
-                                   /*forceDefaultVersionAndProfile=*/false,
-                                   /*forwardCompatible=*/false, EShMsgDefault);
+  return shader.parse(GetDefaultResources(), kEsVersion, EEsProfile,
+                      /*forceDefaultVersionAndProfile=*/false,
+                      /*forwardCompatible=*/false, EShMsgDefault);
+}
+
+ValidationResult validate_fragment(const std::string& wrapped) {
+  return validate_fragment(wrapped, {});
+}
+
+ValidationResult validate_fragment(const std::string& wrapped, const ParseHook& after_parse) {
+  ensure_glslang_initialised();
+  ValidationResult result;
+  glslang::TShader shader(EShLangFragment);
+  const bool parsed = parse_fragment(shader, wrapped);
   append_log(result.info_log, shader.getInfoLog());
+  if (after_parse) after_parse(shader, parsed);
 
   bool linked = false;
   glslang::TProgram program;
