@@ -132,6 +132,7 @@ Result<CompileReport> Renderer::load(const Scene& scene) {
     pass.kind = desc.kind;
     pass.program = *program;
     for (const Diagnostic& w : pass.program->warnings) report.warnings.push_back(w);
+    for (const Diagnostic& n : pass.program->webgl_notes) report.webgl_notes.push_back(n);
     passes.push_back(std::move(pass));
   }
   report.compile_ms = ms_since(t0);

@@ -1,10 +1,12 @@
 #include <algorithm>
 #include <cstring>
 #include <future>
+#include <optional>
 
 #include "renderer_impl.hpp"
 #include "toyrun/diagnostics.hpp"
 #include "toyrun/validate.hpp"
+#include "toyrun/webgl_semantics.hpp"
 
 namespace toyrun {
 namespace {
@@ -43,42 +45,90 @@ Result<std::shared_ptr<Program>> Renderer::Impl::compile(const PassDesc& pass, c
   opt.defines = scene.defines;
   const LoadedSource* common = scene.common ? &*scene.common : nullptr;
   WrappedSource wrapped = wrap_source(pass.source, common, opt);
-  if (auto it = programs.find(wrapped.text); it != programs.end()) return it->second;
+  const std::string key = wrapped.text + '\0' + scene.webgl.key();
+  if (auto it = programs.find(key); it != programs.end()) return it->second;
 
   std::string user_text = (common ? common->code : std::string()) + pass.source.code;
-  // glslang runs on another thread while the driver compiles.
+  // One glslang parse on another thread serves the WebGL2 rewrite and validation: the rewrite is
+  // handed over as soon as it is ready, and glslang links and reflects while the driver compiles.
+  std::promise<Rewrite> rewritten;
+  std::future<Rewrite> rewrite_ready = rewritten.get_future();
   auto validation =
-      std::async(std::launch::async, [text = wrapped.text] { return validate_fragment(text); });
+      std::async(std::launch::async, [&rewritten, text = wrapped.text, webgl = scene.webgl] {
+        return rewrite_and_validate(text, webgl, [&](const Rewrite& r) { rewritten.set_value(r); })
+            .validation;
+      });
+  const Rewrite rewrite = rewrite_ready.get();
 
-  GlHandle fs = make_shader(gl, GL_FRAGMENT_SHADER);
-  const char* src = wrapped.text.c_str();
-  gl.ShaderSource(fs.get(), 1, &src, nullptr);
-  gl.CompileShader(fs.get());
-  GLint compiled = 0, linked = 0, len = 0;
-  gl.GetShaderiv(fs.get(), GL_COMPILE_STATUS, &compiled);
-  gl.GetShaderiv(fs.get(), GL_INFO_LOG_LENGTH, &len);
-  std::string log(std::max(len, 1), '\0');
-  gl.GetShaderInfoLog(fs.get(), len, nullptr, log.data());
-  log.resize(std::strlen(log.c_str()));
-
-  auto program = std::make_shared<Program>();
-  if (compiled) {
-    program->handle = make_program(gl);
-    GLuint p = program->handle.get();
-    gl.AttachShader(p, vertex_shader.get());
-    gl.AttachShader(p, fs.get());
-    gl.LinkProgram(p);
-    gl.GetProgramiv(p, GL_LINK_STATUS, &linked);
-    gl.GetProgramiv(p, GL_INFO_LOG_LENGTH, &len);
-    if (len > 1) {
-      std::string link_log(len, '\0');
-      gl.GetProgramInfoLog(p, len, nullptr, link_log.data());
-      log += "\n" + std::string(link_log.c_str());
+  struct Built {
+    GlHandle program;
+    std::string log;
+    GLint compiled = 0, linked = 0;
+    bool ok() const { return compiled && linked; }
+  };
+  auto build = [&](const std::string& text) {
+    Built b;
+    GlHandle fs = make_shader(gl, GL_FRAGMENT_SHADER);
+    const char* src = text.c_str();
+    gl.ShaderSource(fs.get(), 1, &src, nullptr);
+    gl.CompileShader(fs.get());
+    GLint len = 0;
+    gl.GetShaderiv(fs.get(), GL_COMPILE_STATUS, &b.compiled);
+    gl.GetShaderiv(fs.get(), GL_INFO_LOG_LENGTH, &len);
+    b.log.assign(std::max(len, 1), '\0');
+    gl.GetShaderInfoLog(fs.get(), len, nullptr, b.log.data());
+    b.log.resize(std::strlen(b.log.c_str()));
+    if (b.compiled) {
+      b.program = make_program(gl);
+      GLuint p = b.program.get();
+      gl.AttachShader(p, vertex_shader.get());
+      gl.AttachShader(p, fs.get());
+      gl.LinkProgram(p);
+      gl.GetProgramiv(p, GL_LINK_STATUS, &b.linked);
+      gl.GetProgramiv(p, GL_INFO_LOG_LENGTH, &len);
+      if (len > 1) {
+        std::string link_log(len, '\0');
+        gl.GetProgramInfoLog(p, len, nullptr, link_log.data());
+        b.log += "\n" + std::string(link_log.c_str());
+      }
+    }
+    return b;
+  };
+  Built built = build(rewrite.text);
+  std::vector<RawDiagnostic> raw_driver = parse_mesa_log(built.log);
+  bool rewritten_text = rewrite.changed();
+  std::optional<RawDiagnostic> rewrite_rejected;
+  if (!built.ok() && rewrite.changed()) {
+    // A rewrite must never turn a good shader into an error: the original decides, and when it
+    // fails too, its messages (the user's own lines and columns) are what the user sees.
+    Built original = build(wrapped.text);
+    if (original.ok()) {
+      rewrite_rejected = RawDiagnostic{Severity::kWarning, 0, 0, 0, "the driver said nothing"};
+      for (const RawDiagnostic& d : raw_driver) {
+        if (d.severity == Severity::kError) {
+          rewrite_rejected = d;
+          break;
+        }
+      }
+      rewrite_rejected->line = 0;  // about the rewritten text, not a place in the user's
+      rewrite_rejected->column = 0;
+    }
+    built = std::move(original);
+    raw_driver = parse_mesa_log(built.log);
+    rewritten_text = false;
+  }
+  if (rewritten_text) {
+    for (RawDiagnostic& d : raw_driver) {
+      if (d.line > 0 && d.column > 0) d.column = rewrite.original_column(d.line, d.column);
     }
   }
+  auto program = std::make_shared<Program>();
+  program->handle = std::move(built.program);
+  const bool compiled = built.compiled, linked = built.linked;
+
   ValidationResult vr = validation.get();
   std::vector<Diagnostic> driver =
-      map_diagnostics(parse_mesa_log(log), wrapped.line_map, user_text, "driver");
+      map_diagnostics(raw_driver, wrapped.line_map, user_text, "driver");
   std::vector<Diagnostic> front = map_diagnostics(vr.raw, wrapped.line_map, user_text, "glslang");
   const std::string& main_file = pass.source.files.empty() ? pass.name : pass.source.files[0];
   for (Diagnostic& d : driver) {
@@ -97,6 +147,25 @@ Result<std::shared_ptr<Program>> Renderer::Impl::compile(const PassDesc& pass, c
                                "the driver rejected the shader without a message", "driver"});
     }
     return e;
+  }
+  if (rewrite_rejected) {
+    program->warnings.push_back(
+        {Severity::kWarning, main_file, 0, 0,
+         "toyrun's WebGL2 rewrite (" + rewrite.summary() + ") made the driver reject the shader (" +
+             rewrite_rejected->message +
+             "); it runs as written, without WebGL2's zero-initialisation, index clamping, "
+             "returns and precision",
+         "toyrun"});
+  } else {
+    std::vector<RawDiagnostic> raw_notes;
+    for (const RewriteNote& n : rewrite.notes) {
+      raw_notes.push_back({Severity::kNote, 0, n.line, n.column,
+                           std::string(to_string(n.kind)) + ": " + n.message});
+    }
+    program->webgl_notes = map_diagnostics(raw_notes, wrapped.line_map, user_text, "webgl");
+    for (Diagnostic& d : program->webgl_notes) {
+      if (d.file.empty()) d.file = main_file;
+    }
   }
   // The driver accepted it: glslang's objections are only warnings (real shaders that WebGL2
   // runs trip glslang now and then).
@@ -142,7 +211,7 @@ Result<std::shared_ptr<Program>> Renderer::Impl::compile(const PassDesc& pass, c
     l.channel[i] = loc(("iChannel" + std::to_string(i)).c_str());
     if (l.channel[i] >= 0) gl.Uniform1i(l.channel[i], i);
   }
-  programs.emplace(wrapped.text, program);
+  programs.emplace(key, program);
   return program;
 }
 

@@ -42,6 +42,7 @@ struct Program {
   Locations loc;
   ShaderUsage usage;
   std::vector<Diagnostic> warnings;
+  std::vector<Diagnostic> webgl_notes;  // what the WebGL2 rewrite did
 };
 
 // A buffer pass's output: two RGBA32F textures of the viewport's size, written in turn.
@@ -80,7 +81,8 @@ struct Renderer::Impl {
   bool have_target = false;
   // GL objects: declared after `gl`, so destroyed before it.
   GlHandle vao, vertex_shader, fbo, color;
-  std::map<std::string, std::shared_ptr<Program>> programs;  // by wrapped source
+  // By wrapped source and WebglOptions::key().
+  std::map<std::string, std::shared_ptr<Program>> programs;
   std::map<std::string, std::shared_ptr<Texture>> textures;  // by texture_key
   std::shared_ptr<Texture> keyboard;
   std::vector<Pass> passes;

@@ -111,6 +111,7 @@ Result<Scene> scene_from_loaded(Result<LoadedSource> loaded, const SceneOptions&
                       std::make_move_iterator(collector.buffers.end()));
   scene.passes.push_back(std::move(image));
   scene.defines = options.defines;
+  scene.webgl = options.webgl;
   return scene;
 }
 

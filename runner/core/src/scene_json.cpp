@@ -129,6 +129,7 @@ class JsonLoader {
     if (cube) scene.passes.push_back(std::move(*cube));
     scene.passes.push_back(std::move(*image));
     scene.defines = options_.defines;
+    scene.webgl = options_.webgl;
     return scene;
   }
 

@@ -60,6 +60,9 @@ struct CompileReport {
   double validate_ms = 0;            // glslang
   double compile_ms = 0;             // GL compile + link
   double upload_ms = 0;              // channel decode + upload
+  // What the WebGL2 rewrite (Scene::webgl) changed or left alone, per pass (Severity::kNote,
+  // origin "webgl"), for --stats and info.
+  std::vector<Diagnostic> webgl_notes;
 };
 
 class Renderer {

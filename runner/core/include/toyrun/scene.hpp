@@ -10,6 +10,7 @@
 #include "toyrun/channel.hpp"
 #include "toyrun/prelude.hpp"
 #include "toyrun/source.hpp"
+#include "toyrun/webgl_semantics.hpp"
 
 namespace toyrun {
 
@@ -24,6 +25,7 @@ struct Scene {
   std::vector<PassDesc> passes;        // in execution order: buffers A-D, Cube A, Image last
   std::optional<LoadedSource> common;  // pasted before every pass's code
   std::vector<Define> defines;
+  WebglOptions webgl;                // WebGL2's defined behaviour (ANGLE), applied to every pass
   std::vector<Diagnostic> warnings;  // from loading (unknown directive options...)
 
   // Every file the scene was read from (shaders and includes), for live reload.
@@ -36,6 +38,7 @@ struct Scene {
 
 struct SceneOptions {
   std::vector<Define> defines;
+  WebglOptions webgl;  // copied into Scene::webgl
   // --channelN flags; they replace the file's own directive for that channel.
   std::array<std::optional<ChannelSpec>, kChannelCount> channel_overrides;
 };
