@@ -161,6 +161,35 @@ TEST_P(WebglSemantics, CompileErrorsKeepTheUsersLineAndColumn) {
   EXPECT_TRUE(found) << e.format();
 }
 
+TEST_P(WebglSemantics, EveryPassIsRewrittenCommonBuffersAndCubeA) {
+  // Common reads an uninitialised local; Buffer A and Cube A read their colour before writing
+  // it (a buffer keeps alpha, so its alpha shows the zero start).
+  TempDir tmp;
+  tmp.write("export.json", R"json({"Shader": {"ver": "0.1", "renderpass": [
+      {"name": "Common", "type": "common", "inputs": [], "outputs": [],
+       "code": "float zero() { float z; return z; }"},
+      {"name": "Buffer A", "type": "buffer", "inputs": [], "outputs": [{"id": 257, "channel": 0}],
+       "code": "void mainImage(out vec4 c, in vec2 f) { c += vec4(0.25) + zero(); }"},
+      {"name": "Cube A", "type": "cubemap", "inputs": [], "outputs": [{"id": "4dX3Rr", "channel": 0}],
+       "code": "void mainCubemap(out vec4 c, in vec2 f, in vec3 ro, in vec3 rd) { c += vec4(0.5); }"},
+      {"name": "Image", "type": "image", "outputs": [{"id": 37, "channel": 0}],
+       "inputs": [{"id": 257, "channel": 0, "ctype": "buffer"},
+                  {"id": "4dX3Rr", "channel": 1, "ctype": "cubemap"}],
+       "code": "void mainImage(out vec4 c, in vec2 f) { vec4 b = texelFetch(iChannel0, ivec2(f), 0); c = vec4(b.a, texture(iChannel1, vec3(1, 0, 0)).x, zero(), 1.0); }"}
+    ]}})json");
+  auto scene = load_scene(tmp.file("export.json"));
+  ASSERT_TRUE(scene.ok()) << scene.error().format();
+  auto report = gl_.renderer->load(*scene);
+  ASSERT_TRUE(report.ok()) << report.error().format();
+  ASSERT_TRUE(gl_.renderer->set_target({2, 2, true}).ok());
+  ASSERT_TRUE(gl_.renderer->draw({}, 30.0).ok());
+  auto img = gl_.renderer->read_pixels(PixelFormat::kRGBA32F);
+  ASSERT_TRUE(img.ok());
+  EXPECT_EQ(img->at(1, 1, 0), 0.25f);
+  EXPECT_EQ(img->at(1, 1, 1), 0.5f);
+  EXPECT_EQ(img->at(1, 1, 2), 0.0f);
+}
+
 TEST_P(WebglSemantics, AShaderThatFailsRewrittenIsReportedAsWritten) {
   // glslang parses this (the rewrite applies) but the link fails: no mainImage. The original is
   // compiled too and its messages are the ones reported.

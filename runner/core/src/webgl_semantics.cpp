@@ -1144,8 +1144,15 @@ FrontEnd rewrite_and_validate(const std::string& wrapped_text, const WebglOption
                               const std::function<void(const Rewrite&)>& on_rewrite) {
   Rewriter rewriter(wrapped_text, options);
   FrontEnd out;
+  if (!rewriter.structural_wanted()) {
+    // The precision rewrite needs no parse: hand it over first.
+    out.rewrite = rewriter.finish(nullptr);
+    if (on_rewrite) on_rewrite(out.rewrite);
+    out.validation = validate_fragment(rewriter.analysed());
+    return out;
+  }
   out.validation = validate_fragment(rewriter.analysed(), [&](glslang::TShader& shader, bool ok) {
-    out.rewrite = rewriter.finish(ok && rewriter.structural_wanted() ? &shader : nullptr);
+    out.rewrite = rewriter.finish(ok ? &shader : nullptr);
     if (on_rewrite) on_rewrite(out.rewrite);
   });
   return out;
