@@ -496,7 +496,8 @@ class Structure {
     bool statement_start = true;
     int paren = 0;
     int body = -1;
-    std::string_view first;  // the statement's first token
+    std::string_view first;    // the statement's first token
+    int statement_after = -1;  // a statement starts after this token (a macro's closing paren)
     for (int i = 0; i < n;) {
       const std::string_view t = tx(i);
       const bool code = stack.empty() || stack.back() != 'o';
@@ -513,6 +514,14 @@ class Structure {
         }
       }
       statement_start = false;
+      if (i == statement_after) statement_start = true;  // after SWAP(a, b) ending in } or ;
+      if (const Token* tok = s_[i]; tok->macro >= 0 && ends_statement(macros_[tok->macro])) {
+        if (!macros_[tok->macro].function_like) {
+          statement_start = paren == 0;
+        } else if (tx(i + 1) == "(") {
+          statement_after = match(i + 1);
+        }
+      }
       if (t == "(") {
         ++paren;
         if (paren == 1 && i > 0 && tx(i - 1) == "for") {
@@ -563,6 +572,12 @@ class Structure {
   bool identifier(int i) const {
     return i < static_cast<int>(s_.size()) && s_[i]->kind == TokenKind::kIdentifier &&
            !glsl::is_keyword(tx(i));
+  }
+  // A macro whose replacement ends a statement: `{ ... }` or `...;`.
+  bool ends_statement(const glsl::MacroDef& m) const {
+    if (m.body.empty()) return false;
+    std::string_view last = glsl::token_text(text_, m.body.back());
+    return last == "}" || last == ";";
   }
   void fail(int i, const std::string& why) {
     problem = why + " at line " + std::to_string(s_[i]->line);
@@ -900,6 +915,13 @@ class Rewriter {
     for (size_t f = 0; f < ast.functions.size(); ++f) {
       if (body_of_fact[f] < 0) {
         size_t at = ast.functions[f].paren_offset;
+        const int k = at == kUnknown ? -1 : stream_index(at);
+        if (k >= 0 && k + 1 < static_cast<int>(stream_.size()) && tx(*stream_[k]) == ")" &&
+            tx(*stream_[k + 1]) == "{") {
+          // glslang's function is right there in the text, but the reading missed its body.
+          return whole_note("toyrun's reading of the code differs from glslang's at line " +
+                            std::to_string(user_line(at)) + ": only the precision rewrite applies");
+        }
         if (at != kUnknown && at >= user_.begin) {
           note(at, RewriteKind::kSkipped,
                "function " + ast.functions[f].name + " is not where glslang puts it (a macro?)");

@@ -253,6 +253,33 @@ TEST(WebglSemantics, MacroTypesAndMacroDeclarations) {
   EXPECT_EQ(rewrite(ret, only_zero_init()), ret);
 }
 
+TEST(WebglSemantics, MacrosWithBraces) {
+  // Balanced braces in a macro hide nothing the rewrite needs; unbalanced ones hide the
+  // structure: nothing structural is rewritten then.
+  EXPECT_EQ(rewrite("#define SWAP(a, b) { float t = a; a = b; b = t; }\n"
+                    "float f(float x, float y) { SWAP(x, y) float z; return z + x; }\n",
+                    only_zero_init()),
+            "#define SWAP(a, b) { float t = a; a = b; b = t; }\n"
+            "float f(float x, float y) { SWAP(x, y) float z = 0.0; return z + x; }\n");
+  const std::string code =
+      "#define BEGIN {\n#define END }\nfloat g(float x) BEGIN float z; return z + x; END\n";
+  Rewrite r = apply_webgl_semantics(wrapped(code), {});
+  EXPECT_EQ(user_part(r.text), code);
+  EXPECT_NE(notes(r).find("the macro BEGIN has unbalanced braces"), std::string::npos) << notes(r);
+}
+
+TEST(WebglSemantics, ScopesSwitchCasesAndForDeclarators) {
+  EXPECT_EQ(rewrite("float g(int i) {\n  vec3 col;\n  { vec2 col; col.x = 1.; }\n"
+                    "  for (int k = 0, j; k < 2; k++) col.x += float(j);\n"
+                    "  switch (i) { case 0: float s; col.y += s; break; default: break; }\n"
+                    "  return col.x;\n}\n",
+                    only_zero_init()),
+            "float g(int i) {\n  vec3 col = vec3(0.0);\n  { vec2 col = vec2(0.0); col.x = 1.; }\n"
+            "  for (int k = 0, j = 0; k < 2; k++) col.x += float(j);\n"
+            "  switch (i) { case 0: float s = 0.0; col.y += s; break; default: break; }\n"
+            "  return col.x;\n}\n");
+}
+
 TEST(WebglSemantics, IndexInsideAMacroIsLeftAlone) {
   const std::string code =
       "#define AT(a, i) a[i]\nfloat g(int k) { vec3 v = vec3(1); return AT(v, k); }\n";
