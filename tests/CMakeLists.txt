@@ -8,7 +8,8 @@ target_compile_definitions(test_support PUBLIC
   TOYRUN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(gl_tests gl/channels_test.cpp gl/course_scenes_test.cpp gl/multipass_test.cpp
-                        gl/semantics_test.cpp gl/stateful_frames_test.cpp)
+                        gl/semantics_test.cpp gl/stateful_frames_test.cpp
+                        gl/webgl_semantics_test.cpp)
 target_link_libraries(gl_tests PRIVATE test_support GTest::gtest_main)
 toyrun_discover_tests(gl_tests LABELS gl TIMEOUT 120)
 
@@ -22,3 +23,4 @@ add_subdirectory(viewer)
 add_subdirectory(bench)
 add_subdirectory(perf)
 add_subdirectory(webgl)
+add_subdirectory(errors)

@@ -8,6 +8,7 @@
 #include <mutex>
 
 #include "toyrun/watchdog.hpp"
+#include "toyrun/webgl_semantics.hpp"
 
 namespace toyrun::cli {
 
@@ -28,6 +29,13 @@ void add_scene_flags(CLI::App& app, SceneFlags& flags, bool with_size) {
   if (with_size) {
     app.add_option("--size", flags.size, "Output size WxH")->capture_default_str();
   }
+  app.add_option("--precision", flags.precision,
+                 "webgl: mediump and lowp compute at 32 bits, as WebGL2 on desktop GPUs; driver: "
+                 "as the GL driver does (llvmpipe: mediump is fp16, as on mobile GPUs)")
+      ->capture_default_str();
+  app.add_flag("--driver-semantics", flags.driver_semantics,
+               "Hand the driver the shader as written: no WebGL2 zero-initialisation, index "
+               "clamping or implicit returns (what GLSL leaves undefined, the driver decides)");
 }
 
 namespace {
@@ -90,6 +98,12 @@ Result<OpenedSpec> open_spec(const RenderSpec& spec) {
 
 Result<SceneOptions> resolve_scene_options(const SceneFlags& flags) {
   SceneOptions options;
+  auto precision = from_flag(parse_precision_mode(flags.precision), "--precision");
+  if (!precision) return std::move(precision).error();
+  options.webgl.precision = *precision;
+  if (flags.driver_semantics) {
+    options.webgl.zero_init = options.webgl.clamp_indices = options.webgl.implicit_return = false;
+  }
   for (const std::string& d : flags.defines) {
     auto def = parse_define(d);
     if (!def) return std::move(def).error();

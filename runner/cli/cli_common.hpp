@@ -19,6 +19,8 @@ struct SceneFlags {
   std::array<std::string, kChannelCount> channels;
   std::string backend = "egl";
   std::string size = "800x450";
+  std::string precision = "webgl";
+  bool driver_semantics = false;
 };
 
 void add_scene_flags(CLI::App& app, SceneFlags& flags, bool with_size = true);

@@ -9,6 +9,7 @@ add_library(toyrun_core STATIC
   src/diagnostics.cpp
   src/egl_context.cpp
   src/gl_api.cpp
+  src/glsl_scan.cpp
   src/image.cpp
   src/image_io.cpp
   src/knobs.cpp
@@ -28,7 +29,8 @@ add_library(toyrun_core STATIC
   src/source.cpp
   src/uniforms.cpp
   src/validate.cpp
-  src/watchdog.cpp)
+  src/watchdog.cpp
+  src/webgl_semantics.cpp)
 target_include_directories(toyrun_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                        PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_definitions(toyrun_core PRIVATE TOYRUN_VERSION="${PROJECT_VERSION}")
@@ -50,6 +52,7 @@ if(TOYRUN_BUILD_TESTS)
   add_executable(core_tests
     src/channel_test.cpp
     src/diagnostics_test.cpp
+    src/glsl_scan_test.cpp
     src/image_io_test.cpp
     src/image_test.cpp
     src/knobs_test.cpp
@@ -59,7 +62,8 @@ if(TOYRUN_BUILD_TESTS)
     src/result_test.cpp
     src/source_test.cpp
     src/uniforms_test.cpp
-    src/validate_test.cpp)
+    src/validate_test.cpp
+    src/webgl_semantics_test.cpp)
   target_include_directories(core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_link_libraries(core_tests PRIVATE toyrun_core GTest::gtest GTest::gtest_main
                                            nlohmann_json::nlohmann_json)

@@ -344,12 +344,16 @@ TEST(ImageIo, DirectFormatIsPngOnly) {
   EXPECT_FALSE(is_direct_format("png"));
 }
 
-// Runs this binary again with one test and extra environment; returns its exit status.
+// Runs this binary again with one test and extra environment; returns its exit status, or -2
+// when the child test did not run (no mark: the filter matched nothing).
 int run_child(const std::string& filter, std::vector<std::string> env) {
   std::string exe = fs::read_symlink("/proc/self/exe").string();
   std::string flag = "--gtest_filter=" + filter;
   std::vector<char*> argv = {exe.data(), flag.data(), nullptr};
-  env.push_back("TOYRUN_IMAGE_IO_CHILD=1");
+  const fs::path mark =
+      fs::temp_directory_path() / ("toyrun_child_ran_" + std::to_string(getpid()));
+  fs::remove(mark);
+  env.push_back("TOYRUN_IMAGE_IO_CHILD=" + mark.string());
   for (char** e = environ; *e != nullptr; ++e) env.push_back(*e);
   std::vector<char*> envp;
   for (std::string& e : env) envp.push_back(e.data());
@@ -358,13 +362,24 @@ int run_child(const std::string& filter, std::vector<std::string> env) {
   if (posix_spawn(&pid, exe.c_str(), nullptr, nullptr, argv.data(), envp.data()) != 0) return -1;
   int status = 0;
   waitpid(pid, &status, 0);
+  const bool ran = fs::exists(mark);
+  fs::remove(mark);
+  if (!ran) return -2;
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+
 bool is_child() { return std::getenv("TOYRUN_IMAGE_IO_CHILD") != nullptr; }
+
+// A child test leaves this mark, so that a renamed child (a filter matching nothing, which
+// gtest answers with exit 0) fails its parent instead of passing silently.
+void mark_child_ran() {
+  if (const char* path = std::getenv("TOYRUN_IMAGE_IO_CHILD")) std::ofstream(path) << "ran\n";
+}
 
 TEST(PngChild, PngNeverLoadsOpenImageIo) {
   if (!is_child()) GTEST_SKIP() << "runs inside PngPlugin.PngNeverLoadsOpenImageIo";
+  mark_child_ran();
   std::string p =
       (fs::temp_directory_path() / ("toyrun_child_" + std::to_string(getpid()) + ".png")).string();
   ASSERT_TRUE(write_image(p, pattern_rgba8(8, 8)).ok());
@@ -378,6 +393,7 @@ TEST(PngChild, PngNeverLoadsOpenImageIo) {
 
 TEST(PngChild, MissingPluginIsReported) {
   if (!is_child()) GTEST_SKIP() << "runs inside PngPlugin.MissingPluginIsReported";
+  mark_child_ran();
   std::string p =
       (fs::temp_directory_path() / ("toyrun_child_" + std::to_string(getpid()) + ".jpg")).string();
   std::ofstream(p) << "x";
@@ -401,6 +417,11 @@ TEST(PngPlugin, MissingPluginIsReported) {
   EXPECT_EQ(run_child("PngChild.MissingPluginIsReported",
                       {"TOYRUN_OIIO_PLUGIN=/nonexistent/libtoyrun_oiio.so"}),
             0);
+}
+
+TEST(PngPlugin, AChildThatDoesNotRunFails) {
+  if (is_child()) GTEST_SKIP();
+  EXPECT_EQ(run_child("PngChild.NoSuchTest", {}), -2);
 }
 
 }  // namespace

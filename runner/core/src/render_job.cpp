@@ -96,6 +96,10 @@ FrameInput frame_input(const RenderSpec& job, std::optional<int> frame_index) {
   return in;
 }
 
+namespace {
+constexpr int kMaxPrefaultSide = 16384;  // the largest framebuffer side llvmpipe allows
+}  // namespace
+
 int first_frame(const RenderSpec& spec) {
   return spec.frames ? spec.frames->first : frame_input(spec, std::nullopt).timing.frame;
 }
@@ -202,8 +206,12 @@ Result<RenderStats> render_once(const RenderJob& job, const ProgressFn& progress
   // first-touching fresh memory is slow here (~2.5 ms per MB), and context creation is serial.
   const PixelFormat format = spec.target.float_target ? PixelFormat::kRGBA32F : PixelFormat::kRGBA8;
   Image image;
-  auto session = Session::open(
-      spec.context, [&] { image = Image::make(spec.target.width, spec.target.height, format); });
+  // Only sizes a driver could draw: a bad size is set_target's error, not a failed allocation.
+  const bool prefault =
+      spec.target.width <= kMaxPrefaultSide && spec.target.height <= kMaxPrefaultSide;
+  auto session = Session::open(spec.context, [&] {
+    if (prefault) image = Image::make(spec.target.width, spec.target.height, format);
+  });
   if (!session) return std::move(session).error();
   auto stats = run_render_job(*session, *scene, job, progress, &image);
   if (!stats) return stats;

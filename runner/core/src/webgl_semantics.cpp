@@ -29,8 +29,8 @@ const char* to_string(PrecisionMode mode) {
 Result<PrecisionMode> parse_precision_mode(const std::string& text) {
   if (text == "webgl") return PrecisionMode::kWebgl;
   if (text == "driver") return PrecisionMode::kDriver;
-  return make_error(ErrorKind::kUsage, "precision '" + text +
-                                           "': expected 'webgl' (mediump and lowp compute at 32 "
+  return make_error(ErrorKind::kUsage, text +
+                                           ": expected 'webgl' (mediump and lowp compute at 32 "
                                            "bits, as WebGL2 on desktop GPUs) or 'driver'");
 }
 

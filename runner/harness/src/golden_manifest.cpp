@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "toyrun/render_spec.hpp"
+#include "toyrun/webgl_semantics.hpp"
 
 namespace toyrun {
 namespace {
@@ -40,6 +41,7 @@ const std::set<std::string> kCaseFields = {"name",
                                            "float",
                                            "timeout",
                                            "allow_non_finite",
+                                           "precision",
                                            "checks",
                                            "comment"};
 const std::set<std::string> kTopFields = {"golden_dir", "defaults", "cases", "comment"};
@@ -155,6 +157,13 @@ std::optional<FieldError> parse_common(const json& e, const fs::path& dir, Golde
     if (!e.contains(flag)) continue;
     if (!e[flag].is_boolean()) return FieldError{flag, "expected true or false"};
     (std::string(flag) == "float" ? c.spec.target.float_target : c.allow_non_finite) = e[flag];
+  }
+  if (e.contains("precision")) {
+    if (!e["precision"].is_string())
+      return FieldError{"precision", "expected \"webgl\" or \"driver\""};
+    auto p = parse_precision_mode(e["precision"].get<std::string>());
+    if (!p) return FieldError{"precision", p.error().message};
+    c.spec.scene.webgl.precision = *p;
   }
   if (e.contains("mouse")) {
     if (!e["mouse"].is_string()) return FieldError{"mouse", "expected a string \"x,y,z,w\""};
