@@ -3,8 +3,8 @@
 #include <memory>
 
 #include "cli_common.hpp"
+#include "toyrun/compile_pipeline.hpp"
 #include "toyrun/diagnostics.hpp"
-#include "toyrun/validate.hpp"
 
 namespace toyrun::cli {
 namespace {
@@ -23,19 +23,9 @@ int run(const ValidateFlags& f) {
   std::vector<Diagnostic> all = scene->warnings;
   bool ok = true;
   for (const PassDesc& pass : scene->passes) {
-    PreludeOptions opt;
-    opt.pass = pass.kind;
-    opt.channel_types = scene->sampler_types(pass);
-    opt.defines = scene->defines;
-    const LoadedSource* common = scene->common ? &*scene->common : nullptr;
-    WrappedSource wrapped = wrap_source(pass.source, common, opt);
-    ValidationResult vr = validate_fragment(wrapped.text);
-    std::string user_text = (common ? common->code : std::string()) + pass.source.code;
-    for (Diagnostic& d : map_diagnostics(vr.raw, wrapped.line_map, user_text, "glslang")) {
-      if (d.file.empty()) d.file = f.shader;
-      all.push_back(std::move(d));
-    }
-    ok = ok && vr.ok;
+    PassValidation v = validate_pass(*scene, pass);
+    all.insert(all.end(), v.diagnostics.begin(), v.diagnostics.end());
+    ok = ok && v.ok;
   }
   for (const Diagnostic& d : all) std::cerr << d.format() << "\n";
   if (f.json) {

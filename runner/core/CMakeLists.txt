@@ -5,6 +5,7 @@ add_library(toyrun_core STATIC
   src/builtin_assets.cpp
   src/channel.cpp
   src/channel_loader.cpp
+  src/compile_pipeline.cpp
   src/context.cpp
   src/diagnostics.cpp
   src/egl_context.cpp

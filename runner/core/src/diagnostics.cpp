@@ -230,12 +230,56 @@ std::vector<RawDiagnostic> parse_mesa_log(std::string_view log) {
     if (rest.empty()) continue;
     RawDiagnostic d;
     if (!take_mesa_location(rest, d)) d.source_string = kNoLocation;
-    if (!take_mesa_severity(rest, d.severity)) continue;
+    if (!take_mesa_severity(rest, d.severity)) {
+      // Not in Mesa's form: kept whole as a note, never dropped.
+      d = RawDiagnostic{Severity::kNote, kNoLocation, 0, 0, std::string(trim(line))};
+      out.push_back(std::move(d));
+      continue;
+    }
     d.message = std::string(trim(rest));
     if (d.message.empty()) continue;
     out.push_back(std::move(d));
   }
   return out;
+}
+
+std::vector<RawDiagnostic> parse_nvidia_log(std::string_view log) {
+  std::vector<RawDiagnostic> out;
+  for (std::string_view line : split_lines(log)) {
+    std::string_view rest = trim(line);
+    if (rest.empty()) continue;
+    // "<string>(<line>) : error C1008: undefined variable \"x\"".
+    RawDiagnostic d;
+    std::string_view s = rest;
+    std::optional<int> source = take_int(s);
+    std::optional<int> at;
+    if (source && take(s, "(") && (at = take_int(s)) && take(s, ")") && take(s, " : ")) {
+      Severity severity = Severity::kNote;
+      bool known = false;
+      for (std::string_view word : {"error", "warning", "note"}) {
+        if (take(s, word)) {
+          severity = severity_from_word(word);
+          known = true;
+          break;
+        }
+      }
+      if (known) {
+        std::string_view code = s;
+        size_t colon = code.find(':');
+        if (colon != std::string_view::npos) s = code.substr(colon + 1);
+        d = RawDiagnostic{severity, *source, *at, 0, std::string(trim(s))};
+        out.push_back(std::move(d));
+        continue;
+      }
+    }
+    out.push_back(RawDiagnostic{Severity::kNote, kNoLocation, 0, 0, std::string(rest)});
+  }
+  return out;
+}
+
+std::vector<RawDiagnostic> parse_driver_log(std::string_view vendor, std::string_view log) {
+  if (vendor.find("NVIDIA") != std::string_view::npos) return parse_nvidia_log(log);
+  return parse_mesa_log(log);
 }
 
 std::vector<Diagnostic> map_diagnostics(const std::vector<RawDiagnostic>& raw, const LineMap& map,

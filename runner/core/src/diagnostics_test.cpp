@@ -126,11 +126,36 @@ TEST(MesaLog, ParsesLocationlessLinkErrorAndWarnings) {
   EXPECT_EQ(raw[0].message, "fragment shader lacks `main'");
 
   raw = parse_mesa_log("0:2(5): preprocessor warning: odd\r\nnot a diagnostic\n");
-  ASSERT_EQ(raw.size(), 1u);
+  ASSERT_EQ(raw.size(), 2u);
   EXPECT_EQ(raw[0].severity, Severity::kWarning);
   EXPECT_EQ(raw[0].line, 2);
   EXPECT_EQ(raw[0].column, 5);
   EXPECT_EQ(raw[0].message, "odd");
+  // A line in no known form is kept as a note, not dropped.
+  EXPECT_EQ(raw[1].severity, Severity::kNote);
+  EXPECT_EQ(raw[1].line, 0);
+  EXPECT_EQ(raw[1].message, "not a diagnostic");
+}
+
+TEST(DriverLog, NvidiaFormatByVendor) {
+  const std::string log =
+      "0(12) : error C1008: undefined variable \"iTme\"\n"
+      "0(3) : warning C7050: \"q\" might be used before being initialized\n"
+      "(0) : fatal: something else\n";
+  std::vector<RawDiagnostic> raw = parse_driver_log("NVIDIA Corporation", log);
+  ASSERT_EQ(raw.size(), 3u);
+  EXPECT_EQ(raw[0].severity, Severity::kError);
+  EXPECT_EQ(raw[0].line, 12);
+  EXPECT_EQ(raw[0].column, 0);
+  EXPECT_EQ(raw[0].message, "undefined variable \"iTme\"");
+  EXPECT_EQ(raw[1].severity, Severity::kWarning);
+  EXPECT_EQ(raw[1].line, 3);
+  EXPECT_EQ(raw[2].severity, Severity::kNote);
+  EXPECT_EQ(raw[2].message, "(0) : fatal: something else");
+  // Mesa's vendor string gets Mesa's parser.
+  raw = parse_driver_log("Mesa", "0:3(12): error: invalid swizzle\n");
+  ASSERT_EQ(raw.size(), 1u);
+  EXPECT_EQ(raw[0].column, 12);
 }
 
 TEST(DiagnosticsMap, MapsLinesThroughIncludesAndFindsTokenColumn) {

@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "renderer_impl.hpp"
+#include "toyrun/compile_pipeline.hpp"
 #include "toyrun/diagnostics.hpp"
 #include "toyrun/validate.hpp"
 #include "toyrun/webgl_semantics.hpp"
@@ -38,17 +39,27 @@ ShaderUsage usage_from_uniforms(std::vector<std::string> names) {
 
 }  // namespace
 
-Result<std::shared_ptr<Program>> Renderer::Impl::compile(const PassDesc& pass, const Scene& scene) {
-  PreludeOptions opt;
-  opt.pass = pass.kind;
-  opt.channel_types = scene.sampler_types(pass);
-  opt.defines = scene.defines;
-  const LoadedSource* common = scene.common ? &*scene.common : nullptr;
-  WrappedSource wrapped = wrap_source(pass.source, common, opt);
-  const std::string key = wrapped.text + '\0' + scene.webgl.key();
-  if (auto it = programs.find(key); it != programs.end()) return it->second;
+void Renderer::Impl::evict_unused_programs() {
+  // A viewer reloads forever: keep the programs in use and the most recently used others.
+  while (programs.size() >= kMaxCachedPrograms) {
+    auto oldest = programs.end();
+    for (auto it = programs.begin(); it != programs.end(); ++it) {
+      if (it->second.program.use_count() > 1) continue;  // a loaded pass holds it
+      if (oldest == programs.end() || it->second.last_use < oldest->second.last_use) oldest = it;
+    }
+    if (oldest == programs.end()) return;
+    programs.erase(oldest);
+  }
+}
 
-  std::string user_text = (common ? common->code : std::string()) + pass.source.code;
+Result<std::shared_ptr<Program>> Renderer::Impl::compile(const PassDesc& pass, const Scene& scene) {
+  const WrappedPass wrapped_pass = wrap_pass(scene, pass);
+  const WrappedSource& wrapped = wrapped_pass.wrapped;
+  const std::string key = wrapped.text + '\0' + scene.webgl.key();
+  if (auto it = programs.find(key); it != programs.end()) {
+    it->second.last_use = ++program_clock;
+    return it->second.program;
+  }
   // One glslang parse on another thread serves the WebGL2 rewrite and validation: the rewrite is
   // handed over as soon as it is ready, and glslang links and reflects while the driver compiles.
   std::promise<Rewrite> rewritten;
@@ -95,7 +106,7 @@ Result<std::shared_ptr<Program>> Renderer::Impl::compile(const PassDesc& pass, c
     return b;
   };
   Built built = build(rewrite.text);
-  std::vector<RawDiagnostic> raw_driver = parse_mesa_log(built.log);
+  std::vector<RawDiagnostic> raw_driver = parse_driver_log(device.vendor, built.log);
   bool rewritten_text = rewrite.changed();
   std::optional<RawDiagnostic> rewrite_rejected;
   if (!built.ok() && rewrite.changed()) {
@@ -114,7 +125,7 @@ Result<std::shared_ptr<Program>> Renderer::Impl::compile(const PassDesc& pass, c
       rewrite_rejected->column = 0;
     }
     built = std::move(original);
-    raw_driver = parse_mesa_log(built.log);
+    raw_driver = parse_driver_log(device.vendor, built.log);
     rewritten_text = false;
   }
   if (rewritten_text) {
@@ -127,16 +138,9 @@ Result<std::shared_ptr<Program>> Renderer::Impl::compile(const PassDesc& pass, c
   const bool compiled = built.compiled, linked = built.linked;
 
   ValidationResult vr = validation.get();
-  std::vector<Diagnostic> driver =
-      map_diagnostics(raw_driver, wrapped.line_map, user_text, "driver");
-  std::vector<Diagnostic> front = map_diagnostics(vr.raw, wrapped.line_map, user_text, "glslang");
-  const std::string& main_file = pass.source.files.empty() ? pass.name : pass.source.files[0];
-  for (Diagnostic& d : driver) {
-    if (d.file.empty()) d.file = main_file;
-  }
-  for (Diagnostic& d : front) {
-    if (d.file.empty()) d.file = main_file;
-  }
+  std::vector<Diagnostic> driver = user_diagnostics(raw_driver, wrapped_pass, "driver");
+  std::vector<Diagnostic> front = user_diagnostics(vr.raw, wrapped_pass, "glslang");
+  const std::string& main_file = wrapped_pass.main_file;
 
   if (!compiled || !linked) {
     Error e = make_error(ErrorKind::kCompile, main_file + ": " + (compiled ? "link" : "compile") +
@@ -162,10 +166,7 @@ Result<std::shared_ptr<Program>> Renderer::Impl::compile(const PassDesc& pass, c
       raw_notes.push_back({Severity::kNote, 0, n.line, n.column,
                            std::string(to_string(n.kind)) + ": " + n.message});
     }
-    program->webgl_notes = map_diagnostics(raw_notes, wrapped.line_map, user_text, "webgl");
-    for (Diagnostic& d : program->webgl_notes) {
-      if (d.file.empty()) d.file = main_file;
-    }
+    program->webgl_notes = user_diagnostics(raw_notes, wrapped_pass, "webgl");
   }
   // The driver accepted it: glslang's objections are only warnings (real shaders that WebGL2
   // runs trip glslang now and then).
@@ -211,7 +212,8 @@ Result<std::shared_ptr<Program>> Renderer::Impl::compile(const PassDesc& pass, c
     l.channel[i] = loc(("iChannel" + std::to_string(i)).c_str());
     if (l.channel[i] >= 0) gl.Uniform1i(l.channel[i], i);
   }
-  programs.emplace(key, program);
+  evict_unused_programs();
+  programs[key] = {program, ++program_clock};
   return program;
 }
 

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <chrono>
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <optional>
@@ -83,7 +84,16 @@ struct Renderer::Impl {
   // GL objects: declared after `gl`, so destroyed before it.
   GlHandle vao, vertex_shader, fbo, color;
   // By wrapped source and WebglOptions::key().
-  std::map<std::string, std::shared_ptr<Program>> programs;
+  struct CachedProgram {
+    std::shared_ptr<Program> program;
+    uint64_t last_use = 0;
+  };
+  // Compiled programs by wrapped source and options; at most kMaxCachedPrograms, the least
+  // recently used one not in use evicted first.
+  static constexpr size_t kMaxCachedPrograms = 64;
+  std::map<std::string, CachedProgram> programs;
+  uint64_t program_clock = 0;
+  void evict_unused_programs();
   std::map<std::string, std::shared_ptr<Texture>> textures;  // by texture_key
   std::shared_ptr<Texture> keyboard;
   std::vector<Pass> passes;

@@ -24,6 +24,11 @@ struct RawDiagnostic {
 
 std::vector<RawDiagnostic> parse_glslang_log(std::string_view log);
 std::vector<RawDiagnostic> parse_mesa_log(std::string_view log);
+// NVIDIA's GL driver: "0(12) : error C1008: undefined variable \"x\"" (no column).
+std::vector<RawDiagnostic> parse_nvidia_log(std::string_view log);
+// The parser of the driver that wrote `log`, by GL_VENDOR (Mesa's otherwise). A line in no
+// known form is kept whole as a note without a location, never dropped.
+std::vector<RawDiagnostic> parse_driver_log(std::string_view vendor, std::string_view log);
 
 // Maps raw messages to user locations. Lines outside the map (the prelude) keep file
 // "<prelude>". Where the compiler gave no column, the column of the first quoted token of the

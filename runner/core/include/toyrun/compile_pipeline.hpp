@@ -1,0 +1,41 @@
+// The stages every compile of a pass goes through, shared by `toyrun validate` (glslang only, no
+// context) and the renderer (which adds the driver):
+//   wrap      the site's prelude around Common + the pass's code (prelude.hpp)
+//   front end one glslang parse: the WebGL2 rewrite, validation, reflection (webgl_semantics.hpp)
+//   compile   the GL driver on the rewritten text (Renderer, renderer_compile.cpp)
+//   diagnose  raw messages of either mapped back to the user's file:line:col
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "toyrun/diagnostics.hpp"
+#include "toyrun/prelude.hpp"
+#include "toyrun/scene.hpp"
+
+namespace toyrun {
+
+struct WrappedPass {
+  WrappedSource wrapped;
+  std::string user_text;  // Common's code then the pass's: what the line map indexes
+  std::string main_file;  // the pass's file (or its name), for messages without a file
+};
+
+// Stage 1: the text the front end and the driver see.
+WrappedPass wrap_pass(const Scene& scene, const PassDesc& pass);
+
+// Stage 4: raw messages about the wrapped text as the user's diagnostics (a message without a
+// file is about the pass's main file).
+std::vector<Diagnostic> user_diagnostics(const std::vector<RawDiagnostic>& raw,
+                                         const WrappedPass& pass, std::string_view origin);
+
+struct PassValidation {
+  bool ok = false;
+  std::vector<Diagnostic> diagnostics;
+};
+// Stages 1, 2 and 4 without a driver (`toyrun validate`): glslang on the pass as the renderer
+// would hand it over.
+PassValidation validate_pass(const Scene& scene, const PassDesc& pass);
+
+}  // namespace toyrun
