@@ -1,6 +1,8 @@
 // Buffers A-D: ping-pong, the site's read order, cleared at frame 0, alpha kept; the JSON export.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "test_support.hpp"
 
 namespace toyrun::testing {
@@ -135,6 +137,46 @@ TEST_F(Multipass, ErrorsInABufferNameItsFile) {
   ASSERT_FALSE(report.error().diagnostics.empty());
   EXPECT_EQ(report.error().diagnostics[0].file, tmp_.file("a.glsl"));
   EXPECT_EQ(report.error().diagnostics[0].line, 2);
+}
+
+}  // namespace
+}  // namespace toyrun::testing
+
+namespace toyrun::testing {
+namespace {
+
+// One sampler vocabulary: a JSON export's sampler values are parsed as flags and directives
+// are, and a value outside it is reported (naming the input), not silently ignored.
+TEST(ShadertoyJson, UnknownSamplerValuesAreReported) {
+  TempDir tmp;
+  tmp.write("export.json", R"({"Shader": {"renderpass": [
+      {"name": "Image", "type": "image", "code":
+        "void mainImage(out vec4 c, in vec2 f) { c = texelFetch(iChannel0, ivec2(f), 0); }",
+       "inputs": [{"id": 257, "channel": 0, "ctype": "buffer",
+                   "sampler": {"filter": "bicubic", "wrap": "Repeat", "vflip": "maybe"}}],
+       "outputs": []},
+      {"name": "Buffer A", "type": "buffer", "code":
+        "void mainImage(out vec4 c, in vec2 f) { c = vec4(1.0); }",
+       "inputs": [], "outputs": [{"id": 257, "channel": 0}]}
+    ]}})");
+  auto scene = load_scene(tmp.file("export.json"));
+  ASSERT_TRUE(scene.ok()) << scene.error().format();
+  std::vector<std::string> messages;
+  for (const PassDesc& p : scene->passes) {
+    for (const Diagnostic& d : p.source.warnings) messages.push_back(d.message);
+  }
+  for (const Diagnostic& d : scene->warnings) messages.push_back(d.message);
+  auto has = [&](const std::string& text) {
+    return std::any_of(messages.begin(), messages.end(),
+                       [&](const std::string& m) { return m.find(text) != std::string::npos; });
+  };
+  EXPECT_TRUE(has("sampler filter 'bicubic' is not nearest, linear or mipmap")) << messages.size();
+  EXPECT_TRUE(has("sampler vflip 'maybe' is not true or false")) << messages.size();
+  EXPECT_FALSE(has("sampler wrap")) << "Repeat is in the vocabulary (case-insensitive)";
+  const ChannelSpec& ch = scene->passes.back().channels[0];
+  ASSERT_TRUE(ch.wrap.has_value());
+  EXPECT_EQ(*ch.wrap, Wrap::kRepeat);
+  EXPECT_FALSE(ch.filter.has_value());  // the buffer's default stays
 }
 
 }  // namespace

@@ -62,36 +62,6 @@ bool names_folder(const std::string& path) {
   return std::filesystem::is_directory(path, ec);
 }
 
-std::optional<ChannelType> parse_type(std::string_view value) {
-  const std::string v = lower(value);
-  if (v == "2d" || v == "texture" || v == "texture2d") return ChannelType::kTexture2D;
-  if (v == "cube" || v == "cubemap") return ChannelType::kCubeMap;
-  if (v == "keyboard") return ChannelType::kKeyboard;
-  return std::nullopt;
-}
-
-std::optional<Filter> parse_filter(std::string_view value) {
-  const std::string v = lower(value);
-  if (v == "nearest") return Filter::kNearest;
-  if (v == "linear") return Filter::kLinear;
-  if (v == "mipmap") return Filter::kMipmap;
-  return std::nullopt;
-}
-
-std::optional<Wrap> parse_wrap(std::string_view value) {
-  const std::string v = lower(value);
-  if (v == "clamp") return Wrap::kClamp;
-  if (v == "repeat") return Wrap::kRepeat;
-  return std::nullopt;
-}
-
-std::optional<bool> parse_bool(std::string_view value) {
-  const std::string v = lower(value);
-  if (v == "true" || v == "1" || v == "yes") return true;
-  if (v == "false" || v == "0" || v == "no") return false;
-  return std::nullopt;
-}
-
 std::vector<std::string_view> split_commas(std::string_view text) {
   std::vector<std::string_view> parts;
   size_t start = 0;
@@ -150,6 +120,40 @@ Status apply_path(std::string_view raw_path, std::optional<ChannelType> explicit
 }
 
 }  // namespace
+
+std::optional<ChannelType> parse_type(std::string_view value) {
+  const std::string v = lower(value);
+  if (v == "2d" || v == "texture" || v == "texture2d") return ChannelType::kTexture2D;
+  if (v == "cube" || v == "cubemap") return ChannelType::kCubeMap;
+  if (v == "keyboard") return ChannelType::kKeyboard;
+  return std::nullopt;
+}
+
+std::optional<Filter> parse_filter(std::string_view value) {
+  const std::string v = lower(value);
+  if (v == "nearest") return Filter::kNearest;
+  if (v == "linear") return Filter::kLinear;
+  // "mipmap" and GL's names of the mipmapped minification filters (LinearMipMapLinear, ...).
+  if (v == "mipmap" || (v.find("mipmap") != std::string::npos &&
+                        (v.rfind("nearest", 0) == 0 || v.rfind("linear", 0) == 0))) {
+    return Filter::kMipmap;
+  }
+  return std::nullopt;
+}
+
+std::optional<Wrap> parse_wrap(std::string_view value) {
+  const std::string v = lower(value);
+  if (v == "clamp" || v == "clamptoedge") return Wrap::kClamp;
+  if (v == "repeat") return Wrap::kRepeat;
+  return std::nullopt;
+}
+
+std::optional<bool> parse_bool(std::string_view value) {
+  const std::string v = lower(value);
+  if (v == "true" || v == "1" || v == "yes") return true;
+  if (v == "false" || v == "0" || v == "no") return false;
+  return std::nullopt;
+}
 
 const char* to_string(ChannelType type) {
   switch (type) {

@@ -173,12 +173,34 @@ class JsonLoader {
     if (input.contains("sampler")) {
       const json& s = input["sampler"];
       std::string filter = str(s, "filter"), wrap = str(s, "wrap"), vflip = str(s, "vflip");
-      if (filter == "nearest") spec.filter = Filter::kNearest;
-      if (filter == "linear") spec.filter = Filter::kLinear;
-      if (filter == "mipmap") spec.filter = Filter::kMipmap;
-      if (wrap == "clamp") spec.wrap = Wrap::kClamp;
-      if (wrap == "repeat") spec.wrap = Wrap::kRepeat;
-      if (vflip == "true" || vflip == "false") spec.vflip = vflip == "true";
+      // Unknown values are reported, not ignored; the channel keeps the type's default.
+      auto unknown = [&](const char* field, const std::string& value, const char* expected) {
+        pass.source.warnings.push_back({Severity::kWarning, path_, 0, 0,
+                                        spec.origin + ": sampler " + field + " '" + value +
+                                            "' is not " + expected + "; the default is used",
+                                        "toyrun"});
+      };
+      if (!filter.empty()) {
+        if (auto f = parse_filter(filter)) {
+          spec.filter = *f;
+        } else {
+          unknown("filter", filter, "nearest, linear or mipmap");
+        }
+      }
+      if (!wrap.empty()) {
+        if (auto w = parse_wrap(wrap)) {
+          spec.wrap = *w;
+        } else {
+          unknown("wrap", wrap, "clamp or repeat");
+        }
+      }
+      if (!vflip.empty()) {
+        if (auto v = parse_bool(vflip)) {
+          spec.vflip = *v;
+        } else {
+          unknown("vflip", vflip, "true or false");
+        }
+      }
     }
     pass.channels[channel] = spec;
     return {};

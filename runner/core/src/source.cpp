@@ -361,36 +361,26 @@ Status Loader::apply(const Directive& d, const Place& place) {
     }
     p.type_place = place;
   } else if (option == "minfilter") {
-    if (v == "nearest") {
-      p.min_filter = Filter::kNearest;
-    } else if (v == "linear") {
-      p.min_filter = Filter::kLinear;
-    } else if (v == "mipmap" || v == "nearestmipmapnearest" || v == "linearmipmapnearest" ||
-               v == "nearestmipmaplinear" || v == "linearmipmaplinear") {
-      p.min_filter = Filter::kMipmap;
-    } else {
+    const std::optional<Filter> f = parse_filter(v);
+    if (!f) {
       return bad("unknown filter", "Nearest, Linear or a MipMap filter such as LinearMipMapLinear");
     }
+    p.min_filter = *f;
   } else if (option == "magfilter") {
-    if (v == "nearest") {
-      p.mag_filter = Filter::kNearest;
-    } else if (v == "linear") {
-      p.mag_filter = Filter::kLinear;
-    } else {
-      return bad("unknown filter", "Nearest or Linear");
-    }
+    const std::optional<Filter> f = parse_filter(v);
+    if (!f || *f == Filter::kMipmap) return bad("unknown filter", "Nearest or Linear");
+    p.mag_filter = *f;
   } else if (option == "wrapmode") {
-    if (v == "repeat") {
-      p.wrap = Wrap::kRepeat;
-    } else if (v == "clamp" || v == "clamptoedge") {
-      p.wrap = Wrap::kClamp;
-    } else {  // MirroredRepeat and the like exist in WebGL but not in Shadertoy's sampler
+    const std::optional<Wrap> w = parse_wrap(v);
+    if (!w) {  // MirroredRepeat and the like exist in WebGL but not in Shadertoy's sampler
       const bool mirror = v.find("mirror") != std::string::npos;
       return bad(mirror ? "unsupported wrap mode" : "unknown wrap mode", "Repeat or Clamp");
     }
+    p.wrap = *w;
   } else if (option == "vflip") {
-    if (v != "true" && v != "false") return bad("bad value", "true or false");
-    p.vflip = v == "true";
+    const std::optional<bool> b = v == "true" || v == "false" ? parse_bool(v) : std::nullopt;
+    if (!b) return bad("bad value", "true or false");
+    p.vflip = *b;
   } else {
     out_.warnings.push_back(
         Diagnostic{Severity::kWarning, place.file, place.line, d.option_column,

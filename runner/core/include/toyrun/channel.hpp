@@ -26,6 +26,13 @@ enum class Wrap { kClamp, kRepeat };
 const char* to_string(Filter filter);
 const char* to_string(Wrap wrap);
 
+// The one sampler vocabulary of flags, directives and JSON exports (case-insensitive).
+// Filter: nearest, linear, mipmap (or a GL mipmap name such as LinearMipMapLinear); wrap: clamp
+// (clamptoedge), repeat; bool: true/false, 1/0, yes/no; type: 2d/texture, cube/cubemap, keyboard.
+std::optional<Filter> parse_filter(std::string_view value);
+std::optional<Wrap> parse_wrap(std::string_view value);
+std::optional<bool> parse_bool(std::string_view value);
+
 // Shadertoy's sampler. Defaults are the site's defaults for an image texture.
 struct Sampler {
   Filter filter = Filter::kMipmap;
