@@ -4,7 +4,7 @@
 // variable with trip count == array size) and inlines fbm (5 octaves, itself unrolled) into every
 // tap: R*R copies of the pattern in one basic block.
 #ifndef R
-#define R 7
+#define R 11
 #endif
 
 float hash(vec2 p) {
