@@ -131,6 +131,7 @@ Result<CompileReport> Renderer::load(const Scene& scene) {
     Pass pass;
     pass.kind = desc.kind;
     pass.program = *program;
+    pass.label = desc.source.files.empty() ? desc.name : desc.source.files[0];
     for (const Diagnostic& w : pass.program->warnings) report.warnings.push_back(w);
     passes.push_back(std::move(pass));
   }
@@ -339,6 +340,24 @@ Status Renderer::Impl::allocate_buffers() {
   return {};
 }
 
+void Renderer::Impl::watch_first_draw(Pass& pass, double timeout_s) {
+  Program& program = *pass.program;
+  bool float_format = pass.targets.has_value() || target.float_target;
+  bool& drawn = float_format ? program.drawn_float : program.drawn_rgba8;
+  if (drawn) return;
+  drawn = true;
+  if (timeout_s <= 0) return;
+  // llvmpipe generates the shader's machine code inside this draw call, synchronously: a
+  // compile that takes minutes (huge unrolled loops, docs/compile-time.md) is stopped here.
+  char msg[512];
+  std::snprintf(msg, sizeof msg,
+                "error: %s: compile (first draw) did not finish within %.3g s (--timeout); "
+                "stopped (llvmpipe compiles the shader inside its first draw; GALLIVM_PERF=nopt "
+                "compiles faster, or raise --timeout)",
+                pass.label.c_str(), timeout_s);
+  watchdog->arm(timeout_s, msg);
+}
+
 Status Renderer::draw(const FrameInput& input, double timeout_s) {
   Impl& m = *impl_;
   if (m.passes.empty()) return make_error(ErrorKind::kRender, "draw() before a successful load()");
@@ -348,7 +367,9 @@ Status Renderer::draw(const FrameInput& input, double timeout_s) {
   m.gl.BindFramebuffer(GL_FRAMEBUFFER, m.fbo.get());
   m.gl.Viewport(0, 0, m.target.width, m.target.height);
   m.gl.BindVertexArray(m.vao.get());
+  if (timeout_s > 0 && !m.watchdog) m.watchdog.emplace();
   for (Pass& pass : m.passes) {
+    m.watch_first_draw(pass, timeout_s);
     if (pass.targets) {
       BufferTargets& t = *pass.targets;
       m.gl.BindFramebuffer(GL_FRAMEBUFFER, t.framebuffers[1 - t.current].get());
@@ -368,8 +389,7 @@ Status Renderer::draw(const FrameInput& input, double timeout_s) {
       pass.targets->mipmaps_stale = true;
     }
   }
-  if (timeout_s > 0) {
-    if (!m.watchdog) m.watchdog.emplace();
+  if (timeout_s > 0) {  // re-armed: the frame's own limit starts after any compile
     char msg[512];
     std::snprintf(msg, sizeof msg,
                   "error: %s: the shader did not finish a frame within %.3g s (--timeout); stopped",

@@ -42,6 +42,9 @@ struct Program {
   Locations loc;
   ShaderUsage usage;
   std::vector<Diagnostic> warnings;
+  // llvmpipe compiles a program's code inside its first draw into a target of a given format
+  // (the variant key holds the colour format): that draw is watched as the compile stage.
+  bool drawn_rgba8 = false, drawn_float = false;
 };
 
 // A buffer pass's output: two RGBA32F textures of the viewport's size, written in turn.
@@ -66,6 +69,7 @@ struct Pass {
   std::array<GlHandle, kChannelCount> samplers;
   std::array<Filter, kChannelCount> buffer_filters{};
   std::optional<BufferTargets> targets;  // buffer passes only, allocated by set_target
+  std::string label;                     // the pass's file (or name), for messages
 };
 
 struct Renderer::Impl {
@@ -95,6 +99,9 @@ struct Renderer::Impl {
   std::shared_ptr<Texture> upload(const ChannelData& data, const Sampler& sampler);
   void set_uniforms(const Pass& pass, const FrameInput& in, int width, int height);
   void draw_cube_faces(Pass& pass, const FrameInput& in);
+  // Before a pass's draw calls: when `timeout_s` > 0 and this is the program's first draw into
+  // this kind of target, arms the watchdog for the compile stage.
+  void watch_first_draw(Pass& pass, double timeout_s);
 };
 
 }  // namespace toyrun

@@ -1,0 +1,48 @@
+// --timeout covers the compile that llvmpipe does inside a program's first draw
+// (docs/compile-time.md): a shader whose code generation takes tens of seconds is stopped with
+// exit code 6 and a message naming the shader and the stage.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+
+#include "test_support.hpp"
+
+namespace toyrun::testing {
+namespace {
+
+TEST(CompileTimeout, AHeavyCompileIsStoppedInsideTheFirstDraw) {
+  TempDir tmp;
+  const std::string shader = source_path("shaders/heavy/stratified_volume.glsl");
+  auto t0 = std::chrono::steady_clock::now();
+  // The disk cache would hide the compile (its key includes GALLIVM_PERF, not the source's
+  // cost); the shader needs 30 s and more of LLVM code generation on one core.
+  CommandResult r = run_toyrun("render '" + shader + "' -o x.png --size 64x36 --timeout 2",
+                               tmp.path(), "MESA_SHADER_CACHE_DISABLE=true");
+  double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_EQ(r.exit_code, 6) << r.err;
+  EXPECT_NE(r.err.find("stratified_volume.glsl: compile (first draw) did not finish within 2 s"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(std::filesystem::exists(tmp.file("x.png")));
+  EXPECT_LT(s, 15.0) << "stopped at the limit, not after the compile";
+}
+
+TEST(CompileTimeout, ALightShaderStillHasTheFrameMessage) {
+  TempDir tmp;
+  tmp.write("hang.glsl",
+            "void mainImage(out vec4 c, in vec2 f) {\n"
+            "  float x = f.x;\n"
+            "  for (;;) { x = sin(x) * 1.0001 + cos(x * 1.3); if (x > 1e30) break; }\n"
+            "  c = vec4(x);\n"
+            "}\n");
+  CommandResult r = run_toyrun("render hang.glsl -o x.png --size 512x512 --timeout 1", tmp.path(),
+                               "MESA_SHADER_CACHE_DISABLE=true");
+  EXPECT_EQ(r.exit_code, 6) << r.err;
+  EXPECT_NE(r.err.find("hang.glsl: the shader did not finish a frame within 1 s"),
+            std::string::npos)
+      << r.err;
+}
+
+}  // namespace
+}  // namespace toyrun::testing
