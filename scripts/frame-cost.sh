@@ -10,7 +10,10 @@
 # Appends CSV rows to OUT:
 #   shader,config,size,round,rc,first_frame_ms,median_ms,p10_ms,min_ms,repeats,max_abs,rmse,wall_s,user_s,load1,cpu_ms_per_frame
 # Usage: scripts/frame-cost.sh OUT.csv SIZE "CONFIG..." SHADER[:DEF,DEF]...
-# Env: ROUNDS (2), R1 (3), R2 (23).
+# Env: ROUNDS (2), R1 (3), R2 (23). CACHE=1: Mesa's disk cache on, one directory per config
+# (out/cache/CONFIG: the cache key includes GALLIVM_PERF but not LLVM's command-line options),
+# so that a heavy shader is compiled once per config and the timed runs hit the cache; the
+# first_frame_ms column then shows a cache hit, not the compile.
 set -u
 here="$(cd "$(dirname "$0")" && pwd)"
 source "$here/compile-configs.sh"
@@ -21,7 +24,9 @@ R1="${R1:-3}"; R2="${R2:-23}"
 out="$1"; size="$2"; wanted="$3"; shift 3
 mkdir -p "$(dirname "$out")" out/compile-png
 [ -s "$out" ] || echo "shader,config,size,round,rc,first_frame_ms,median_ms,p10_ms,min_ms,repeats,max_abs,rmse,wall_s,user_s,load1,cpu_ms_per_frame" > "$out"
-export MESA_SHADER_CACHE_DISABLE=true
+CACHE="${CACHE:-0}"
+if [ "$CACHE" = 1 ]; then export MESA_SHADER_CACHE_DISABLE=false; else export MESA_SHADER_CACHE_DISABLE=true; fi
+for c in "${CONFIGS_ALL[@]}"; do mkdir -p "out/cache/$(config_name "$c")"; done
 for round in $(seq 1 "$ROUNDS"); do
   for spec in "$@"; do
     shader="${spec%%:*}"; defs=""; [ "$spec" != "$shader" ] && defs="${spec#*:}"
@@ -29,7 +34,7 @@ for round in $(seq 1 "$ROUNDS"); do
     ref="out/compile-png/${base}${defs:+_$(echo "$defs" | tr -c 'A-Za-z0-9' _)}_${size}_default.png"
     set -f; dargs=(); for d in ${defs//,/ }; do dargs+=(-D "$d"); done; set +f
     if [ ! -f "$ref" ]; then
-      timeout "$CAP" "$TOYRUN" render "$shader" "${dargs[@]}" -o "$ref" --size "$size" --timeout 0 || continue
+      MESA_SHADER_CACHE_DIR="$PWD/out/cache/default" timeout "$CAP" "$TOYRUN" render "$shader" "${dargs[@]}" -o "$ref" --size "$size" --timeout 0 || continue
     fi
     for c in "${CONFIGS_ALL[@]}"; do
       name="$(config_name "$c")"
@@ -38,7 +43,7 @@ for round in $(seq 1 "$ROUNDS"); do
       load1="$(cut -d' ' -f1 /proc/loadavg)"
       u1=""
       for reps in "$R1" "$R2"; do
-        json="$(env $(config_env "$c") /usr/bin/time -o /tmp/frame-cost.$$ -f '%e %U' timeout "$CAP" "$TOYRUN" bench "$shader" \
+        json="$(env MESA_SHADER_CACHE_DIR="$PWD/out/cache/$name" $(config_env "$c") /usr/bin/time -o /tmp/frame-cost.$$ -f '%e %U' timeout "$CAP" "$TOYRUN" bench "$shader" \
                 "${args[@]}" --size "$size" --reference-image "$ref" --timeout 0 --warmup 1 --budget 0 \
                 --min-repeats "$reps" --max-repeats "$reps" --json 2>/dev/null)"
         rc=$?

@@ -930,10 +930,10 @@ UnrollDefeat defeat_unrolling(const std::string& code) {
 }
 
 CompilePrediction predict_compile(const CompileWeight& w, const CompileCostModel& m) {
-  double code = w.code_ops / 1000.0, block = w.largest_block / 1000.0;
+  double block = std::max(0.0, w.largest_block) / 1000.0;
   CompilePrediction p;
-  p.full_s = m.full_base_s + m.full_per_kop_s * code + m.full_per_kop2_s * block * block;
-  p.fast_s = m.fast_base_s + m.fast_per_kop_s * code + m.fast_per_kop2_s * block * block;
+  p.full_s = m.full_base_s + m.full_coef_s * std::pow(block, m.full_exp);
+  p.fast_s = m.fast_base_s + m.fast_coef_s * std::pow(block, m.fast_exp);
   return p;
 }
 

@@ -298,7 +298,7 @@ TEST(DefeatUnrolling, TheEstimatorSeesNoTripCountAfterwards) {
 CompileWeight heavy_weight() {
   CompileWeight w;
   w.code_ops = 60000;
-  w.largest_block = 55000;  // predicted full compile: tens of seconds
+  w.largest_block = 70000;  // predicted full compile: about 14 s (stratified_volume: 30 s)
   return w;
 }
 

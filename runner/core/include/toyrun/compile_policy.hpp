@@ -79,13 +79,15 @@ UnrollDefeat defeat_unrolling(const std::string& code);
 // Predicted compile (first draw) seconds of one shader on llvmpipe, on one core of the
 // reference machine (docs/compile-time.md: fitted to shaders/heavy and the course scenes).
 struct CompileCostModel {
-  // seconds = base + linear * block_kops + quadratic * block_kops^2 (block in thousands of ops,
-  // code_ops drives the linear term).
-  double full_base_s = 0.05, full_per_kop_s = 0.010, full_per_kop2_s = 0.00004;
-  double fast_base_s = 0.04, fast_per_kop_s = 0.004, fast_per_kop2_s = 0.0;
-  // Frames drawn with kFast take this much longer than with kFull (measured on the course
-  // scenes and the heavy shaders at 800x450; docs/compile-time.md).
-  double fast_frame_penalty = 0.20;
+  // seconds = base + coef * block_kops^exp, block_kops = CompileWeight::largest_block / 1000.
+  // Fitted (least squares in log space) to shaders/heavy/*.glsl measured at 32x32, user CPU
+  // seconds of the whole compile (GL link + first draw), default and GALLIVM_PERF=nopt.
+  // Within about 2x of the measurements; it ranks light (< 1 s) against heavy (> 5 s) reliably.
+  double full_base_s = 0.1, full_coef_s = 0.094, full_exp = 1.17;
+  double fast_base_s = 0.05, fast_coef_s = 0.040, fast_exp = 1.085;
+  // Frames drawn with kFast take this much longer than with kFull (course scenes at 800x450:
+  // +10 to +13%; docs/compile-time.md).
+  double fast_frame_penalty = 0.12;
   // Below this predicted kFull compile time nothing is worth changing.
   double negligible_compile_s = 1.0;
   // Above this predicted kFull compile time a long run that can switch processes starts with
