@@ -25,7 +25,9 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--rewrite") && i + 1 < argc) rewrite_dir = argv[++i];
     else specs.push_back(argv[i]);
   }
-  if (csv) std::printf("shader,code_ops,largest_block,unrolled,forced,kept,pred_full_s,pred_fast_s\n");
+  if (csv)
+    std::printf("shader,code_ops,largest_block,rolled_block,executed_ops,unrolled,forced,kept,"
+                "pred_full_s,pred_fast_s,pred_nounroll_s,pred_frame_400x225_s\n");
   for (const std::string& spec : specs) {
     std::string path = spec.substr(0, spec.find(':'));
     std::string defs = spec.size() > path.size() ? spec.substr(path.size() + 1) : "";
@@ -47,16 +49,18 @@ int main(int argc, char** argv) {
       return 4;
     }
     CompileWeight w = estimate_compile_weight(*pre);
-    CompilePrediction p = predict_compile(w);
+    CompilePrediction p = predict_compile(w, CompileCostModel{}, 400.0 * 225.0);
     std::string name = path.substr(path.rfind('/') + 1) + (defs.empty() ? "" : "[" + defs + "]");
     if (csv)
-      std::printf("%s,%.0f,%.0f,%d,%d,%d,%.2f,%.2f\n", name.c_str(), w.code_ops, w.largest_block,
-                  w.loops_unrolled, w.loops_forced, w.loops_kept, p.full_s, p.fast_s);
+      std::printf("%s,%.0f,%.0f,%.0f,%.0f,%d,%d,%d,%.2f,%.2f,%.2f,%.3f\n", name.c_str(), w.code_ops,
+                  w.largest_block, w.rolled_block, w.executed_ops, w.loops_unrolled,
+                  w.loops_forced, w.loops_kept, p.full_s, p.fast_s, p.nounroll_s, p.frame_full_s);
     else
-      std::printf("%-40s code %8.0f ops  block %8.0f  unrolled %4d (forced %4d)  kept %3d  "
-                  "predicted full %7.2f s  fast %6.2f s\n",
-                  name.c_str(), w.code_ops, w.largest_block, w.loops_unrolled, w.loops_forced,
-                  w.loops_kept, p.full_s, p.fast_s);
+      std::printf("%-28s block %7.0f rolled %5.0f exec %7.0f  unrolled %4d (forced %4d) kept %3d"
+                  "  predicted full %6.2f s fast %5.2f s nounroll %5.2f s  frame@400x225 %.3f s\n",
+                  name.c_str(), w.largest_block, w.rolled_block, w.executed_ops, w.loops_unrolled,
+                  w.loops_forced, w.loops_kept, p.full_s, p.fast_s, p.nounroll_s,
+                  p.frame_full_s);
     if (!rewrite_dir.empty()) {
       UnrollDefeat d = defeat_unrolling(src->code);
       std::string out = rewrite_dir + "/" + path.substr(path.rfind('/') + 1);

@@ -21,7 +21,9 @@ Result<OptRequest> parse_opt_request(const std::string& text) {
   if (text == "auto") return OptRequest::kAuto;
   if (text == "full") return OptRequest::kFull;
   if (text == "fast") return OptRequest::kFast;
-  return make_error(ErrorKind::kUsage, "--opt " + text + ": expected auto, full or fast");
+  if (text == "nounroll") return OptRequest::kNoUnroll;
+  return make_error(ErrorKind::kUsage,
+                    "--opt " + text + ": expected auto, full, fast or nounroll");
 }
 
 const char* to_string(OptRequest request) {
@@ -32,11 +34,18 @@ const char* to_string(OptRequest request) {
       return "full";
     case OptRequest::kFast:
       return "fast";
+    case OptRequest::kNoUnroll:
+      return "nounroll";
   }
   return "?";
 }
 
 const char* to_string(LlvmOpt opt) { return opt == LlvmOpt::kFast ? "fast" : "full"; }
+
+std::string to_string(const CompileMode& mode) {
+  if (!mode.no_unroll) return to_string(mode.llvm);
+  return mode.llvm == LlvmOpt::kFast ? "nounroll+fast" : "nounroll";
+}
 
 // =============================================================================================
 // The estimator: a tokenizer and a statement-level parser of (preprocessed) GLSL, enough to see
@@ -206,6 +215,7 @@ struct Counts {
 
 struct Analysis {
   Seg seg;
+  double exec = 0;  // ops executed per pixel
   Counts counts;
   bool exits = false;      // break / continue / return / discard reaching the enclosing loop
   std::set<std::string> indexed;  // arrays indexed as name[ident]: "name#ident"
@@ -287,7 +297,7 @@ class ConstEval {
 
 class Estimator {
  public:
-  explicit Estimator(const std::string& src) : t_(tokenize(src)) {}
+  Estimator(const std::string& src, bool no_unroll) : t_(tokenize(src)), no_unroll_(no_unroll) {}
 
   CompileWeight run() {
     scan_top_level();
@@ -299,6 +309,7 @@ class Estimator {
     Analysis a = call(entry);
     w.code_ops = a.seg.size;
     w.largest_block = largest(a.seg);
+    w.executed_ops = a.exec;
     w.loops_unrolled = a.counts.unrolled;
     w.loops_forced = a.counts.forced;
     w.loops_kept = a.counts.kept;
@@ -515,8 +526,10 @@ class Estimator {
         if (functions_.count(t.text)) {
           Analysis c = call(t.text);
           a.seg = concat(a.seg, straight(ops));
+          a.exec += ops;
           ops = 0;
           a.seg = concat(a.seg, c.seg);
+          a.exec += c.exec;
           a.counts.add(c.counts);
           continue;
         }
@@ -541,12 +554,14 @@ class Estimator {
       }
     }
     a.seg = concat(a.seg, straight(ops));
+    a.exec += ops;
     (void)f;
     return a;
   }
 
   static void merge_into(Analysis& into, const Analysis& a) {
     into.seg = concat(into.seg, a.seg);
+    into.exec += a.exec;
     into.counts.add(a.counts);
     into.exits |= a.exits;
     into.indexed.insert(a.indexed.begin(), a.indexed.end());
@@ -582,7 +597,7 @@ class Estimator {
       Analysis cond = expression(f, k + 2, ce - 1);
       Analysis body = statement(f, ce, e, next);
       merge_into(cond, body);
-      return kept(cond);
+      return kept(cond, kKeptLoopTripsGuess);
     }
     if (s == "do") {
       Analysis body = statement(f, k + 1, e, next);
@@ -592,12 +607,13 @@ class Estimator {
         merge_into(body, expression(f, w + 2, ce - 1));
         *next = ce + (is(ce, ";") ? 1 : 0);
       }
-      return kept(body);
+      return kept(body, kKeptLoopTripsGuess);
     }
     if (s == "if" && is(k + 1, "(")) {
       size_t ce = match(k + 1);
       Analysis a = expression(f, k + 2, ce - 1);
       a.seg = concat(a.seg, straight(1));
+      a.exec += 1;
       merge_into(a, statement(f, ce, e, next));
       if (is(*next, "else")) merge_into(a, statement(f, *next + 1, e, next));
       return a;
@@ -619,6 +635,7 @@ class Estimator {
         if (is(p, "case") || is(p, "default")) {
           while (p < close - 1 && !is(p, ":")) ++p;
           body.seg = concat(body.seg, straight(2));
+          body.exec += 2;
           ++p;
           continue;
         }
@@ -663,9 +680,10 @@ class Estimator {
     return expression(f, k, p);
   }
 
-  Analysis kept(Analysis body) {
+  Analysis kept(Analysis body, long trips) {
     Analysis a;
     a.seg = kept_loop(body.seg);
+    a.exec = body.exec * static_cast<double>(trips);
     a.counts = body.counts;
     a.counts.kept += 1;
     a.indexed = std::move(body.indexed);
@@ -683,7 +701,7 @@ class Estimator {
       if (depth == 0 && is(p, ";")) semis.push_back(p);
     }
     Analysis body = statement(f, close, e, next);
-    if (semis.size() != 2) return kept(body);
+    if (semis.size() != 2) return kept(body, kKeptLoopTripsGuess);
     size_t init_b = open + 1, init_e = semis[0], cond_b = semis[0] + 1, cond_e = semis[1],
            inc_b = semis[1] + 1, inc_e = close - 1;
     Analysis header = expression(f, cond_b, cond_e);
@@ -737,10 +755,14 @@ class Estimator {
     Analysis whole = header;
     merge_into(whole, body);
     whole.seg = body.seg.split ? whole.seg : straight(header.seg.size + body.seg.size);
-    bool unrollable = trips >= 0 && trips <= kMaxUnrollIterations && !body.exits &&
-                      !whole.seg.split;
+    bool unrollable = !no_unroll_ && trips >= 0 && trips <= kMaxUnrollIterations &&
+                      !body.exits && !whole.seg.split;
+    // how often a kept loop's body runs: its trip count if known and nothing leaves early
+    long kept_trips = trips >= 0 && !body.exits ? trips
+                      : trips >= 0              ? std::min<long>(trips, kKeptLoopTripsGuess)
+                                                : kKeptLoopTripsGuess;
     if (!unrollable) {
-      Analysis a = kept(whole);
+      Analysis a = kept(whole, kept_trips);
       a.exits = false;
       return a;
     }
@@ -754,13 +776,14 @@ class Estimator {
     bool small = whole.seg.size * kNirInstrPerOp * static_cast<double>(trips) <=
                  kMaxUnrollIterations * kUnrollCostLimit;
     if (!forced && !small) {
-      Analysis a = kept(whole);
+      Analysis a = kept(whole, kept_trips);
       a.exits = false;
       return a;
     }
     Analysis a;
     a.seg = straight(whole.seg.size * static_cast<double>(trips) +
                      (init_e > init_b ? 1 : 0));
+    a.exec = whole.exec * static_cast<double>(trips);
     a.counts.add(whole.counts, static_cast<int>(trips));
     a.counts.unrolled += 1;
     if (forced) a.counts.forced += 1;
@@ -781,12 +804,15 @@ class Estimator {
   std::set<std::string> written_;
   std::map<std::string, Analysis> memo_;
   std::set<std::string> active_;
+  bool no_unroll_ = false;
 };
 
 }  // namespace
 
 CompileWeight estimate_compile_weight(const std::string& preprocessed) {
-  return Estimator(preprocessed).run();
+  CompileWeight w = Estimator(preprocessed, false).run();
+  w.rolled_block = Estimator(preprocessed, true).run().largest_block;
+  return w;
 }
 
 Result<std::string> preprocess_for_estimate(const std::string& wrapped) {
@@ -929,11 +955,14 @@ UnrollDefeat defeat_unrolling(const std::string& code) {
   return r;
 }
 
-CompilePrediction predict_compile(const CompileWeight& w, const CompileCostModel& m) {
-  double block = std::max(0.0, w.largest_block) / 1000.0;
+CompilePrediction predict_compile(const CompileWeight& w, const CompileCostModel& m,
+                                  double pixels) {
+  auto kops = [](double ops) { return std::max(0.0, ops) / 1000.0; };
   CompilePrediction p;
-  p.full_s = m.full_base_s + m.full_coef_s * std::pow(block, m.full_exp);
-  p.fast_s = m.fast_base_s + m.fast_coef_s * std::pow(block, m.fast_exp);
+  p.full_s = m.full_base_s + m.full_coef_s * std::pow(kops(w.largest_block), m.full_exp);
+  p.fast_s = m.fast_base_s + m.fast_coef_s * std::pow(kops(w.largest_block), m.fast_exp);
+  p.nounroll_s = m.full_base_s + m.full_coef_s * std::pow(kops(w.rolled_block), m.full_exp);
+  p.frame_full_s = m.frame_s_per_op_pixel * std::max(0.0, w.executed_ops) * pixels;
   return p;
 }
 
@@ -963,67 +992,82 @@ CompileDecision decide_compile_policy(OptRequest request, const Workload& worklo
                                       const std::string& user_gallivm_perf,
                                       const CompileCostModel& model) {
   CompileDecision d;
-  if (weight) d.predicted = predict_compile(*weight, model);
-  double frame_s = workload.frame_s > 0 ? workload.frame_s : workload.frame_s_guess;
-  double saved = d.predicted.full_s - d.predicted.fast_s;
-  double loss = frame_s * model.fast_frame_penalty;
-  d.break_even_frames = loss > 0 && saved > 0 ? saved / loss : 0;
+  if (weight) d.predicted = predict_compile(*weight, model, workload.pixels);
+  const CompilePrediction& p = d.predicted;
+  double frame = workload.frame_s > 0 ? workload.frame_s : p.frame_full_s;
+  double frame_loss = frame * (model.nounroll_frame_factor - 1.0);
+  d.break_even_frames = frame_loss > 0 ? std::max(0.0, p.full_s - p.nounroll_s) / frame_loss : 0;
 
   if (!user_gallivm_perf.empty()) {
-    d.opt = has_flag(user_gallivm_perf, "nopt") ? LlvmOpt::kFast : LlvmOpt::kFull;
+    d.mode.llvm = has_flag(user_gallivm_perf, "nopt") ? LlvmOpt::kFast : LlvmOpt::kFull;
     d.reason = "GALLIVM_PERF=" + user_gallivm_perf + " set by the user";
     return d;
   }
-  if (request == OptRequest::kFull || request == OptRequest::kFast) {
-    d.opt = request == OptRequest::kFast ? LlvmOpt::kFast : LlvmOpt::kFull;
-    d.reason = std::string("--opt ") + to_string(request);
-    return d;
+  switch (request) {
+    case OptRequest::kFull:
+      d.reason = "--opt full";
+      return d;
+    case OptRequest::kFast:
+      d.mode.llvm = LlvmOpt::kFast;
+      d.reason = "--opt fast";
+      return d;
+    case OptRequest::kNoUnroll:
+      d.mode.no_unroll = true;
+      d.reason = "--opt nounroll";
+      return d;
+    case OptRequest::kAuto:
+      break;
   }
   if (!weight) {
-    d.opt = LlvmOpt::kFull;
     d.reason = "auto: shader not known before the context; Mesa's default";
     return d;
   }
-  std::string predicted = "predicted compile " + seconds(d.predicted.full_s) + " full, " +
-                          seconds(d.predicted.fast_s) + " fast";
-  if (workload.command == Command::kBench) {
-    // bench measures frame time: it must measure the code users get (Mesa's default)
-    d.opt = LlvmOpt::kFull;
-    d.reason = "auto: bench times frames with Mesa's default code generation (" + predicted + ")";
-    return d;
-  }
-  if (d.predicted.full_s < model.negligible_compile_s) {
-    d.opt = LlvmOpt::kFull;
+  std::string predicted = "predicted compile " + seconds(p.full_s) + " full, " +
+                          seconds(p.fast_s) + " fast, " + seconds(p.nounroll_s) + " nounroll";
+  if (p.full_s < model.negligible_compile_s) {
     d.reason = "auto: light shader (" + predicted + ")";
     return d;
   }
+  if (workload.command == Command::kBench) {
+    // bench measures frame time: it must measure the code users get (Mesa's default)
+    d.reason = "auto: bench times Mesa's default code (" + predicted + ")";
+    return d;
+  }
+  if (workload.exact_pixels) {
+    // golden tests: only nopt is known to leave every pixel as it is
+    d.mode.llvm = LlvmOpt::kFast;
+    d.reason = "auto: exact pixels needed, nopt (" + predicted + ")";
+    return d;
+  }
   if (workload.command == Command::kView) {
-    // interactive: the first picture matters most; the optimised variant can be compiled in a
-    // child into the disk cache and picked up by the next start
-    d.opt = LlvmOpt::kFast;
+    // interactive: the first picture matters most
+    d.mode.no_unroll = true;
     d.precompile_full_in_child = true;
     d.reason = "auto: interactive view of a heavy shader (" + predicted + ")";
     return d;
   }
-  if (static_cast<double>(workload.frames) <= d.break_even_frames) {
-    d.opt = LlvmOpt::kFast;
-    char b[160];
+  // Total time of the run under each mode: compile + frames x frame time.
+  double n = static_cast<double>(workload.frames);
+  double total_full = p.full_s + n * frame;
+  double total_nounroll = p.nounroll_s + n * frame * model.nounroll_frame_factor;
+  double total_fast = p.fast_s + n * frame * model.fast_frame_factor_heavy;
+  char b[200];
+  if (total_nounroll <= total_full && total_nounroll <= total_fast) {
+    d.mode.no_unroll = true;
     std::snprintf(b, sizeof b, "auto: %ld frame%s, below the break-even %.0f (", workload.frames,
                   workload.frames == 1 ? "" : "s", d.break_even_frames);
-    d.reason = b + predicted + ")";
-    return d;
+  } else if (total_fast < total_full) {
+    d.mode.llvm = LlvmOpt::kFast;
+    std::snprintf(b, sizeof b, "auto: %ld frames, nopt cheapest in total (", workload.frames);
+  } else {
+    std::snprintf(b, sizeof b, "auto: %ld frames, above the break-even %.0f (", workload.frames,
+                  d.break_even_frames);
+    // A long run that would first wait a long time: start rewritten, precompile kFull beside.
+    if (workload.can_switch && p.full_s > model.precompile_above_s) {
+      d.mode.no_unroll = true;
+      d.precompile_full_in_child = true;
+    }
   }
-  // A long run: kFull pays. If it would first wait a long time and the run can change its
-  // process mid-way, draw with kFast at once while a child fills the disk cache with the kFull
-  // variant, then continue in a kFull process (a cache hit: no compile).
-  d.opt = LlvmOpt::kFull;
-  if (workload.can_switch && d.predicted.full_s > model.precompile_above_s) {
-    d.opt = LlvmOpt::kFast;
-    d.precompile_full_in_child = true;
-  }
-  char b[160];
-  std::snprintf(b, sizeof b, "auto: %ld frames, above the break-even %.0f (", workload.frames,
-                d.break_even_frames);
   d.reason = b + predicted + ")";
   return d;
 }

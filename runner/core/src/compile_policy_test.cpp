@@ -16,6 +16,7 @@ TEST(OptRequest, ParsesTheThreeModes) {
   EXPECT_EQ(*parse_opt_request("auto"), OptRequest::kAuto);
   EXPECT_EQ(*parse_opt_request("full"), OptRequest::kFull);
   EXPECT_EQ(*parse_opt_request("fast"), OptRequest::kFast);
+  EXPECT_EQ(*parse_opt_request("nounroll"), OptRequest::kNoUnroll);
   auto bad = parse_opt_request("nopt");
   ASSERT_FALSE(bad);
   EXPECT_EQ(bad.error().kind, ErrorKind::kUsage);
@@ -230,6 +231,7 @@ TEST(Estimator, RepositoryShadersHeavyAgainstCourseScenes) {
     CompilePrediction p = predict_compile(w);
     EXPECT_GT(p.full_s, 5.0) << s;
     EXPECT_LT(p.fast_s, p.full_s) << s;
+    EXPECT_LT(p.nounroll_s, 1.0) << s;  // measured: 0.26-0.53 s user
   }
   // Defeating the unrolling from the source (a non-constant loop start) makes it light again.
   CompileWeight z = weigh_file(kShaders + "heavy/stratified_volume.glsl",
@@ -295,87 +297,119 @@ TEST(DefeatUnrolling, TheEstimatorSeesNoTripCountAfterwards) {
 }
 
 // ---- the decision ---------------------------------------------------------------------------
+// About what the estimator says of stratified_volume.glsl (measured: 30 s full, 5.5 s nopt,
+// 0.4 s rewritten; 0.21 s a frame at 400x225).
 CompileWeight heavy_weight() {
   CompileWeight w;
-  w.code_ops = 60000;
-  w.largest_block = 70000;  // predicted full compile: about 14 s (stratified_volume: 30 s)
+  w.code_ops = 76000;
+  w.largest_block = 76000;
+  w.rolled_block = 400;
+  w.executed_ops = 76000;
   return w;
 }
 
-CompileWeight light_weight() {
+CompileWeight light_weight() {  // a course scene
   CompileWeight w;
-  w.code_ops = 1500;
-  w.largest_block = 600;
+  w.code_ops = 430;
+  w.largest_block = 270;
+  w.rolled_block = 270;
+  w.executed_ops = 8000;
   return w;
+}
+
+TEST(Decision, PredictionsAreOrdered) {
+  CompilePrediction p = predict_compile(heavy_weight());
+  EXPECT_GT(p.full_s, 10.0);
+  EXPECT_LT(p.fast_s, p.full_s / 2);
+  EXPECT_LT(p.nounroll_s, 0.5);
+  EXPECT_GT(p.frame_full_s, 0.2);
+  CompilePrediction l = predict_compile(light_weight());
+  EXPECT_LT(l.full_s, 0.2);
+  EXPECT_NEAR(l.frame_full_s, 0.086, 0.05);  // course scenes: 31-45 ms
 }
 
 TEST(Decision, TheUsersGallivmPerfAndOptFlagWin) {
   Workload one;
   auto d = decide_compile_policy(OptRequest::kAuto, one, heavy_weight(), "nopt,brilinear");
-  EXPECT_EQ(d.opt, LlvmOpt::kFast);
+  EXPECT_EQ(d.mode, (CompileMode{LlvmOpt::kFast, false}));
   EXPECT_NE(d.reason.find("set by the user"), std::string::npos);
-  EXPECT_EQ(decide_compile_policy(OptRequest::kFast, one, heavy_weight(), "brilinear").opt,
-            LlvmOpt::kFull);
-  EXPECT_EQ(decide_compile_policy(OptRequest::kFull, one, heavy_weight()).opt, LlvmOpt::kFull);
-  EXPECT_EQ(decide_compile_policy(OptRequest::kFast, one, light_weight()).opt, LlvmOpt::kFast);
+  EXPECT_EQ(decide_compile_policy(OptRequest::kFast, one, heavy_weight(), "brilinear").mode,
+            CompileMode{});
+  EXPECT_EQ(decide_compile_policy(OptRequest::kFull, one, heavy_weight()).mode, CompileMode{});
+  EXPECT_EQ(decide_compile_policy(OptRequest::kFast, one, light_weight()).mode.llvm,
+            LlvmOpt::kFast);
+  EXPECT_TRUE(decide_compile_policy(OptRequest::kNoUnroll, one, light_weight()).mode.no_unroll);
+  EXPECT_EQ(to_string(CompileMode{LlvmOpt::kFast, true}), "nounroll+fast");
 }
 
-TEST(Decision, AutoPicksFastForAFewFramesOfAHeavyShader) {
+TEST(Decision, AutoRewritesAHeavyShaderForAFewFrames) {
   Workload w;
   w.frames = 1;
   auto d = decide_compile_policy(OptRequest::kAuto, w, heavy_weight());
-  EXPECT_EQ(d.opt, LlvmOpt::kFast);
+  EXPECT_EQ(d.mode, (CompileMode{LlvmOpt::kFull, true})) << d.reason;
   EXPECT_FALSE(d.precompile_full_in_child);
-  EXPECT_GT(d.predicted.full_s, d.predicted.fast_s);
-  EXPECT_GT(d.break_even_frames, 100);
-  // ... but full for a light one, whatever the frame count
-  EXPECT_EQ(decide_compile_policy(OptRequest::kAuto, w, light_weight()).opt, LlvmOpt::kFull);
-  // ... and full when nothing is known about the shader
-  EXPECT_EQ(decide_compile_policy(OptRequest::kAuto, w, std::nullopt).opt, LlvmOpt::kFull);
+  EXPECT_GT(d.break_even_frames, 5);
+  EXPECT_LT(d.break_even_frames, 100);
+  // ... never a light one, whatever the frame count
+  EXPECT_EQ(decide_compile_policy(OptRequest::kAuto, w, light_weight()).mode, CompileMode{});
+  // ... and nothing when the shader is not known yet
+  EXPECT_EQ(decide_compile_policy(OptRequest::kAuto, w, std::nullopt).mode, CompileMode{});
 }
 
 TEST(Decision, BreakEvenFollowsTheFrameTime) {
   Workload w;
-  w.frame_s = 2.0;  // a slow frame: the 20% loss adds up quickly
+  w.frame_s = 2.0;
   auto slow = decide_compile_policy(OptRequest::kAuto, w, heavy_weight());
   w.frame_s = 0.02;
   auto quick = decide_compile_policy(OptRequest::kAuto, w, heavy_weight());
   EXPECT_LT(slow.break_even_frames, quick.break_even_frames);
   CompileCostModel m;
-  double expected = (slow.predicted.full_s - slow.predicted.fast_s) / (2.0 * m.fast_frame_penalty);
+  double expected = (slow.predicted.full_s - slow.predicted.nounroll_s) /
+                    (2.0 * (m.nounroll_frame_factor - 1.0));
   EXPECT_NEAR(slow.break_even_frames, expected, 1e-9);
-  // just above / below it
   w.frame_s = 2.0;
   w.frames = static_cast<long>(slow.break_even_frames) + 1;
-  EXPECT_EQ(decide_compile_policy(OptRequest::kAuto, w, heavy_weight()).opt, LlvmOpt::kFull);
+  EXPECT_FALSE(decide_compile_policy(OptRequest::kAuto, w, heavy_weight()).mode.no_unroll);
   w.frames = static_cast<long>(slow.break_even_frames);
-  EXPECT_EQ(decide_compile_policy(OptRequest::kAuto, w, heavy_weight()).opt, LlvmOpt::kFast);
+  EXPECT_TRUE(decide_compile_policy(OptRequest::kAuto, w, heavy_weight()).mode.no_unroll);
+  // the pixel count scales the predicted frame, hence the break-even
+  Workload small, big;
+  small.pixels = 400 * 225;
+  big.pixels = 1920 * 1080;
+  EXPECT_GT(decide_compile_policy(OptRequest::kAuto, small, heavy_weight()).break_even_frames,
+            decide_compile_policy(OptRequest::kAuto, big, heavy_weight()).break_even_frames);
 }
 
-TEST(Decision, LongRunsBenchAndView) {
+TEST(Decision, LongRunsBenchTestsAndView) {
   Workload long_run;
-  long_run.frames = 100000;
-  long_run.frame_s = 0.5;
+  long_run.frames = 10000;
   auto d = decide_compile_policy(OptRequest::kAuto, long_run, heavy_weight());
-  EXPECT_EQ(d.opt, LlvmOpt::kFull);
+  EXPECT_EQ(d.mode, CompileMode{});
   EXPECT_FALSE(d.precompile_full_in_child);
   long_run.can_switch = true;  // a render sequence can continue in a new process
   d = decide_compile_policy(OptRequest::kAuto, long_run, heavy_weight());
-  EXPECT_EQ(d.opt, LlvmOpt::kFast);
+  EXPECT_TRUE(d.mode.no_unroll);
   EXPECT_TRUE(d.precompile_full_in_child);
 
   Workload bench;
   bench.command = Command::kBench;
   bench.frames = 3;
-  EXPECT_EQ(decide_compile_policy(OptRequest::kAuto, bench, heavy_weight()).opt, LlvmOpt::kFull);
+  EXPECT_EQ(decide_compile_policy(OptRequest::kAuto, bench, heavy_weight()).mode, CompileMode{});
+
+  Workload test;
+  test.command = Command::kTest;
+  test.exact_pixels = true;
+  EXPECT_EQ(decide_compile_policy(OptRequest::kAuto, test, heavy_weight()).mode,
+            (CompileMode{LlvmOpt::kFast, false}));
+  EXPECT_EQ(decide_compile_policy(OptRequest::kAuto, test, light_weight()).mode, CompileMode{});
 
   Workload view;
   view.command = Command::kView;
   view.frames = kUnboundedFrames;
   d = decide_compile_policy(OptRequest::kAuto, view, heavy_weight());
-  EXPECT_EQ(d.opt, LlvmOpt::kFast);
+  EXPECT_TRUE(d.mode.no_unroll);
   EXPECT_TRUE(d.precompile_full_in_child);
-  EXPECT_EQ(decide_compile_policy(OptRequest::kAuto, view, light_weight()).opt, LlvmOpt::kFull);
+  EXPECT_EQ(decide_compile_policy(OptRequest::kAuto, view, light_weight()).mode, CompileMode{});
 }
 
 TEST(GallivmPerf, TheUsersValueIsKeptOtherwiseNoptForFast) {

@@ -19,15 +19,26 @@
 
 namespace toyrun {
 
-// --opt: what the user asked for.
-enum class OptRequest { kAuto, kFull, kFast };
-Result<OptRequest> parse_opt_request(const std::string& text);  // "auto" | "full" | "fast"
+// --opt: what the user asked for. full: Mesa's default. fast: GALLIVM_PERF=nopt (same pixels in
+// every measurement). nounroll: the user's loops rewritten so that nothing unrolls
+// (defeat_unrolling(); pixels within 1/255). auto: decide_compile_policy().
+enum class OptRequest { kAuto, kFull, kFast, kNoUnroll };
+Result<OptRequest> parse_opt_request(const std::string& text);  // auto|full|fast|nounroll
 const char* to_string(OptRequest request);
 
-// What the process will run with. kFull: Mesa's default (gallivm's IR passes, LLVM CodeGen
-// -O2). kFast: GALLIVM_PERF=nopt.
+// LLVM's optimisation level for the whole process (GALLIVM_PERF is read once, at the first
+// context). kFull: gallivm's IR passes and LLVM CodeGen -O2. kFast: GALLIVM_PERF=nopt.
 enum class LlvmOpt { kFull, kFast };
 const char* to_string(LlvmOpt opt);
+
+// How a shader is compiled: the process's LLVM level, and whether its source is rewritten
+// (decided per shader, so possible after the context exists).
+struct CompileMode {
+  LlvmOpt llvm = LlvmOpt::kFull;
+  bool no_unroll = false;
+  bool operator==(const CompileMode& o) const { return llvm == o.llvm && no_unroll == o.no_unroll; }
+};
+std::string to_string(const CompileMode& mode);  // "full", "fast", "nounroll", "nounroll+fast"
 
 // ---------------------------------------------------------------------------------------------
 // Static estimate of the compile weight, from preprocessed GLSL (macros expanded: run
@@ -42,10 +53,15 @@ const char* to_string(LlvmOpt opt);
 // functions and texture lookups.
 inline constexpr int kMaxUnrollIterations = 32;  // llvmpipe's max_unroll_iterations
 inline constexpr int kUnrollCostLimit = 26;      // NIR's LOOP_UNROLL_LIMIT
+inline constexpr int kKeptLoopTripsGuess = 32;
 
 struct CompileWeight {
   double code_ops = 0;      // the shader's code after unrolling and inlining
   double largest_block = 0; // the largest straight-line region (what LLVM's back end chokes on)
+  double rolled_block = 0;  // the same with no loop unrolled: the weight after defeat_unrolling()
+  // Ops executed per pixel, roughly: unrolled code once, a kept loop's body times its trip count
+  // (at most kKeptLoopTripsGuess: loops that stay loops usually exit early), ifs both sides.
+  double executed_ops = 0;
   int loops_unrolled = 0;   // loop statements that unroll (a loop inlined 5 times counts 5 times)
   int loops_forced = 0;     // ... of which because of array indexing
   int loops_kept = 0;       // loop statements that stay loops
@@ -76,30 +92,40 @@ struct UnrollDefeat {
 UnrollDefeat defeat_unrolling(const std::string& code);
 
 // ---------------------------------------------------------------------------------------------
-// Predicted compile (first draw) seconds of one shader on llvmpipe, on one core of the
-// reference machine (docs/compile-time.md: fitted to shaders/heavy and the course scenes).
+// Predicted compile (GL link + first draw) seconds of one shader on llvmpipe, on one core of
+// the reference machine, and its frame time (docs/compile-time.md, fitted to shaders/heavy and
+// the course scenes).
 struct CompileCostModel {
-  // seconds = base + coef * block_kops^exp, block_kops = CompileWeight::largest_block / 1000.
-  // Fitted (least squares in log space) to shaders/heavy/*.glsl measured at 32x32, user CPU
-  // seconds of the whole compile (GL link + first draw), default and GALLIVM_PERF=nopt.
-  // Within about 2x of the measurements; it ranks light (< 1 s) against heavy (> 5 s) reliably.
+  // seconds = base + coef * block_kops^exp, block_kops = largest block / 1000 (rolled_block for
+  // nounroll). Fitted (least squares in log space) to shaders/heavy/*.glsl at 32x32, user CPU
+  // seconds of the whole compile, default and GALLIVM_PERF=nopt: within about 2x of the
+  // measurements; it tells light (< 1 s) from heavy (> 5 s) reliably.
   double full_base_s = 0.1, full_coef_s = 0.094, full_exp = 1.17;
   double fast_base_s = 0.05, fast_coef_s = 0.040, fast_exp = 1.085;
-  // Frames drawn with kFast take this much longer than with kFull (course scenes at 800x450:
-  // +10 to +13%; docs/compile-time.md).
-  double fast_frame_penalty = 0.12;
+  // A kFull frame: seconds per executed op and pixel (2 llvmpipe threads; heavy shaders at
+  // 400x225: 2.6e-11 to 3.7e-11, hud_glyphs 4e-12).
+  double frame_s_per_op_pixel = 3e-11;
+  // Frame time against kFull. fast: course scenes 1.10-1.13; heavy shaders 0.8-4.6 (median
+  // about 2). nounroll (heavy shaders): 1.3-6.5 (median about 2.3); a light shader is not
+  // rewritten.
+  double fast_frame_factor_light = 1.12;
+  double fast_frame_factor_heavy = 2.0;
+  double nounroll_frame_factor = 2.5;
   // Below this predicted kFull compile time nothing is worth changing.
   double negligible_compile_s = 1.0;
-  // Above this predicted kFull compile time a long run that can switch processes starts with
-  // kFast and precompiles kFull in a child.
+  // Above this predicted kFull compile time a long run that can switch processes starts
+  // rewritten and precompiles kFull in a child.
   double precompile_above_s = 10.0;
 };
 
 struct CompilePrediction {
-  double full_s = 0;
-  double fast_s = 0;
+  double full_s = 0;      // kFull, as written
+  double fast_s = 0;      // GALLIVM_PERF=nopt, as written
+  double nounroll_s = 0;  // rewritten by defeat_unrolling(), kFull
+  double frame_full_s = 0;  // one kFull frame of `pixels` pixels
 };
-CompilePrediction predict_compile(const CompileWeight& weight, const CompileCostModel& model = {});
+CompilePrediction predict_compile(const CompileWeight& weight, const CompileCostModel& model = {},
+                                  double pixels = 800.0 * 450.0);
 
 // ---------------------------------------------------------------------------------------------
 // The workload, known to the process before it creates its context.
@@ -109,31 +135,35 @@ struct Workload {
   Command command = Command::kRender;
   // Frames this process will draw with the heaviest program: `render --frames A:B` of a
   // time-dependent shader: B - A + 1 (1 for a static shader, drawn once); bench: warm-up plus
-  // the expected repeats; test: the cases that share a program; view: kUnbounded.
+  // the expected repeats; test: the cases that share a program; view: kUnboundedFrames.
   long frames = 1;
-  // Expected seconds of one kFull frame, if known (a previous run, bench's first pass); <= 0:
-  // unknown, the policy then uses frame_s_guess.
+  double pixels = 800.0 * 450.0;  // per frame (supersampling included)
+  // Seconds of one kFull frame, if known (a previous run); <= 0: predicted from the weight.
   double frame_s = 0;
-  double frame_s_guess = 0.05;  // a course scene at 800x450 on the reference machine
+  // The output must have the pixels Mesa's default gives (golden tests): only kFast, whose
+  // pixels were identical in every measurement, may replace kFull.
+  bool exact_pixels = false;
   // The command can continue its frames in another process (a render sequence can; bench and
-  // test cannot): then a long run of a heavy shader starts with kFast.
+  // test cannot).
   bool can_switch = false;
 };
 inline constexpr long kUnboundedFrames = 1L << 40;
 
 struct CompileDecision {
-  LlvmOpt opt = LlvmOpt::kFull;  // what this process starts with
-  // Also compile the kFull variant in a child process that fills Mesa's disk shader cache
-  // (whose key includes GALLIVM_PERF) while this process draws with kFast; a later process (or
-  // a re-exec of this one for the remaining frames) then starts with kFull at no compile cost.
+  CompileMode mode;  // what this process starts with
+  // Also compile the kFull variant in a child process that fills Mesa's disk shader cache while
+  // this process draws; the run then continues in a kFull process (a cache hit: no compile).
+  // Needs a cache directory per mode (the cache key holds GALLIVM_PERF, and the source, but not
+  // LLVM command-line options) and a child that exits only when its cache writes are done.
   bool precompile_full_in_child = false;
   CompilePrediction predicted;
-  double break_even_frames = 0;  // frames after which kFull's saved frame time pays its compile
+  double break_even_frames = 0;  // frames from which kFull pays its compile against nounroll
   std::string reason;            // one line for --stats and logs
 };
 
-// `weight` unset: nothing known about the shader (the process loads it later): kFull unless the
-// user asked otherwise. A user-set GALLIVM_PERF (user_gallivm_perf non-empty) always wins.
+// `weight` unset: nothing known about the shader (it is loaded after the context): kFull unless
+// the user asked otherwise. A user-set GALLIVM_PERF (user_gallivm_perf non-empty) wins: its
+// nopt flag decides the LLVM level and the source is not rewritten.
 CompileDecision decide_compile_policy(OptRequest request, const Workload& workload,
                                       const std::optional<CompileWeight>& weight,
                                       const std::string& user_gallivm_perf = {},
