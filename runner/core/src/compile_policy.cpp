@@ -223,7 +223,8 @@ struct Analysis {
 
 struct ArrayInfo {
   int size = -1;
-  bool constant = false;  // const, uniform or never written: becomes a uniform, not a temporary
+  bool constant = false;  // const or uniform: becomes a uniform, not a temporary
+  bool parameter = false;  // a function's array parameter: a copy, a temporary once inlined
 };
 
 struct Function {
@@ -416,7 +417,7 @@ class Estimator {
                 (is_type_name(text(p - 1)) || struct_names_.count(text(p - 1)))) {
               size_t e = match(p + 1);
               if (auto v = ConstEval(t_, p + 2, e - 1).eval())
-                f.arrays[text(p)] = ArrayInfo{static_cast<int>(*v), false};
+                f.arrays[text(p)] = ArrayInfo{static_cast<int>(*v), false, true};
             }
           }
           scan_local_arrays(f);
@@ -467,41 +468,18 @@ class Estimator {
     }
   }
 
+  // An array that is a temporary when NIR unrolls: a local or non-const global that is written
+  // somewhere (Mesa turns never-written ones into uniforms), or an array parameter.
   bool runtime_array(const Function& f, const std::string& name, int* size) const {
-    auto it = f.arrays.find(name);
     const ArrayInfo* info = nullptr;
-    bool local = false;
-    if (it != f.arrays.end()) {
+    if (auto it = f.arrays.find(name); it != f.arrays.end()) {
       info = &it->second;
-      local = true;
     } else if (auto g = globals_.find(name); g != globals_.end()) {
       info = &g->second;
     }
     if (info == nullptr || info->constant) return false;
     *size = info->size;
-    (void)local;
-    return written_.count(name) != 0 || is_param_array(f, name);
-  }
-
-  bool is_param_array(const Function& f, const std::string& name) const {
-    // parameters are registered before the body's locals; a parameter array is a copy made at
-    // each call: a run-time temporary once inlined
-    auto it = f.arrays.find(name);
-    if (it == f.arrays.end()) return false;
-    for (size_t p = f.body_begin; p > 0 && p > f.body_begin - 200; --p) {
-      if (is(p, ")")) {
-        size_t open = p;
-        int depth = 0;
-        for (; open > 0; --open) {
-          if (is(open, ")")) ++depth;
-          if (is(open, "(") && --depth == 0) break;
-        }
-        for (size_t q = open; q < p; ++q)
-          if (text(q) == name) return true;
-        return false;
-      }
-    }
-    return false;
+    return info->parameter || written_.count(name) != 0;
   }
 
   Analysis call(const std::string& name) {

@@ -169,20 +169,20 @@ TEST(Estimator, InlinesEveryCallAndCountsEverySwitchCase) {
 
 TEST(Estimator, ArrayParametersAndIqsPolygonLoop) {
   std::string poly =
-      "float sdPolygon(vec2 p, vec2 v[12]) {\n"
-      "  float d = dot(p - v[0], p - v[0]); float s = 1.0;\n"
+      "float sdPolygon(vec2 p, vec2 q[12]) {\n"
+      "  float d = dot(p - q[0], p - q[0]); float s = 1.0;\n"
       "  for (int i = 0, j = 12 - 1; i < 12; j = i, i++) {\n"
-      "    vec2 e = v[j] - v[i]; vec2 w = p - v[i];\n"
+      "    vec2 e = q[j] - q[i]; vec2 w = p - q[i];\n"
       "    vec2 b = w - e * clamp(dot(w, e) / dot(e, e), 0.0, 1.0);\n"
       "    d = min(d, dot(b, b));\n"
-      "    bvec3 c = bvec3(p.y >= v[i].y, p.y < v[j].y, e.x * w.y > e.y * w.x);\n"
+      "    bvec3 c = bvec3(p.y >= q[i].y, p.y < q[j].y, e.x * w.y > e.y * w.x);\n"
       "    if (all(c) || all(not(c))) s *= -1.0;\n"
       "  }\n  return s * sqrt(d);\n}\n"
       "void mainImage(out vec4 o, in vec2 f) {\n  vec2 v[12];\n"
       "  for (int i = 0; i < 12; i++) v[i] = vec2(cos(float(i) + iTime), sin(float(i)));\n"
       "  o = vec4(sdPolygon(f, v));\n}\n";
   CompileWeight w = weigh(poly);
-  EXPECT_EQ(w.loops_forced, 2);  // the fill loop and the edge loop
+  EXPECT_EQ(w.loops_forced, 2);  // the fill loop and the edge loop (over the parameter q)
   EXPECT_EQ(w.loops_kept, 0);
 }
 
