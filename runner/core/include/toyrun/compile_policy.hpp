@@ -105,10 +105,8 @@ struct CompileCostModel {
   // A kFull frame: seconds per executed op and pixel (2 llvmpipe threads; heavy shaders at
   // 400x225: 2.6e-11 to 3.7e-11, hud_glyphs 4e-12).
   double frame_s_per_op_pixel = 3e-11;
-  // Frame time against kFull. fast: course scenes 1.10-1.13; heavy shaders 0.8-4.6 (median
-  // about 2). nounroll (heavy shaders): 1.3-6.5 (median about 2.3); a light shader is not
-  // rewritten.
-  double fast_frame_factor_light = 1.12;
+  // Frame time against kFull, for heavy shaders (a light one always gets kFull). fast: 0.8-4.6
+  // (median about 2; course scenes 1.10-1.18). nounroll: 1.3-6.5 (median about 2.3).
   double fast_frame_factor_heavy = 2.0;
   double nounroll_frame_factor = 2.5;
   // Below this predicted kFull compile time nothing is worth changing.
