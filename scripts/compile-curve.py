@@ -70,9 +70,9 @@ def mark_rewritten(rows, nounroll_shaders):
         n = seen.get(key, 0)
         seen[key] = n + 1
         rewritten = False
-        if r["_file"].endswith("compile-32c.csv") and r["shader"] in nounroll_shaders:
+        if r["_file"].endswith(("compile-32c.csv", "compile-32x32-b.csv")) and r["shader"] in nounroll_shaders:
             rewritten = n == 0
-        if r["_file"].endswith("frame-800h.csv"):
+        if r["_file"].endswith(("frame-800h.csv", "frame-heavy-800x450.csv")):
             rewritten = n == 1
         r["_rewritten"] = rewritten
 
