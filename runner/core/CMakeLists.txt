@@ -6,6 +6,7 @@ add_library(toyrun_core STATIC
   src/channel.cpp
   src/channel_loader.cpp
   src/compile_pipeline.cpp
+  src/compile_policy.cpp
   src/context.cpp
   src/diagnostics.cpp
   src/egl_context.cpp
@@ -52,6 +53,7 @@ add_dependencies(toyrun_core toyrun_oiio)
 if(TOYRUN_BUILD_TESTS)
   add_executable(core_tests
     src/channel_test.cpp
+    src/compile_policy_test.cpp
     src/diagnostics_test.cpp
     src/glsl_scan_test.cpp
     src/image_io_test.cpp

@@ -371,7 +371,7 @@ Status Renderer::Impl::draw(const FrameInput& input, double timeout_s, bool imag
     char msg[512];
     std::snprintf(msg, sizeof msg, "%s: the shader did not finish a frame within %.3g s%s",
                   m.label.c_str(), timeout_s,
-                  first ? " (its first: the driver's compile and the draw)" : "");
+                  first ? " (stage: compile and first draw)" : "");
     m.watchdog->arm(timeout_s, msg);
   }
   m.gl.BindFramebuffer(GL_FRAMEBUFFER, m.fbo.get());
@@ -404,7 +404,7 @@ Status Renderer::Impl::draw(const FrameInput& input, double timeout_s, bool imag
     char msg[512];
     std::snprintf(msg, sizeof msg, "%s: the shader did not finish a frame within %.3g s%s",
                   m.label.c_str(), timeout_s,
-                  first ? " (its first: the driver's compile and the draw)" : "");
+                  first ? " (stage: compile and first draw)" : "");
     return make_error(ErrorKind::kTimeout, msg);
   }
   if (GLenum e = m.gl.GetError(); e != GL_NO_ERROR) {
