@@ -33,6 +33,17 @@ if(TOYRUN_BUILD_VIEWER)
 endif()
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# CI builds (the CI variable is set) treat warnings as errors; elsewhere they stay warnings, so a
+# newer compiler's new warning does not stop a user's build.
+if(DEFINED ENV{CI})
+  set(toyrun_werror_default ON)
+else()
+  set(toyrun_werror_default OFF)
+endif()
+option(TOYRUN_WERROR "Treat compiler warnings as errors" ${toyrun_werror_default})
+if(TOYRUN_WERROR)
+  add_compile_options(-Werror)
+endif()
 
 if(TOYRUN_BUILD_TESTS)
   enable_testing()

@@ -17,6 +17,7 @@ struct RenderFlags {
   std::optional<double> time;
   double fps = 60.0;
   double timeout = kDefaultTimeoutSeconds;
+  std::string opt = "auto";
   bool float_target = false, stats = false, json = false;
 };
 
@@ -24,6 +25,9 @@ Result<RenderJob> make_job(const RenderFlags& f) {
   auto spec = resolve_spec(f.shader, f.scene);
   if (!spec) return std::move(spec).error();
   RenderJob job{std::move(spec).value(), f.output};
+  auto opt = from_flag(parse_opt_request(f.opt), "--opt");
+  if (!opt) return std::move(opt).error();
+  job.opt = *opt;
   RenderSpec& s = job.spec;
   s.target.float_target = f.float_target;
   if (!f.frames.empty()) {
@@ -62,10 +66,14 @@ nlohmann::json stats_json(const RenderStats& s) {
           {"frames_drawn", s.frames_drawn},
           {"frames_written", s.frames_written},
           {"frames_simulated", s.frames_simulated},
-          {"simulate_ms", s.simulate_ms}};
+          {"simulate_ms", s.simulate_ms},
+          {"compile_mode", s.compile_mode},
+          {"compile_reason", s.compile_reason}};
 }
 
 void print_stats(const RenderStats& s) {
+  std::fprintf(stderr, "compile mode %s%s%s\n", s.compile_mode.c_str(),
+               s.compile_reason.empty() ? "" : ": ", s.compile_reason.c_str());
   std::fprintf(stderr,
                "device    %s (%s)\n"
                "load      %8.2f ms\ncontext   %8.2f ms\ncompile   %8.2f ms  (GL + glslang in "
@@ -128,6 +136,11 @@ void register_render(CLI::App& app, int& exit_code) {
       "iDate as YYYY-MM-DD[THH:MM:SS[.fff]] (default 2025-01-01, advancing with iTime)");
   cmd->add_option("--timeout", flags->timeout,
                   "Seconds a frame may take before the render is stopped (0: no limit)")
+      ->capture_default_str();
+  cmd->add_option("--opt", flags->opt,
+                  "How the driver compiles: auto (estimate the shader's compile cost and, for a "
+                  "heavy one, pick LLVM's fast mode or loops that do not unroll, whichever "
+                  "makes compile + frames shortest), full, fast (GALLIVM_PERF=nopt), nounroll")
       ->capture_default_str();
   cmd->add_flag("--float", flags->float_target, "Render to RGBA32F (no clamping, NaN/Inf kept)");
   cmd->add_flag("--stats", flags->stats, "Print where the time went");

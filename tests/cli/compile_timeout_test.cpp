@@ -17,8 +17,10 @@ TEST(CompileTimeout, AHeavyCompileIsStoppedInsideTheFirstDraw) {
   auto t0 = std::chrono::steady_clock::now();
   // The disk cache would hide the compile (its key includes GALLIVM_PERF, not the source's
   // cost); the shader needs 30 s and more of LLVM code generation on one core.
-  CommandResult r = run_toyrun("render '" + shader + "' -o x.png --size 64x36 --timeout 2",
-                               tmp.path(), "MESA_SHADER_CACHE_DISABLE=true");
+  // As written (no WebGL2 index clamps, which alone stop the blow-up) and fully optimised.
+  CommandResult r = run_toyrun(
+      "render '" + shader + "' -o x.png --size 64x36 --timeout 2 --driver-semantics --opt full",
+      tmp.path(), "MESA_SHADER_CACHE_DISABLE=true");
   double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_EQ(r.exit_code, 6) << r.err;
   EXPECT_NE(r.err.find("stratified_volume.glsl: the shader did not finish a frame within 2 s "
@@ -44,6 +46,28 @@ TEST(CompileTimeout, ALightShaderStillHasTheFrameMessage) {
   EXPECT_NE(r.err.find("hang.glsl: the shader did not finish a frame within 1 s"),
             std::string::npos)
       << r.err;
+}
+
+// The heavy shapes of shaders/heavy render within the default time limit: the WebGL2 rewrite's
+// index clamps stop NIR's forced unrolling, and without them (--driver-semantics) --opt auto
+// sees the weight and rewrites the loops so that none unrolls.
+TEST(CompileTimeout, HeavyShapesRenderWithinTheDefaultLimit) {
+  TempDir tmp;
+  for (const char* name : {"stratified_volume", "polygon_table", "gaussian_fbm", "hud_glyphs"}) {
+    const std::string shader = source_path(std::string("shaders/heavy/") + name + ".glsl");
+    CommandResult a = run_toyrun("render '" + shader + "' -o a.png --size 64x36 --json", tmp.path(),
+                                 "MESA_SHADER_CACHE_DISABLE=true");
+    EXPECT_EQ(a.exit_code, 0) << name << ": " << a.err;
+    EXPECT_NE(a.out.find("\"compile_mode\": \"full\""), std::string::npos) << name << a.out;
+    CommandResult b =
+        run_toyrun("render '" + shader + "' -o b.png --size 64x36 --json --driver-semantics",
+                   tmp.path(), "MESA_SHADER_CACHE_DISABLE=true");
+    EXPECT_EQ(b.exit_code, 0) << name << ": " << b.err;
+    EXPECT_NE(b.out.find("\"compile_mode\": \"nounroll\""), std::string::npos) << name << b.out;
+    // The same picture either way (these shaders read nothing undefined): within 1/255.
+    CommandResult c = run_toyrun("compare a.png b.png --check 'max_abs<=0.0040'", tmp.path());
+    EXPECT_EQ(c.exit_code, 0) << name << ": " << c.out << c.err;
+  }
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "toyrun/compile_pipeline.hpp"
 
+#include "toyrun/compile_policy.hpp"
 #include "toyrun/validate.hpp"
 #include "toyrun/webgl_semantics.hpp"
 
@@ -25,6 +26,16 @@ std::vector<Diagnostic> user_diagnostics(const std::vector<RawDiagnostic>& raw,
     if (d.file.empty()) d.file = pass.main_file;
   }
   return out;
+}
+
+std::string apply_no_unroll(const std::string& wrapped_text, int* loops) {
+  static constexpr std::string_view kUserStart = "\n#line 1\n";
+  const size_t at = wrapped_text.find(kUserStart);
+  if (at == std::string::npos) return wrapped_text;
+  UnrollDefeat d = defeat_unrolling(wrapped_text.substr(at + kUserStart.size()));
+  if (loops) *loops = d.loops;
+  return wrapped_text.substr(0, at + 1) + kZeroUniformDeclaration + std::string(kUserStart) +
+         d.code;
 }
 
 PassValidation validate_pass(const Scene& scene, const PassDesc& pass) {

@@ -23,7 +23,7 @@ Result<OptRequest> parse_opt_request(const std::string& text) {
   if (text == "fast") return OptRequest::kFast;
   if (text == "nounroll") return OptRequest::kNoUnroll;
   return make_error(ErrorKind::kUsage,
-                    "--opt " + text + ": expected auto, full, fast or nounroll");
+                    text + ": expected auto, full, fast or nounroll");
 }
 
 const char* to_string(OptRequest request) {

@@ -1,13 +1,17 @@
 #include "toyrun/render_job.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 
 #include "toyrun/clock.hpp"
+#include "toyrun/compile_pipeline.hpp"
 #include "toyrun/image_io.hpp"
+#include "toyrun/webgl_semantics.hpp"
 
 namespace toyrun {
 namespace {
@@ -195,6 +199,21 @@ Result<RenderStats> run_render_job(Session& session, const Scene& scene, const R
   return stats;
 }
 
+std::optional<CompileWeight> scene_compile_weight(const Scene& scene) {
+  std::optional<CompileWeight> worst;
+  for (const PassDesc& pass : scene.passes) {
+    // The text the driver gets: the WebGL2 rewrite's index clamps alone stop NIR's forced
+    // unrolling of loops that index arrays with their counter (docs/compile-time.md).
+    const std::string text =
+        apply_webgl_semantics(wrap_pass(scene, pass).wrapped.text, scene.webgl).text;
+    auto pre = preprocess_for_estimate(text);
+    if (!pre) continue;
+    const CompileWeight w = estimate_compile_weight(*pre);
+    if (!worst || w.largest_block > worst->largest_block) worst = w;
+  }
+  return worst;
+}
+
 Result<RenderStats> render_once(const RenderJob& job, const ProgressFn& progress) {
   const auto t_start = Clock::now();
   const RenderSpec& spec = job.spec;
@@ -202,6 +221,22 @@ Result<RenderStats> render_once(const RenderJob& job, const ProgressFn& progress
   auto scene = load_scene(spec.shader, spec.scene);
   if (!scene) return std::move(scene).error();
   const double load_ms = ms_since(t0);
+  Workload workload;
+  workload.command = Command::kRender;
+  workload.frames = (spec.frames ? spec.frames->count() : 1) + std::max(0, first_frame(spec));
+  workload.pixels = static_cast<double>(spec.target.width) * spec.target.height;
+  const char* user_perf = std::getenv("GALLIVM_PERF");
+  CompileDecision decision;
+  // --opt fast is applied before the context: llvmpipe reads GALLIVM_PERF once, when the first
+  // context is made. auto only chooses between full and nounroll (a per-shader source rewrite),
+  // so its estimate runs on the idle core while the other creates the context.
+  if (job.opt == OptRequest::kFast || job.opt == OptRequest::kNoUnroll) {
+    decision = decide_compile_policy(job.opt, workload, std::nullopt, user_perf ? user_perf : "");
+    const std::string perf =
+        gallivm_perf_value(user_perf ? user_perf : "", user_perf != nullptr, decision.mode.llvm);
+    if (!perf.empty()) setenv("GALLIVM_PERF", perf.c_str(), 1);
+  }
+  std::optional<CompileWeight> weight;
   // The output image's memory is touched on the idle core while the other creates the context:
   // first-touching fresh memory is slow here (~2.5 ms per MB), and context creation is serial.
   const PixelFormat format = spec.target.float_target ? PixelFormat::kRGBA32F : PixelFormat::kRGBA8;
@@ -211,11 +246,22 @@ Result<RenderStats> render_once(const RenderJob& job, const ProgressFn& progress
       spec.target.width <= kMaxPrefaultSide && spec.target.height <= kMaxPrefaultSide;
   auto session = Session::open(spec.context, [&] {
     if (prefault) image = Image::make(spec.target.width, spec.target.height, format);
+    if (job.opt == OptRequest::kAuto) weight = scene_compile_weight(*scene);
   });
   if (!session) return std::move(session).error();
+  if (job.opt == OptRequest::kAuto) {
+    decision = decide_compile_policy(job.opt, workload, weight, user_perf ? user_perf : "");
+    if (decision.mode.llvm == LlvmOpt::kFast) {  // too late for this process: keep the default
+      decision.mode.llvm = LlvmOpt::kFull;
+      decision.reason += "; LLVM's level stays full (--opt fast sets it)";
+    }
+  }
+  scene->no_unroll = decision.mode.no_unroll;
   auto stats = run_render_job(*session, *scene, job, progress, &image);
   if (!stats) return stats;
   stats->load_ms = load_ms;
+  stats->compile_mode = to_string(decision.mode);
+  stats->compile_reason = decision.reason;
   stats->context_ms = session->open_ms();
   stats->total_ms = ms_since(t_start);
   return stats;

@@ -55,7 +55,10 @@ void Renderer::Impl::evict_unused_programs() {
 Result<std::shared_ptr<Program>> Renderer::Impl::compile(const PassDesc& pass, const Scene& scene) {
   const WrappedPass wrapped_pass = wrap_pass(scene, pass);
   const WrappedSource& wrapped = wrapped_pass.wrapped;
-  const std::string key = wrapped.text + '\0' + scene.webgl.key();
+  std::string key = wrapped.text;
+  key += '\0';
+  key += scene.webgl.key();
+  if (scene.no_unroll) key += "|nounroll";
   if (auto it = programs.find(key); it != programs.end()) {
     it->second.last_use = ++program_clock;
     return it->second.program;
@@ -100,12 +103,13 @@ Result<std::shared_ptr<Program>> Renderer::Impl::compile(const PassDesc& pass, c
       if (len > 1) {
         std::string link_log(len, '\0');
         gl.GetProgramInfoLog(p, len, nullptr, link_log.data());
-        b.log += "\n" + std::string(link_log.c_str());
+        b.log += '\n';  // (two appends, not "\n" + s: GCC 12 warns -Wrestrict on that)
+        b.log += link_log.c_str();
       }
     }
     return b;
   };
-  Built built = build(rewrite.text);
+  Built built = build(scene.no_unroll ? apply_no_unroll(rewrite.text) : rewrite.text);
   std::vector<RawDiagnostic> raw_driver = parse_driver_log(device.vendor, built.log);
   bool rewritten_text = rewrite.changed();
   std::optional<RawDiagnostic> rewrite_rejected;

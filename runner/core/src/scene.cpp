@@ -112,6 +112,7 @@ Result<Scene> scene_from_loaded(Result<LoadedSource> loaded, const SceneOptions&
   scene.passes.push_back(std::move(image));
   scene.defines = options.defines;
   scene.webgl = options.webgl;
+  scene.no_unroll = options.no_unroll;
   return scene;
 }
 

@@ -130,6 +130,7 @@ class JsonLoader {
     scene.passes.push_back(std::move(*image));
     scene.defines = options_.defines;
     scene.webgl = options_.webgl;
+    scene.no_unroll = options_.no_unroll;
     return scene;
   }
 

@@ -30,6 +30,11 @@ WrappedPass wrap_pass(const Scene& scene, const PassDesc& pass);
 std::vector<Diagnostic> user_diagnostics(const std::vector<RawDiagnostic>& raw,
                                          const WrappedPass& pass, std::string_view origin);
 
+// Stage 2b (Scene::no_unroll): the user's loops in a wrapped text rewritten so that nothing
+// unrolls, and the uniform they read declared in the prelude; the user's lines keep their
+// numbers. `loops`, when given, receives how many loops were rewritten.
+std::string apply_no_unroll(const std::string& wrapped_text, int* loops = nullptr);
+
 struct PassValidation {
   bool ok = false;
   std::vector<Diagnostic> diagnostics;

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "toyrun/compile_policy.hpp"
 #include "toyrun/render_spec.hpp"
 #include "toyrun/session.hpp"
 
@@ -19,6 +20,10 @@ bool has_frame_conversion(const std::string& pattern);
 struct RenderJob {
   RenderSpec spec;
   std::string output;  // .png (RGBA8) or .exr etc.; may hold %04d for sequences
+  // How render_once compiles (compile_policy.hpp): kAuto estimates the scene's compile weight
+  // before the context and, for a heavy shader, picks GALLIVM_PERF=nopt or loops that do not
+  // unroll, whichever makes compile + frames shortest. kFull: the driver's default.
+  OptRequest opt = OptRequest::kFull;
 };
 
 // Where the time went, in milliseconds.
@@ -28,6 +33,8 @@ struct RenderStats {
   double simulate_ms = 0;  // the frames before the first one asked for (buffers with feedback)
   int frames_drawn = 0, frames_written = 0;
   int frames_simulated = 0;
+  std::string compile_mode = "full";  // compile_policy's mode ("full", "fast", "nounroll", ...)
+  std::string compile_reason;         // why, when render_once decided
   DeviceInfo device;
   ShaderUsage usage;
   std::vector<Diagnostic> warnings;
@@ -45,5 +52,10 @@ Result<RenderStats> run_render_job(Session& session, const Scene& scene, const R
 // file costs none), opens a session while the other core prefaults the output image, then runs
 // the job. RenderStats::load_ms and context_ms include those steps.
 Result<RenderStats> render_once(const RenderJob& job, const ProgressFn& progress = {});
+
+// The compile weight of the scene's heaviest pass, as the driver will see it (WebGL2-rewritten,
+// preprocessed);
+// unset when no pass could be preprocessed.
+std::optional<CompileWeight> scene_compile_weight(const Scene& scene);
 
 }  // namespace toyrun

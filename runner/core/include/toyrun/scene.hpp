@@ -25,7 +25,10 @@ struct Scene {
   std::vector<PassDesc> passes;        // in execution order: buffers A-D, Cube A, Image last
   std::optional<LoadedSource> common;  // pasted before every pass's code
   std::vector<Define> defines;
-  WebglOptions webgl;                // WebGL2's defined behaviour (ANGLE), applied to every pass
+  WebglOptions webgl;  // WebGL2's defined behaviour (ANGLE), applied to every pass
+  // Loops rewritten so the compiler unrolls none (compile_policy.hpp, defeat_unrolling): bounds
+  // llvmpipe's compile of shaders whose unrolled code blows LLVM up, at a per-frame cost.
+  bool no_unroll = false;
   std::vector<Diagnostic> warnings;  // from loading (unknown directive options...)
 
   // Every file the scene was read from (shaders and includes), for live reload.
@@ -38,7 +41,8 @@ struct Scene {
 
 struct SceneOptions {
   std::vector<Define> defines;
-  WebglOptions webgl;  // copied into Scene::webgl
+  WebglOptions webgl;      // copied into Scene::webgl
+  bool no_unroll = false;  // copied into Scene::no_unroll
   // --channelN flags; they replace the file's own directive for that channel.
   std::array<std::optional<ChannelSpec>, kChannelCount> channel_overrides;
 };
