@@ -42,7 +42,9 @@ else()
 endif()
 option(TOYRUN_WERROR "Treat compiler warnings as errors" ${toyrun_werror_default})
 if(TOYRUN_WERROR)
-  add_compile_options(-Werror)
+  # GCC 12 reports -Wrestrict on std::string concatenation inlined at -O2 and above, a false
+  # positive in libstdc++ (GCC bug 105329): it stays a warning.
+  add_compile_options(-Werror -Wno-error=restrict)
 endif()
 
 if(TOYRUN_BUILD_TESTS)
