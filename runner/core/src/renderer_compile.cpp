@@ -37,6 +37,30 @@ ShaderUsage usage_from_uniforms(std::vector<std::string> names) {
   return u;
 }
 
+// What the rewrite did, as notes at the user's places (for --stats and info).
+std::vector<Diagnostic> rewrite_notes(const Rewrite& rewrite, const WrappedPass& pass) {
+  std::vector<RawDiagnostic> raw;
+  for (const RewriteNote& n : rewrite.notes) {
+    raw.push_back(
+        {Severity::kNote, 0, n.line, n.column, std::string(to_string(n.kind)) + ": " + n.message});
+  }
+  return user_diagnostics(raw, pass, "webgl");
+}
+
+// The driver accepted the shader: glslang's objections are only warnings (real shaders that
+// WebGL2 runs trip glslang now and then), then the driver's own.
+void append_accepted_warnings(std::vector<Diagnostic> front, std::vector<Diagnostic> driver,
+                              std::vector<Diagnostic>& out) {
+  for (Diagnostic& d : front) {
+    if (d.severity == Severity::kError) {
+      d.severity = Severity::kWarning;
+      d.message = "glslang: " + d.message + " (the GL driver accepts this)";
+    }
+    out.push_back(std::move(d));
+  }
+  for (Diagnostic& d : driver) out.push_back(std::move(d));
+}
+
 }  // namespace
 
 void Renderer::Impl::evict_unused_programs() {
@@ -49,6 +73,71 @@ void Renderer::Impl::evict_unused_programs() {
     }
     if (oldest == programs.end()) return;
     programs.erase(oldest);
+  }
+}
+
+Renderer::Impl::BuiltProgram Renderer::Impl::build_program(const std::string& text) {
+  BuiltProgram b;
+  GlHandle fs = make_shader(gl, GL_FRAGMENT_SHADER);
+  const char* src = text.c_str();
+  gl.ShaderSource(fs.get(), 1, &src, nullptr);
+  gl.CompileShader(fs.get());
+  GLint len = 0;
+  gl.GetShaderiv(fs.get(), GL_COMPILE_STATUS, &b.compiled);
+  gl.GetShaderiv(fs.get(), GL_INFO_LOG_LENGTH, &len);
+  b.log.assign(std::max(len, 1), '\0');
+  gl.GetShaderInfoLog(fs.get(), len, nullptr, b.log.data());
+  b.log.resize(std::strlen(b.log.c_str()));
+  if (!b.compiled) return b;
+  b.program = make_program(gl);
+  GLuint p = b.program.get();
+  gl.AttachShader(p, vertex_shader.get());
+  gl.AttachShader(p, fs.get());
+  gl.LinkProgram(p);
+  gl.GetProgramiv(p, GL_LINK_STATUS, &b.linked);
+  gl.GetProgramiv(p, GL_INFO_LOG_LENGTH, &len);
+  if (len > 1) {
+    std::string link_log(len, '\0');
+    gl.GetProgramInfoLog(p, len, nullptr, link_log.data());
+    b.log += '\n';  // (two appends, not "\n" + s: GCC 12 warns -Wrestrict on that)
+    b.log += link_log.c_str();
+  }
+  return b;
+}
+
+void Renderer::Impl::reflect(Program& program) {
+  GLuint p = program.handle.get();
+  GLint count = 0;
+  gl.GetProgramiv(p, GL_ACTIVE_UNIFORMS, &count);
+  std::vector<std::string> names;
+  for (GLint i = 0; i < count; ++i) {
+    char name[256];
+    GLsizei n = 0;
+    GLint size = 0;
+    GLenum type = 0;
+    gl.GetActiveUniform(p, i, sizeof name, &n, &size, &type, name);
+    std::string base = strip_array(std::string(name, n));
+    if (base.rfind("toyrun_", 0) != 0) names.push_back(base);
+  }
+  program.usage = usage_from_uniforms(std::move(names));
+  Locations& l = program.loc;
+  auto loc = [&](const char* n) { return gl.GetUniformLocation(p, n); };
+  l.resolution = loc("iResolution");
+  l.time = loc("iTime");
+  l.channel_time = loc("iChannelTime");
+  l.mouse = loc("iMouse");
+  l.date = loc("iDate");
+  l.sample_rate = loc("iSampleRate");
+  l.channel_resolution = loc("iChannelResolution");
+  l.frame = loc("iFrame");
+  l.time_delta = loc("iTimeDelta");
+  l.frame_rate = loc("iFrameRate");
+  l.frag_offset = loc("toyrun_FragOffset");
+  l.cube_face = loc("toyrun_CubeFace");
+  gl.UseProgram(p);
+  for (int i = 0; i < kChannelCount; ++i) {
+    l.channel[i] = loc(("iChannel" + std::to_string(i)).c_str());
+    if (l.channel[i] >= 0) gl.Uniform1i(l.channel[i], i);
   }
 }
 
@@ -74,49 +163,15 @@ Result<std::shared_ptr<Program>> Renderer::Impl::compile(const PassDesc& pass, c
       });
   const Rewrite rewrite = rewrite_ready.get();
 
-  struct Built {
-    GlHandle program;
-    std::string log;
-    GLint compiled = 0, linked = 0;
-    bool ok() const { return compiled && linked; }
-  };
-  auto build = [&](const std::string& text) {
-    Built b;
-    GlHandle fs = make_shader(gl, GL_FRAGMENT_SHADER);
-    const char* src = text.c_str();
-    gl.ShaderSource(fs.get(), 1, &src, nullptr);
-    gl.CompileShader(fs.get());
-    GLint len = 0;
-    gl.GetShaderiv(fs.get(), GL_COMPILE_STATUS, &b.compiled);
-    gl.GetShaderiv(fs.get(), GL_INFO_LOG_LENGTH, &len);
-    b.log.assign(std::max(len, 1), '\0');
-    gl.GetShaderInfoLog(fs.get(), len, nullptr, b.log.data());
-    b.log.resize(std::strlen(b.log.c_str()));
-    if (b.compiled) {
-      b.program = make_program(gl);
-      GLuint p = b.program.get();
-      gl.AttachShader(p, vertex_shader.get());
-      gl.AttachShader(p, fs.get());
-      gl.LinkProgram(p);
-      gl.GetProgramiv(p, GL_LINK_STATUS, &b.linked);
-      gl.GetProgramiv(p, GL_INFO_LOG_LENGTH, &len);
-      if (len > 1) {
-        std::string link_log(len, '\0');
-        gl.GetProgramInfoLog(p, len, nullptr, link_log.data());
-        b.log += '\n';  // (two appends, not "\n" + s: GCC 12 warns -Wrestrict on that)
-        b.log += link_log.c_str();
-      }
-    }
-    return b;
-  };
-  Built built = build(scene.no_unroll ? apply_no_unroll(rewrite.text) : rewrite.text);
+  BuiltProgram built =
+      build_program(scene.no_unroll ? apply_no_unroll(rewrite.text) : rewrite.text);
   std::vector<RawDiagnostic> raw_driver = parse_driver_log(device.vendor, built.log);
   bool rewritten_text = rewrite.changed();
   std::optional<RawDiagnostic> rewrite_rejected;
   if (!built.ok() && rewrite.changed()) {
     // A rewrite must never turn a good shader into an error: the original decides, and when it
     // fails too, its messages (the user's own lines and columns) are what the user sees.
-    Built original = build(wrapped.text);
+    BuiltProgram original = build_program(wrapped.text);
     if (original.ok()) {
       rewrite_rejected = RawDiagnostic{Severity::kWarning, 0, 0, 0, "the driver said nothing"};
       for (const RawDiagnostic& d : raw_driver) {
@@ -165,57 +220,11 @@ Result<std::shared_ptr<Program>> Renderer::Impl::compile(const PassDesc& pass, c
              "returns and precision",
          "toyrun"});
   } else {
-    std::vector<RawDiagnostic> raw_notes;
-    for (const RewriteNote& n : rewrite.notes) {
-      raw_notes.push_back({Severity::kNote, 0, n.line, n.column,
-                           std::string(to_string(n.kind)) + ": " + n.message});
-    }
-    program->webgl_notes = user_diagnostics(raw_notes, wrapped_pass, "webgl");
+    program->webgl_notes = rewrite_notes(rewrite, wrapped_pass);
   }
-  // The driver accepted it: glslang's objections are only warnings (real shaders that WebGL2
-  // runs trip glslang now and then).
-  for (Diagnostic& d : front) {
-    if (d.severity == Severity::kError) {
-      d.severity = Severity::kWarning;
-      d.message = "glslang: " + d.message + " (the GL driver accepts this)";
-    }
-    program->warnings.push_back(std::move(d));
-  }
-  for (Diagnostic& d : driver) program->warnings.push_back(std::move(d));
+  append_accepted_warnings(std::move(front), std::move(driver), program->warnings);
 
-  GLuint p = program->handle.get();
-  GLint count = 0;
-  gl.GetProgramiv(p, GL_ACTIVE_UNIFORMS, &count);
-  std::vector<std::string> names;
-  for (GLint i = 0; i < count; ++i) {
-    char name[256];
-    GLsizei n = 0;
-    GLint size = 0;
-    GLenum type = 0;
-    gl.GetActiveUniform(p, i, sizeof name, &n, &size, &type, name);
-    std::string base = strip_array(std::string(name, n));
-    if (base.rfind("toyrun_", 0) != 0) names.push_back(base);
-  }
-  program->usage = usage_from_uniforms(std::move(names));
-  Locations& l = program->loc;
-  auto loc = [&](const char* n) { return gl.GetUniformLocation(p, n); };
-  l.resolution = loc("iResolution");
-  l.time = loc("iTime");
-  l.channel_time = loc("iChannelTime");
-  l.mouse = loc("iMouse");
-  l.date = loc("iDate");
-  l.sample_rate = loc("iSampleRate");
-  l.channel_resolution = loc("iChannelResolution");
-  l.frame = loc("iFrame");
-  l.time_delta = loc("iTimeDelta");
-  l.frame_rate = loc("iFrameRate");
-  l.frag_offset = loc("toyrun_FragOffset");
-  l.cube_face = loc("toyrun_CubeFace");
-  gl.UseProgram(p);
-  for (int i = 0; i < kChannelCount; ++i) {
-    l.channel[i] = loc(("iChannel" + std::to_string(i)).c_str());
-    if (l.channel[i] >= 0) gl.Uniform1i(l.channel[i], i);
-  }
+  reflect(*program);
   evict_unused_programs();
   programs[key] = {program, ++program_clock};
   return program;

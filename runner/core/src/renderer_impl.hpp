@@ -103,7 +103,18 @@ struct Renderer::Impl {
   Status init();
   Status allocate_buffers();  // (re)creates and clears every buffer pass's targets
   void bind_inputs(Pass& pass);
+  // The compile pipeline's driver stages (renderer_compile.cpp): compile links the stages;
+  // build_program is the GL compile + link of one text; reflect reads the active uniforms and
+  // their locations of a linked program.
   Result<std::shared_ptr<Program>> compile(const PassDesc& pass, const Scene& scene);
+  struct BuiltProgram {
+    GlHandle program;
+    std::string log;  // compile log, then link log
+    GLint compiled = 0, linked = 0;
+    bool ok() const { return compiled && linked; }
+  };
+  BuiltProgram build_program(const std::string& text);
+  void reflect(Program& program);
   Result<std::shared_ptr<Texture>> texture_for(const ChannelSpec& spec);
   std::shared_ptr<Texture> upload(const ChannelData& data, const Sampler& sampler);
   void set_uniforms(const Pass& pass, const FrameInput& in, int width, int height);
