@@ -305,7 +305,10 @@ std::string GoldenCase::record_path() const {
   return fs::path(golden_path()).replace_extension(".json").string();
 }
 
-Result<Manifest> parse_manifest(const std::string& text, const std::string& path) {
+namespace {
+
+// The top level: an object with known fields and a "cases" array.
+Result<json> parse_top_level(const std::string& text, const std::string& path) {
   json doc = json::parse(text, nullptr, false);
   if (doc.is_discarded()) {
     // Parse again with exceptions enabled to get the position of the error.
@@ -327,18 +330,11 @@ Result<Manifest> parse_manifest(const std::string& text, const std::string& path
   if (!doc.contains("cases") || !doc["cases"].is_array()) {
     return file_error(path, "field 'cases': missing or not an array");
   }
-  const fs::path dir = fs::path(path).parent_path();
-  Manifest m;
-  m.path = path;
-  std::string golden_dir = "golden";
-  if (doc.contains("golden_dir")) {
-    if (!doc["golden_dir"].is_string()) return file_error(path, "field 'golden_dir': not a string");
-    golden_dir = doc["golden_dir"].get<std::string>();
+  if (doc.contains("golden_dir") && !doc["golden_dir"].is_string()) {
+    return file_error(path, "field 'golden_dir': not a string");
   }
-  m.golden_dir = (dir / golden_dir).lexically_normal().string();
-  json defaults = json::object();
   if (doc.contains("defaults")) {
-    defaults = doc["defaults"];
+    const json& defaults = doc["defaults"];
     if (!defaults.is_object()) return file_error(path, "field 'defaults': not an object");
     for (const auto& [key, v] : defaults.items()) {
       if (!kCaseFields.count(key) || key == "name" || key == "golden") {
@@ -346,6 +342,55 @@ Result<Manifest> parse_manifest(const std::string& text, const std::string& path
       }
     }
   }
+  return doc;
+}
+
+// The entry's name and fields, before its values are read.
+std::optional<FieldError> check_entry(const json& entry, const std::string& base,
+                                      std::set<std::string>& names) {
+  for (const auto& [key, v] : entry.items()) {
+    if (!kCaseFields.count(key)) return FieldError{key, "unknown field"};
+  }
+  if (!entry.contains("name") || !entry["name"].is_string() || base.empty()) {
+    return FieldError{"name", "missing or not a non-empty string"};
+  }
+  if (!valid_name(base)) {
+    return FieldError{"name",
+                      "use letters, digits, '_', '-', '.' and '/' (no empty or '..' parts)"};
+  }
+  if (!names.insert(base).second) return FieldError{"name", "duplicate name"};
+  return std::nullopt;
+}
+
+// The entry's fields replace the defaults' (a group such as size/sizes as a whole).
+json merge_defaults(const json& defaults, const json& entry) {
+  json merged = defaults;
+  const std::vector<std::vector<std::string>> groups = {
+      {"size", "sizes"}, {"time", "times", "frame", "frames"}, {"backend", "backends"}};
+  for (const auto& group : groups) {
+    bool given = std::any_of(group.begin(), group.end(),
+                             [&](const std::string& k) { return entry.contains(k); });
+    if (given) {
+      for (const std::string& k : group) merged.erase(k);
+    }
+  }
+  for (const auto& [key, v] : entry.items()) merged[key] = v;
+  return merged;
+}
+
+}  // namespace
+
+Result<Manifest> parse_manifest(const std::string& text, const std::string& path) {
+  auto parsed = parse_top_level(text, path);
+  if (!parsed) return std::move(parsed).error();
+  const json& doc = *parsed;
+  const fs::path dir = fs::path(path).parent_path();
+  Manifest m;
+  m.path = path;
+  const std::string golden_dir =
+      doc.contains("golden_dir") ? doc["golden_dir"].get<std::string>() : "golden";
+  m.golden_dir = (dir / golden_dir).lexically_normal().string();
+  const json defaults = doc.contains("defaults") ? doc["defaults"] : json::object();
   std::set<std::string> names;
   const json& cases = doc["cases"];
   for (size_t i = 0; i < cases.size(); ++i) {
@@ -367,37 +412,11 @@ Result<Manifest> parse_manifest(const std::string& text, const std::string& path
     if (entry.contains("name") && entry["name"].is_string()) {
       proto.base = entry["name"].get<std::string>();
     }
-    std::optional<FieldError> err;
-    for (const auto& [key, v] : entry.items()) {
-      if (!kCaseFields.count(key)) {
-        err = FieldError{key, "unknown field"};
-        break;
-      }
-    }
-    if (!err && (!entry.contains("name") || !entry["name"].is_string() || proto.base.empty())) {
-      err = FieldError{"name", "missing or not a non-empty string"};
-    }
-    if (!err && !valid_name(proto.base)) {
-      err =
-          FieldError{"name", "use letters, digits, '_', '-', '.' and '/' (no empty or '..' parts)"};
-    }
-    if (!err && !names.insert(proto.base).second) err = FieldError{"name", "duplicate name"};
-    if (err) {
+    if (auto err = check_entry(entry, proto.base, names)) {
       fail(*err);
       continue;
     }
-    // The entry's fields replace the defaults' (a group such as size/sizes as a whole).
-    json merged = defaults;
-    const std::vector<std::vector<std::string>> groups = {
-        {"size", "sizes"}, {"time", "times", "frame", "frames"}, {"backend", "backends"}};
-    for (const auto& group : groups) {
-      bool given = std::any_of(group.begin(), group.end(),
-                               [&](const std::string& k) { return entry.contains(k); });
-      if (given) {
-        for (const std::string& k : group) merged.erase(k);
-      }
-    }
-    for (const auto& [key, v] : entry.items()) merged[key] = v;
+    const json merged = merge_defaults(defaults, entry);
     proto.golden_base = proto.base;
     if (auto e = parse_common(merged, dir, proto)) {
       fail(*e);
