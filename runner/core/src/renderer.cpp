@@ -119,6 +119,49 @@ Status Renderer::present(int width, int height) {
   return {};
 }
 
+namespace {
+
+// The Image pass's usage, with what any pass reads that changes between frames, and whether a
+// pass reads itself or a later pass (feedback).
+ShaderUsage scene_usage(const std::vector<Pass>& passes) {
+  ShaderUsage usage = passes.back().program->usage;
+  for (size_t p = 0; p < passes.size(); ++p) {
+    const ShaderUsage& u = passes[p].program->usage;
+    usage.time |= u.time;
+    usage.time_delta |= u.time_delta;
+    usage.frame |= u.frame;
+    usage.frame_rate |= u.frame_rate;
+    usage.mouse |= u.mouse;
+    usage.date |= u.date;
+    usage.channel_time |= u.channel_time;
+    usage.stateful |= passes[p].kind != PassKind::kImage;
+    for (int i = 0; i < kChannelCount; ++i) {
+      const int read = passes[p].buffer_inputs[i];
+      if (read >= static_cast<int>(p) && u.channels[i]) usage.feedback = true;
+    }
+  }
+  return usage;
+}
+
+}  // namespace
+
+void Renderer::Impl::bind_buffer_input(Pass& pass, int channel, int buffer, const Sampler& s) {
+  pass.buffer_inputs[channel] = buffer;
+  pass.buffer_filters[channel] = s.filter;
+  pass.samplers[channel] = make_sampler(gl);
+  GLuint id = pass.samplers[channel].get();
+  GLint wrap = s.wrap == Wrap::kRepeat ? GL_REPEAT : GL_CLAMP_TO_EDGE;
+  gl.SamplerParameteri(id, GL_TEXTURE_MIN_FILTER,
+                       s.filter == Filter::kNearest  ? GL_NEAREST
+                       : s.filter == Filter::kLinear ? GL_LINEAR
+                                                     : GL_LINEAR_MIPMAP_LINEAR);
+  gl.SamplerParameteri(id, GL_TEXTURE_MAG_FILTER,
+                       s.filter == Filter::kNearest ? GL_NEAREST : GL_LINEAR);
+  gl.SamplerParameteri(id, GL_TEXTURE_WRAP_S, wrap);
+  gl.SamplerParameteri(id, GL_TEXTURE_WRAP_T, wrap);
+  gl.SamplerParameteri(id, GL_TEXTURE_WRAP_R, wrap);
+}
+
 Result<CompileReport> Renderer::load(const Scene& scene) {
   Impl& m = *impl_;
   if (scene.passes.empty()) return make_error(ErrorKind::kInput, "the scene has no pass");
@@ -157,22 +200,7 @@ Result<CompileReport> Renderer::load(const Scene& scene) {
           return make_error(ErrorKind::kInput,
                             spec.origin + ": '" + spec.source + "' is not a buffer pass");
         }
-        Sampler s = spec.sampler();
-        Pass& pass = passes[p];
-        pass.buffer_inputs[i] = b;
-        pass.buffer_filters[i] = s.filter;
-        pass.samplers[i] = make_sampler(m.gl);
-        GLuint id = pass.samplers[i].get();
-        GLint wrap = s.wrap == Wrap::kRepeat ? GL_REPEAT : GL_CLAMP_TO_EDGE;
-        m.gl.SamplerParameteri(id, GL_TEXTURE_MIN_FILTER,
-                               s.filter == Filter::kNearest  ? GL_NEAREST
-                               : s.filter == Filter::kLinear ? GL_LINEAR
-                                                             : GL_LINEAR_MIPMAP_LINEAR);
-        m.gl.SamplerParameteri(id, GL_TEXTURE_MAG_FILTER,
-                               s.filter == Filter::kNearest ? GL_NEAREST : GL_LINEAR);
-        m.gl.SamplerParameteri(id, GL_TEXTURE_WRAP_S, wrap);
-        m.gl.SamplerParameteri(id, GL_TEXTURE_WRAP_T, wrap);
-        m.gl.SamplerParameteri(id, GL_TEXTURE_WRAP_R, wrap);
+        m.bind_buffer_input(passes[p], i, b, spec.sampler());
         continue;
       }
       auto tex = m.texture_for(spec);
@@ -181,26 +209,7 @@ Result<CompileReport> Renderer::load(const Scene& scene) {
     }
   }
   report.upload_ms = ms_since(t1);
-  report.usage = passes.back().program->usage;
-  for (const Pass& pass : passes) {
-    const ShaderUsage& u = pass.program->usage;
-    report.usage.time |= u.time;
-    report.usage.time_delta |= u.time_delta;
-    report.usage.frame |= u.frame;
-    report.usage.frame_rate |= u.frame_rate;
-    report.usage.mouse |= u.mouse;
-    report.usage.date |= u.date;
-    report.usage.channel_time |= u.channel_time;
-    report.usage.stateful |= pass.kind != PassKind::kImage;
-  }
-  for (size_t p = 0; p < passes.size(); ++p) {
-    for (int i = 0; i < kChannelCount; ++i) {
-      const int read = passes[p].buffer_inputs[i];
-      if (read >= static_cast<int>(p) && passes[p].program->usage.channels[i]) {
-        report.usage.feedback = true;
-      }
-    }
-  }
+  report.usage = scene_usage(passes);
   for (Pass& pass : passes) {
     if (pass.kind == PassKind::kImage) continue;
     pass.targets.emplace();
@@ -370,8 +379,7 @@ Status Renderer::Impl::draw(const FrameInput& input, double timeout_s, bool imag
     if (!m.watchdog) m.watchdog.emplace();
     char msg[512];
     std::snprintf(msg, sizeof msg, "%s: the shader did not finish a frame within %.3g s%s",
-                  m.label.c_str(), timeout_s,
-                  first ? " (stage: compile and first draw)" : "");
+                  m.label.c_str(), timeout_s, first ? " (stage: compile and first draw)" : "");
     m.watchdog->arm(timeout_s, msg);
   }
   m.gl.BindFramebuffer(GL_FRAMEBUFFER, m.fbo.get());
@@ -403,8 +411,7 @@ Status Renderer::Impl::draw(const FrameInput& input, double timeout_s, bool imag
   if (m.watchdog && m.watchdog->disarm()) {
     char msg[512];
     std::snprintf(msg, sizeof msg, "%s: the shader did not finish a frame within %.3g s%s",
-                  m.label.c_str(), timeout_s,
-                  first ? " (stage: compile and first draw)" : "");
+                  m.label.c_str(), timeout_s, first ? " (stage: compile and first draw)" : "");
     return make_error(ErrorKind::kTimeout, msg);
   }
   if (GLenum e = m.gl.GetError(); e != GL_NO_ERROR) {

@@ -114,6 +114,8 @@ struct Renderer::Impl {
     bool ok() const { return compiled && linked; }
   };
   BuiltProgram build_program(const std::string& text);
+  // A kBuffer channel: which pass it reads and a sampler object with the reader's filter/wrap.
+  void bind_buffer_input(Pass& pass, int channel, int buffer, const Sampler& sampler);
   void reflect(Program& program);
   Result<std::shared_ptr<Texture>> texture_for(const ChannelSpec& spec);
   std::shared_ptr<Texture> upload(const ChannelData& data, const Sampler& sampler);
