@@ -121,7 +121,7 @@ Status apply_path(std::string_view raw_path, std::optional<ChannelType> explicit
 
 }  // namespace
 
-std::optional<ChannelType> parse_type(std::string_view value) {
+std::optional<ChannelType> parse_channel_type(std::string_view value) {
   const std::string v = lower(value);
   if (v == "2d" || v == "texture" || v == "texture2d") return ChannelType::kTexture2D;
   if (v == "cube" || v == "cubemap") return ChannelType::kCubeMap;
@@ -267,7 +267,7 @@ Result<ChannelSpec> parse_channel_flag(const std::string& value, const std::stri
       const std::string_view val = trim(part.substr(eq + 1));
       const std::string bad_value = "bad " + key + " value '" + std::string(val) + "' (expected ";
       if (key == "type") {
-        explicit_type = parse_type(val);
+        explicit_type = parse_channel_type(val);
         if (!explicit_type) return usage(origin, bad_value + "2d, cube or keyboard)");
       } else if (key == "filter") {
         spec.filter = parse_filter(val);

@@ -141,6 +141,8 @@ class Loader {
   Status channel_directive(std::string_view line, size_t hash_pos, const std::string& file,
                            int line_no);
   Status apply(const Directive& d, const Place& place);
+  Status apply_source(const Directive& d, const Place& place);  // #iChannelN "..."
+  Status apply_option(const Directive& d, const Place& place);  // #iChannelN::Option "..."
   Status build_spec(int index, PendingChannel& p);
 
   LoadOptions options_;
@@ -302,63 +304,74 @@ Status Loader::channel_directive(std::string_view line, size_t hash_pos, const s
   return apply(d, Place{file, line_no, d.value_column});
 }
 
+// A directive's error names the directive, its value and what was expected.
+Status bad_directive(const Directive& d, const Place& place, const std::string& what,
+                     const std::string& expected) {
+  const std::string name = "iChannel" + std::to_string(d.channel);
+  return Status(located_error("bad channel directive", place.file, place.line, place.column,
+                              what + " '" + d.value + "' for " + name +
+                                  (d.option.empty() ? "" : "::" + d.option) + " (expected " +
+                                  expected + ")"));
+}
+
 Status Loader::apply(const Directive& d, const Place& place) {
+  return d.option.empty() ? apply_source(d, place) : apply_option(d, place);
+}
+
+Status Loader::apply_source(const Directive& d, const Place& place) {
   PendingChannel& p = pending_[static_cast<size_t>(d.channel)];
   const std::string v = lower(d.value);
   const std::string name = "iChannel" + std::to_string(d.channel);
   const auto bad = [&](const std::string& what, const std::string& expected) {
-    return Status(located_error("bad channel directive", place.file, place.line, place.column,
-                                what + " '" + d.value + "' for " + name +
-                                    (d.option.empty() ? "" : "::" + d.option) + " (expected " +
-                                    expected + ")"));
+    return bad_directive(d, place, what, expected);
   };
-  if (d.option.empty()) {
-    if (p.source_place) {
-      out_.warnings.push_back(
-          Diagnostic{Severity::kWarning, place.file, place.line, place.column,
-                     name + " was already set at " + p.source_place->text() + "; this one wins",
-                     std::string(kOrigin)});
-    }
-    if (v == "keyboard") {
-      p.source = "keyboard";
-      p.implied = ChannelType::kKeyboard;
-    } else if (v == "self") {  // a buffer pass reading its own previous frame
-      p.source = "self";
-      p.implied = ChannelType::kBuffer;
-    } else if (is_builtin_source(v)) {
-      const std::optional<ChannelType> type = builtin_channel_type(v);
-      if (!type) return bad("unknown built-in", known_builtin_names());
-      p.source = v;
-      p.implied = *type;
-    } else {
-      std::string path = d.value;
-      if (v.compare(0, 7, "file://") == 0) path.erase(0, 7);
-      if (path.empty()) return bad("empty path", "\"file://texture.png\"");
-      p.source = join_relative(place.file, path);
-      std::error_code ec;
-      const bool cube = p.source.find("{}") != std::string::npos || fs::is_directory(p.source, ec);
-      const std::string ext = lower(fs::path(p.source).extension().string());
-      const bool shader = ext == ".glsl" || ext == ".frag" || ext == ".fs";
-      p.implied = cube     ? ChannelType::kCubeMap
-                  : shader ? ChannelType::kBuffer  // another pass: a buffer drawn from that file
-                           : ChannelType::kTexture2D;
-    }
-    p.source_place = place;
-    return Status::success();
+  if (p.source_place) {
+    out_.warnings.push_back(
+        Diagnostic{Severity::kWarning, place.file, place.line, place.column,
+                   name + " was already set at " + p.source_place->text() + "; this one wins",
+                   std::string(kOrigin)});
   }
+  if (v == "keyboard") {
+    p.source = "keyboard";
+    p.implied = ChannelType::kKeyboard;
+  } else if (v == "self") {  // a buffer pass reading its own previous frame
+    p.source = "self";
+    p.implied = ChannelType::kBuffer;
+  } else if (is_builtin_source(v)) {
+    const std::optional<ChannelType> type = builtin_channel_type(v);
+    if (!type) return bad("unknown built-in", known_builtin_names());
+    p.source = v;
+    p.implied = *type;
+  } else {
+    std::string path = d.value;
+    if (v.compare(0, 7, "file://") == 0) path.erase(0, 7);
+    if (path.empty()) return bad("empty path", "\"file://texture.png\"");
+    p.source = join_relative(place.file, path);
+    std::error_code ec;
+    const bool cube = p.source.find("{}") != std::string::npos || fs::is_directory(p.source, ec);
+    const std::string ext = lower(fs::path(p.source).extension().string());
+    const bool shader = ext == ".glsl" || ext == ".frag" || ext == ".fs";
+    p.implied = cube     ? ChannelType::kCubeMap
+                : shader ? ChannelType::kBuffer  // another pass: a buffer drawn from that file
+                         : ChannelType::kTexture2D;
+  }
+  p.source_place = place;
+  return Status::success();
+}
 
+Status Loader::apply_option(const Directive& d, const Place& place) {
+  PendingChannel& p = pending_[static_cast<size_t>(d.channel)];
+  const std::string v = lower(d.value);
+  const std::string name = "iChannel" + std::to_string(d.channel);
+  const auto bad = [&](const std::string& what, const std::string& expected) {
+    return bad_directive(d, place, what, expected);
+  };
   const std::string option = lower(d.option);
   if (!p.first_option) p.first_option = place;
   if (option == "type") {
-    if (v == "cubemap" || v == "cube") {
-      p.explicit_type = ChannelType::kCubeMap;
-    } else if (v == "texture" || v == "2d" || v == "texture2d") {
-      p.explicit_type = ChannelType::kTexture2D;
-    } else if (v == "keyboard") {
-      p.explicit_type = ChannelType::kKeyboard;
-    } else {
-      return bad("unknown type", "CubeMap or Texture");
-    }
+    const std::optional<ChannelType> type = parse_channel_type(v);
+    if (!type) return bad("unknown type", "CubeMap or Texture");
+    p.explicit_type = *type;
     p.type_place = place;
   } else if (option == "minfilter") {
     const std::optional<Filter> f = parse_filter(v);

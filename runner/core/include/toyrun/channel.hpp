@@ -32,6 +32,7 @@ const char* to_string(Wrap wrap);
 std::optional<Filter> parse_filter(std::string_view value);
 std::optional<Wrap> parse_wrap(std::string_view value);
 std::optional<bool> parse_bool(std::string_view value);
+std::optional<ChannelType> parse_channel_type(std::string_view value);
 
 // Shadertoy's sampler. Defaults are the site's defaults for an image texture.
 struct Sampler {
