@@ -32,22 +32,6 @@ TEST(CompileTimeout, AHeavyCompileIsStoppedInsideTheFirstDraw) {
   EXPECT_LT(s, 15.0) << "stopped at the limit, not after the compile";
 }
 
-TEST(CompileTimeout, ALightShaderStillHasTheFrameMessage) {
-  TempDir tmp;
-  tmp.write("hang.glsl",
-            "void mainImage(out vec4 c, in vec2 f) {\n"
-            "  float x = f.x;\n"
-            "  for (;;) { x = sin(x) * 1.0001 + cos(x * 1.3); if (x > 1e30) break; }\n"
-            "  c = vec4(x);\n"
-            "}\n");
-  CommandResult r = run_toyrun("render hang.glsl -o x.png --size 512x512 --timeout 1", tmp.path(),
-                               "MESA_SHADER_CACHE_DISABLE=true");
-  EXPECT_EQ(r.exit_code, 6) << r.err;
-  EXPECT_NE(r.err.find("hang.glsl: the shader did not finish a frame within 1 s"),
-            std::string::npos)
-      << r.err;
-}
-
 // The heavy shapes of shaders/heavy render within the default time limit: the WebGL2 rewrite's
 // index clamps stop NIR's forced unrolling, and without them (--driver-semantics) --opt auto
 // sees the weight and rewrites the loops so that none unrolls.

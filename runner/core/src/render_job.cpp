@@ -225,15 +225,16 @@ Result<RenderStats> render_once(const RenderJob& job, const ProgressFn& progress
   workload.command = Command::kRender;
   workload.frames = (spec.frames ? spec.frames->count() : 1) + std::max(0, first_frame(spec));
   workload.pixels = static_cast<double>(spec.target.width) * spec.target.height;
-  const char* user_perf = std::getenv("GALLIVM_PERF");
+  const char* user_perf_env = std::getenv("GALLIVM_PERF");
+  const std::string user_perf = user_perf_env ? user_perf_env : "";
   CompileDecision decision;
   // --opt fast is applied before the context: llvmpipe reads GALLIVM_PERF once, when the first
   // context is made. auto only chooses between full and nounroll (a per-shader source rewrite),
   // so its estimate runs on the idle core while the other creates the context.
   if (job.opt == OptRequest::kFast || job.opt == OptRequest::kNoUnroll) {
-    decision = decide_compile_policy(job.opt, workload, std::nullopt, user_perf ? user_perf : "");
+    decision = decide_compile_policy(job.opt, workload, std::nullopt, user_perf);
     const std::string perf =
-        gallivm_perf_value(user_perf ? user_perf : "", user_perf != nullptr, decision.mode.llvm);
+        gallivm_perf_value(user_perf, user_perf_env != nullptr, decision.mode.llvm);
     if (!perf.empty()) setenv("GALLIVM_PERF", perf.c_str(), 1);
   }
   std::optional<CompileWeight> weight;
@@ -250,7 +251,7 @@ Result<RenderStats> render_once(const RenderJob& job, const ProgressFn& progress
   });
   if (!session) return std::move(session).error();
   if (job.opt == OptRequest::kAuto) {
-    decision = decide_compile_policy(job.opt, workload, weight, user_perf ? user_perf : "");
+    decision = decide_compile_policy(job.opt, workload, weight, user_perf);
     if (decision.mode.llvm == LlvmOpt::kFast) {  // too late for this process: keep the default
       decision.mode.llvm = LlvmOpt::kFull;
       decision.reason += "; LLVM's level stays full (--opt fast sets it)";

@@ -375,12 +375,13 @@ Status Renderer::Impl::draw(const FrameInput& input, double timeout_s, bool imag
   // Armed before the first draw call: llvmpipe compiles the shader's code inside it, and that
   // compile can take minutes on shaders LLVM's optimiser blows up on.
   const bool first = !m.drawn_since_load;
+  char timeout_msg[512] = "";  // the handler's message, and the error of a frame that ends late
   if (timeout_s > 0) {
     if (!m.watchdog) m.watchdog.emplace();
-    char msg[512];
-    std::snprintf(msg, sizeof msg, "%s: the shader did not finish a frame within %.3g s%s",
-                  m.label.c_str(), timeout_s, first ? " (stage: compile and first draw)" : "");
-    m.watchdog->arm(timeout_s, msg);
+    std::snprintf(timeout_msg, sizeof timeout_msg,
+                  "%s: the shader did not finish a frame within %.3g s%s", m.label.c_str(),
+                  timeout_s, first ? " (stage: compile and first draw)" : "");
+    m.watchdog->arm(timeout_s, timeout_msg);
   }
   m.gl.BindFramebuffer(GL_FRAMEBUFFER, m.fbo.get());
   m.gl.Viewport(0, 0, m.target.width, m.target.height);
@@ -408,12 +409,7 @@ Status Renderer::Impl::draw(const FrameInput& input, double timeout_s, bool imag
   }
   m.gl.Finish();
   m.drawn_since_load = true;
-  if (m.watchdog && m.watchdog->disarm()) {
-    char msg[512];
-    std::snprintf(msg, sizeof msg, "%s: the shader did not finish a frame within %.3g s%s",
-                  m.label.c_str(), timeout_s, first ? " (stage: compile and first draw)" : "");
-    return make_error(ErrorKind::kTimeout, msg);
-  }
+  if (m.watchdog && m.watchdog->disarm()) return make_error(ErrorKind::kTimeout, timeout_msg);
   if (GLenum e = m.gl.GetError(); e != GL_NO_ERROR) {
     char msg[64];
     std::snprintf(msg, sizeof msg, "GL error 0x%x while drawing", e);
