@@ -62,7 +62,9 @@ if(TOYRUN_BUILD_TESTS)
     src/metrics_test.cpp
     src/mipmap_test.cpp
     src/prelude_test.cpp
+    src/render_job_test.cpp
     src/result_test.cpp
+    src/scene_json_test.cpp
     src/source_test.cpp
     src/uniforms_test.cpp
     src/validate_test.cpp

@@ -92,7 +92,8 @@ export async function renderOnce(page, file, opts) {
   const overrides = (opts.channels ?? []).map((c, i) => (c ? parseChannelFlag(c, opts.channelBase ?? process.cwd(), i) : null));
   const scene = loadScene(file, overrides);
   const frames = planFrames(scene, opts);
-  const payload = { width, height, common: scene.common, passes: scene.passes, images: scene.images };
+  const payload = { width, height, common: scene.common, passes: scene.passes, images: scene.images,
+                    wrapLoads: scene.wrapLoads ?? [] };
   const result = await page.evaluate(([s, r]) => window.toyrunReference.render(s, r),
                                      [payload, { frames, translated: !!opts.translated }]);
   if (!result.ok) {

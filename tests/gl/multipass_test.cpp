@@ -181,3 +181,93 @@ TEST(ShadertoyJson, UnknownSamplerValuesAreReported) {
 
 }  // namespace
 }  // namespace toyrun::testing
+
+namespace toyrun::testing {
+namespace {
+
+// The site's multipass rules on real renders, on both backends (docs/webgl-semantics.md).
+class SiteMultipassRules : public ::testing::TestWithParam<Backend> {
+ protected:
+  void SetUp() override {
+    gl_ = make_gl(GetParam());
+    ASSERT_TRUE(gl_.renderer) << gl_.error;
+  }
+  // Frame 0 of the export at 4x2, as floats.
+  Image frame0(const std::string& passes) {
+    tmp_.write("export.json", "{\"Shader\": {\"renderpass\": [" + passes + "]}}");
+    auto scene = load_scene(tmp_.file("export.json"));
+    EXPECT_TRUE(scene.ok()) << (scene.ok() ? "" : scene.error().format());
+    if (!scene.ok()) return {};
+    auto report = gl_.renderer->load(*scene);
+    EXPECT_TRUE(report.ok()) << (report.ok() ? "" : report.error().format());
+    if (!report.ok()) return {};
+    EXPECT_TRUE(gl_.renderer->set_target({4, 2, true}).ok());
+    FrameInput in;
+    in.timing = fixed_timestep(0, std::nullopt, 60.0);
+    EXPECT_TRUE(gl_.renderer->draw(in, 30.0).ok());
+    auto img = gl_.renderer->read_pixels(PixelFormat::kRGBA32F);
+    return img.ok() ? std::move(img).value() : Image{};
+  }
+  GlFixture gl_;
+  TempDir tmp_;
+};
+
+// Buffer D listed before Buffer A runs first: copying A, it sees A's last frame (zeros at frame
+// 0). In A..D order it would see this frame's 1.0.
+TEST_P(SiteMultipassRules, BuffersRunInTheExportsListOrder) {
+  Image img = frame0(R"(
+    {"type": "buffer", "code": "void mainImage(out vec4 c, in vec2 f) { c = texelFetch(iChannel0, ivec2(f), 0); }",
+     "inputs": [{"channel": 0, "ctype": "buffer", "id": 257}], "outputs": [{"id": 260}]},
+    {"type": "buffer", "code": "void mainImage(out vec4 c, in vec2 f) { c = vec4(1.0); }",
+     "inputs": [], "outputs": [{"id": 257}]},
+    {"type": "image", "code": "void mainImage(out vec4 c, in vec2 f) { c = vec4(texelFetch(iChannel0, ivec2(f), 0).r, texelFetch(iChannel1, ivec2(f), 0).r, 0.0, 1.0); }",
+     "inputs": [{"channel": 0, "ctype": "buffer", "id": 260}, {"channel": 1, "ctype": "buffer", "id": 257}], "outputs": []})");
+  ASSERT_EQ(img.width, 4);
+  EXPECT_EQ(img.at(0, 0, 0), 0.0f) << "Buffer D ran after Buffer A";
+  EXPECT_EQ(img.at(0, 0, 1), 1.0f);
+}
+
+// Buffer C has no pass: it reads zeros everywhere (texture and texelFetch), at the viewport's
+// size, where it used to be an input error.
+TEST_P(SiteMultipassRules, ABufferWithoutAPassReadsZeros) {
+  Image img = frame0(R"(
+    {"type": "image", "code": "void mainImage(out vec4 c, in vec2 f) { vec4 a = texelFetch(iChannel1, ivec2(f), 0); vec4 b = texture(iChannel1, f / iResolution.xy); c = vec4(a.r + a.a + 0.25, b.g + b.a + 0.5, float(textureSize(iChannel1, 0) == ivec2(iResolution.xy) && iChannelResolution[1].xy == iResolution.xy), 1.0); }",
+     "inputs": [{"channel": 1, "ctype": "buffer", "id": 259}], "outputs": []})");
+  ASSERT_EQ(img.width, 4);
+  for (int y = 0; y < 2; ++y) {
+    for (int x = 0; x < 4; ++x) {
+      EXPECT_EQ(img.at(x, y, 0), 0.25f) << x << "," << y;
+      EXPECT_EQ(img.at(x, y, 1), 0.5f) << x << "," << y;
+      EXPECT_EQ(img.at(x, y, 2), 1.0f) << "the size of a zero buffer is the viewport's";
+    }
+  }
+}
+
+// Buffer A holds x + 1 per column (1, 2, 3, 4). The Image pass asks for repeat and samples past
+// the right edge (u = 1.125: column 0 with repeat, column 3 with clamp); Buffer B, listed after
+// it, asks for clamp, so clamp holds for both readers.
+TEST_P(SiteMultipassRules, TheLastLoadedReaderSetsTheBuffersWrap) {
+  const std::string a = R"(
+    {"type": "buffer", "code": "void mainImage(out vec4 c, in vec2 f) { c = vec4(floor(f.x) + 1.0); }",
+     "inputs": [], "outputs": [{"id": 257}]})";
+  const std::string image = R"(
+    {"type": "image", "code": "void mainImage(out vec4 c, in vec2 f) { c = vec4(texture(iChannel0, vec2(1.125, 0.25)).r, 0.0, 0.0, 1.0); }",
+     "inputs": [{"channel": 0, "ctype": "buffer", "id": 257, "sampler": {"wrap": "repeat", "filter": "nearest"}}], "outputs": []})";
+  const std::string b = R"(
+    {"type": "buffer", "code": "void mainImage(out vec4 c, in vec2 f) { c = texelFetch(iChannel0, ivec2(f), 0); }",
+     "inputs": [{"channel": 0, "ctype": "buffer", "id": 257, "sampler": {"wrap": "clamp", "filter": "nearest"}}], "outputs": [{"id": 258}]})";
+  Image clamped = frame0(a + "," + image + "," + b);
+  ASSERT_EQ(clamped.width, 4);
+  EXPECT_EQ(clamped.at(0, 0, 0), 4.0f) << "Buffer B's clamp, loaded last, holds";
+  // Without Buffer B, the Image pass's own repeat holds.
+  Image repeated = frame0(a + "," + image);
+  ASSERT_EQ(repeated.width, 4);
+  EXPECT_EQ(repeated.at(0, 0, 0), 1.0f);
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends, SiteMultipassRules,
+                         ::testing::Values(Backend::kEgl, Backend::kOsmesa),
+                         [](const auto& info) { return std::string(to_string(info.param)); });
+
+}  // namespace
+}  // namespace toyrun::testing

@@ -144,7 +144,7 @@ Result<RenderStats> run_render_job(Session& session, const Scene& scene, const R
   stats.warnings = scene.warnings;
   stats.device = renderer.device();
 
-  auto report = renderer.load(scene);
+  auto report = renderer.load(scene, spec.timeout_s);
   if (!report) return std::move(report).error();
   stats.compile_ms = report->compile_ms;
   stats.upload_ms = report->upload_ms;
@@ -214,6 +214,29 @@ std::optional<CompileWeight> scene_compile_weight(const Scene& scene) {
   return worst;
 }
 
+CompileDecision plan_compile(OptRequest request, const Workload& workload,
+                             const std::vector<const Scene*>& scenes) {
+  const char* user_perf_env = std::getenv("GALLIVM_PERF");
+  const std::string user_perf = user_perf_env ? user_perf_env : "";
+  std::optional<CompileWeight> heaviest;
+  if (request == OptRequest::kAuto) {
+    double heaviest_s = -1;
+    for (const Scene* scene : scenes) {
+      std::optional<CompileWeight> w = scene_compile_weight(*scene);
+      if (!w) continue;
+      const double s = predict_compile(*w).full_s;
+      if (s > heaviest_s) {
+        heaviest_s = s;
+        heaviest = w;
+      }
+    }
+  }
+  CompileDecision d = decide_compile_policy(request, workload, heaviest, user_perf);
+  const std::string perf = gallivm_perf_value(user_perf, user_perf_env != nullptr, d.mode.llvm);
+  if (!perf.empty()) setenv("GALLIVM_PERF", perf.c_str(), 1);
+  return d;
+}
+
 Result<RenderStats> render_once(const RenderJob& job, const ProgressFn& progress) {
   const auto t_start = Clock::now();
   const RenderSpec& spec = job.spec;
@@ -232,10 +255,7 @@ Result<RenderStats> render_once(const RenderJob& job, const ProgressFn& progress
   // context is made. auto only chooses between full and nounroll (a per-shader source rewrite),
   // so its estimate runs on the idle core while the other creates the context.
   if (job.opt == OptRequest::kFast || job.opt == OptRequest::kNoUnroll) {
-    decision = decide_compile_policy(job.opt, workload, std::nullopt, user_perf);
-    const std::string perf =
-        gallivm_perf_value(user_perf, user_perf_env != nullptr, decision.mode.llvm);
-    if (!perf.empty()) setenv("GALLIVM_PERF", perf.c_str(), 1);
+    decision = plan_compile(job.opt, workload, {});
   }
   std::optional<CompileWeight> weight;
   // The output image's memory is touched on the idle core while the other creates the context:

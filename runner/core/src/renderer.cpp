@@ -65,8 +65,8 @@ void Renderer::Impl::set_uniforms(const Pass& pass, const FrameInput& in, int wi
     float r[kChannelCount * 3] = {};
     for (int i = 0; i < kChannelCount; ++i) {
       if (pass.inputs[i]) std::copy_n(pass.inputs[i]->resolution.data(), 3, r + i * 3);
-      if (int b = pass.buffer_inputs[i]; b >= 0) {
-        bool cube = passes[b].targets->cube;
+      if (int b = pass.buffer_inputs[i]; b >= 0 || b == kNoPassBuffer) {
+        bool cube = b >= 0 && passes[b].targets->cube;
         r[i * 3] = static_cast<float>(cube ? kCubePassSize : target.width);
         r[i * 3 + 1] = static_cast<float>(cube ? kCubePassSize : target.height);
         r[i * 3 + 2] = 1.0f;
@@ -162,12 +162,31 @@ void Renderer::Impl::bind_buffer_input(Pass& pass, int channel, int buffer, cons
   gl.SamplerParameteri(id, GL_TEXTURE_WRAP_R, wrap);
 }
 
-Result<CompileReport> Renderer::load(const Scene& scene) {
+Result<CompileReport> Renderer::load(const Scene& scene, double timeout_s) {
   Impl& m = *impl_;
   if (scene.passes.empty()) return make_error(ErrorKind::kInput, "the scene has no pass");
   CompileReport report;
   auto t0 = Clock::now();
   std::vector<Pass> passes;
+  // The compile can blow up in glslang or in the driver's GLSL compiler (before llvmpipe's code
+  // generation, which the first draw's watchdog times): both run under one limit.
+  char timeout_msg[512] = "";
+  if (timeout_s > 0) {
+    const PassDesc& image = scene.passes.back();
+    if (!m.watchdog) m.watchdog.emplace();
+    std::snprintf(timeout_msg, sizeof timeout_msg,
+                  "%s: the shader did not compile within %.3g s (stage: compile and link)",
+                  image.source.files.empty() ? image.name.c_str() : image.source.files[0].c_str(),
+                  timeout_s);
+    m.watchdog->arm(timeout_s, timeout_msg);
+  }
+  struct DisarmOnExit {
+    std::optional<Watchdog>& watchdog;
+    bool armed;
+    ~DisarmOnExit() {
+      if (armed) watchdog->disarm();
+    }
+  } guard{m.watchdog, timeout_s > 0};
   for (const PassDesc& desc : scene.passes) {
     auto program = m.compile(desc, scene);
     if (!program) return std::move(program).error();
@@ -177,6 +196,10 @@ Result<CompileReport> Renderer::load(const Scene& scene) {
     for (const Diagnostic& w : pass.program->warnings) report.warnings.push_back(w);
     for (const Diagnostic& n : pass.program->webgl_notes) report.webgl_notes.push_back(n);
     passes.push_back(std::move(pass));
+  }
+  if (guard.armed) {
+    guard.armed = false;
+    if (m.watchdog->disarm()) return make_error(ErrorKind::kTimeout, timeout_msg);
   }
   report.compile_ms = ms_since(t0);
   auto t1 = Clock::now();
@@ -196,7 +219,8 @@ Result<CompileReport> Renderer::load(const Scene& scene) {
       }
       if (spec.type == ChannelType::kBuffer) {
         int b = scene.pass_index(spec.source);
-        if (b < 0 || scene.passes[b].kind == PassKind::kImage) {
+        if (b < 0 && is_buffer_name(spec.source)) b = kNoPassBuffer;  // reads zeros
+        if (b == -1 || (b >= 0 && scene.passes[b].kind == PassKind::kImage)) {
           return make_error(ErrorKind::kInput,
                             spec.origin + ": '" + spec.source + "' is not a buffer pass");
         }
@@ -273,7 +297,10 @@ Status Renderer::set_target(const TargetOptions& target) {
 void Renderer::Impl::bind_inputs(Pass& pass) {
   for (int i = 0; i < kChannelCount; ++i) {
     gl.ActiveTexture(GL_TEXTURE0 + i);
-    if (int b = pass.buffer_inputs[i]; b >= 0) {
+    if (pass.buffer_inputs[i] == kNoPassBuffer) {
+      gl.BindTexture(GL_TEXTURE_2D, zero_buffer.get());
+      gl.BindSampler(i, pass.samplers[i].get());
+    } else if (int b = pass.buffer_inputs[i]; b >= 0) {
       // A buffer that already ran this frame shows this frame; itself or a later one, the last.
       BufferTargets& t = *passes[b].targets;
       GLuint tex = t.textures[t.current].get();
@@ -320,7 +347,25 @@ void Renderer::Impl::draw_cube_faces(Pass& pass, const FrameInput& in) {
   gl.Viewport(0, 0, target.width, target.height);
 }
 
+// The texture a read of a buffer without a pass sees: zeros of the viewport's size (so
+// textureSize and iChannelResolution are the site's), made only when some pass reads one.
+void Renderer::Impl::allocate_zero_buffer() {
+  zero_buffer = GlHandle();
+  bool used = false;
+  for (const Pass& pass : passes) {
+    for (int b : pass.buffer_inputs) used |= b == kNoPassBuffer;
+  }
+  if (!used) return;
+  zero_buffer = make_texture(gl);
+  gl.BindTexture(GL_TEXTURE_2D, zero_buffer.get());
+  std::vector<float> zeros(static_cast<size_t>(target.width) * target.height * 4, 0.0f);
+  gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, target.width, target.height, 0, GL_RGBA, GL_FLOAT,
+                zeros.data());
+  gl.GenerateMipmap(GL_TEXTURE_2D);  // complete for a reader's mipmap filter too
+}
+
 Status Renderer::Impl::allocate_buffers() {
+  allocate_zero_buffer();
   for (Pass& pass : passes) {
     if (!pass.targets) continue;
     BufferTargets& t = *pass.targets;
@@ -356,6 +401,13 @@ Status Renderer::Impl::allocate_buffers() {
   }
   gl.BindFramebuffer(GL_FRAMEBUFFER, fbo.get());
   return {};
+}
+
+Status Renderer::reset_buffers() {
+  Impl& m = *impl_;
+  if (m.passes.empty()) return make_error(ErrorKind::kRender, "reset_buffers() before a load()");
+  if (!m.have_target) return {};  // allocated, cleared, with the first target
+  return m.allocate_buffers();
 }
 
 Status Renderer::draw(const FrameInput& input, double timeout_s) {

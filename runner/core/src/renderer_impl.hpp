@@ -53,6 +53,14 @@ struct BufferTargets {
 };
 
 inline constexpr int kCubePassSize = 1024;  // the site's Cube A faces
+// Pass::buffer_inputs of a channel reading a buffer that no pass writes (a JSON export naming
+// Buffer C without a Buffer C pass): it reads Impl::zero_buffer, as the site's never-drawn buffer.
+inline constexpr int kNoPassBuffer = -2;
+// "Buffer A" .. "Buffer D".
+inline bool is_buffer_name(const std::string& name) {
+  return name.size() == 8 && name.compare(0, 7, "Buffer ") == 0 && name[7] >= 'A' &&
+         name[7] <= 'D';
+}
 
 struct Pass {
   PassKind kind = PassKind::kImage;
@@ -83,6 +91,7 @@ struct Renderer::Impl {
   bool have_target = false;
   // GL objects: declared after `gl`, so destroyed before it.
   GlHandle vao, vertex_shader, fbo, color;
+  GlHandle zero_buffer;  // target-sized zeros, for kNoPassBuffer reads; allocate_buffers makes it
   // By wrapped source and WebglOptions::key().
   struct CachedProgram {
     std::shared_ptr<Program> program;
@@ -102,6 +111,7 @@ struct Renderer::Impl {
 
   Status init();
   Status allocate_buffers();  // (re)creates and clears every buffer pass's targets
+  void allocate_zero_buffer();
   void bind_inputs(Pass& pass);
   // The compile pipeline's driver stages (renderer_compile.cpp): compile links the stages;
   // build_program is the GL compile + link of one text; reflect reads the active uniforms and

@@ -1,7 +1,15 @@
 // shadertoy.com's JSON export (API v1: {"Shader": {"renderpass": [...]}}) and its save format (a
 // top-level array of passes whose inputs say "type"/"filepath" instead of "ctype"/"src").
+//
+// The site's own rules, reproduced here (docs/webgl-semantics.md, "Multipass"):
+// * buffers run in the order the export lists them (then Cube A, then Image), not A..D;
+// * a buffer's wrap mode belongs to its texture: the last input (in load order: passes in list
+//   order, inputs in list order) that reads the buffer sets it for every reader; the filter is
+//   each reader's own;
+// * an input naming a buffer that no pass writes reads zeros (the site's buffer exists, cleared).
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -16,8 +24,8 @@ using nlohmann::json;
 // Output ids of Buffers A-D: numbers 257-260 in current exports, strings in older ones.
 int buffer_index(const json& id) {
   if (id.is_number_integer()) {
-    int v = id.get<int>();
-    return v >= 257 && v <= 260 ? v - 257 : -1;
+    const int64_t v = id.get<int64_t>();
+    return v >= 257 && v <= 260 ? static_cast<int>(v - 257) : -1;
   }
   if (id.is_string()) {
     static constexpr const char* kIds[] = {"4dXGR8", "XsXGR8", "4sXGR8", "XdfGR8"};
@@ -28,13 +36,51 @@ int buffer_index(const json& id) {
   return -1;
 }
 
+std::string buffer_name(int b) { return std::string("Buffer ") + static_cast<char>('A' + b); }
+
 std::string str(const json& j, const char* key) {
   auto it = j.find(key);
-  if (it == j.end()) return {};
+  if (it == j.end() || it->is_null()) return {};
   if (it->is_string()) return it->get<std::string>();
   if (it->is_boolean()) return it->get<bool>() ? "true" : "false";
   return it->dump();
 }
+
+const char* json_type(const json& j) {
+  switch (j.type()) {
+    case json::value_t::null:
+      return "null";
+    case json::value_t::object:
+      return "an object";
+    case json::value_t::array:
+      return "an array";
+    case json::value_t::string:
+      return "a string";
+    case json::value_t::boolean:
+      return "a boolean";
+    case json::value_t::number_integer:
+    case json::value_t::number_unsigned:
+    case json::value_t::number_float:
+      return "a number";
+    default:
+      return "a value";
+  }
+}
+
+// A pass of the export, as read: where it is in the list and what it is.
+struct RawPass {
+  size_t index = 0;
+  const json* doc = nullptr;
+  std::string type, label;  // label: "renderpass[2] (Buffer A)" for messages
+  int buffer = -1;          // Buffers A-D: 0-3
+};
+
+// Which input of which pass sets a buffer's wrap, for the "last loaded wins" rule.
+struct WrapUse {
+  size_t pass = 0;  // index into Scene::passes
+  int channel = 0;
+  Wrap wrap = Wrap::kClamp;
+};
 
 class JsonLoader {
  public:
@@ -46,92 +92,11 @@ class JsonLoader {
     if (!in) return fail("cannot open the file");
     json doc = json::parse(in, nullptr, false);
     if (doc.is_discarded()) return fail("not valid JSON");
-    const json* passes = nullptr;
-    if (doc.is_array()) {
-      passes = &doc;
-    } else if (doc.contains("Shader") && doc["Shader"].contains("renderpass")) {
-      passes = &doc["Shader"]["renderpass"];
-    } else if (doc.contains("renderpass")) {
-      passes = &doc["renderpass"];
-    }
-    if (passes == nullptr || !passes->is_array()) {
-      return fail("no \"Shader\": {\"renderpass\": [...]} (a shadertoy.com export)");
-    }
-    // Buffers are named by their output id; collect them first so inputs can refer to them.
-    std::array<int, 4> buffer_pass{-1, -1, -1, -1};
-    cube_id_ = json();  // the Cube A pass's output id, which its readers name
-    for (size_t i = 0; i < passes->size(); ++i) {
-      const json& p = (*passes)[i];
-      if (str(p, "type") == "buffer" && p.contains("outputs") && !p["outputs"].empty()) {
-        int b = buffer_index(p["outputs"][0].value("id", json()));
-        if (b >= 0) buffer_pass[b] = static_cast<int>(i);
-      }
-      if (str(p, "type") == "cubemap" && p.contains("outputs") && !p["outputs"].empty()) {
-        cube_id_ = p["outputs"][0].value("id", json());
-      }
-    }
-    Scene scene;
-    std::optional<PassDesc> image;
-    std::array<std::optional<PassDesc>, 4> buffers;
-    std::optional<PassDesc> cube;
-    for (size_t i = 0; i < passes->size(); ++i) {
-      const json& p = (*passes)[i];
-      std::string type = str(p, "type");
-      std::string name = str(p, "name");
-      if (name.empty()) name = type;
-      auto loaded = load_source_from_string(str(p, "code"), path_ + "#" + name);
-      if (!loaded) return std::move(loaded).error();
-      if (type == "common") {
-        scene.common = std::move(loaded).value();
-        continue;
-      }
-      if (type == "sound") {
-        scene.warnings.push_back({Severity::kWarning, path_, 0, 0,
-                                  "the Sound pass is not run (toyrun renders images)", "toyrun"});
-        continue;
-      }
-      if (type != "image" && type != "buffer" && type != "cubemap") {
-        return fail("unknown pass type '" + type + "'");
-      }
-      PassDesc pass;
-      pass.kind = type == "image"     ? PassKind::kImage
-                  : type == "cubemap" ? PassKind::kCubeMap
-                                      : PassKind::kBuffer;
-      pass.source = std::move(loaded).value();
-      int b = -1;
-      if (pass.kind == PassKind::kBuffer) {
-        for (int k = 0; k < 4; ++k) b = buffer_pass[k] == static_cast<int>(i) ? k : b;
-        if (b < 0) return fail("buffer pass '" + name + "' has no output id 257-260");
-        pass.name = std::string("Buffer ") + static_cast<char>('A' + b);
-      } else {
-        pass.name = pass.kind == PassKind::kImage ? "Image" : "Cube A";
-      }
-      if (p.contains("inputs")) {
-        for (const json& input : p["inputs"]) {
-          if (Status s = add_input(input, pass); !s) return std::move(s).error();
-        }
-      }
-      if (pass.kind == PassKind::kImage) {
-        image = std::move(pass);
-      } else if (pass.kind == PassKind::kCubeMap) {
-        cube = std::move(pass);
-      } else {
-        buffers[b] = std::move(pass);
-      }
-    }
-    if (!image) return fail("no image pass");
-    for (int i = 0; i < kChannelCount; ++i) {
-      if (options_.channel_overrides[i]) image->channels[i] = *options_.channel_overrides[i];
-    }
-    for (auto& b : buffers) {  // the site's order: A, B, C, D, Cube A, Image
-      if (b) scene.passes.push_back(std::move(*b));
-    }
-    if (cube) scene.passes.push_back(std::move(*cube));
-    scene.passes.push_back(std::move(*image));
-    scene.defines = options_.defines;
-    scene.webgl = options_.webgl;
-    scene.no_unroll = options_.no_unroll;
-    return scene;
+    auto list = pass_list(doc);
+    if (!list) return std::move(list).error();
+    auto raw = read_passes(**list);
+    if (!raw) return std::move(raw).error();
+    return assemble(*raw);
   }
 
  private:
@@ -139,9 +104,172 @@ class JsonLoader {
     return make_error(ErrorKind::kInput, path_ + ": " + why);
   }
 
-  Status add_input(const json& input, PassDesc& pass) {
-    int channel = input.value("channel", -1);
-    if (channel < 0 || channel >= kChannelCount) return fail("an input without channel 0-3");
+  static Result<const json*> find_list(const json& doc) {
+    if (doc.is_array()) return &doc;
+    if (doc.is_object()) {
+      auto shader = doc.find("Shader");
+      if (shader != doc.end() && shader->is_object() && shader->contains("renderpass")) {
+        return &(*shader)["renderpass"];
+      }
+      if (doc.contains("renderpass")) return &doc["renderpass"];
+    }
+    return make_error(ErrorKind::kInput, "");
+  }
+
+  Result<const json*> pass_list(const json& doc) const {
+    auto list = find_list(doc);
+    if (!list || !(*list)->is_array()) {
+      return fail("no \"Shader\": {\"renderpass\": [...]} (a shadertoy.com export)");
+    }
+    return *list;
+  }
+
+  // Every pass's type and output, checked before any is loaded: inputs name buffers by the
+  // output ids collected here.
+  Result<std::vector<RawPass>> read_passes(const json& list) {
+    std::vector<RawPass> raw;
+    std::array<int, 4> writer{-1, -1, -1, -1};
+    int image = -1;
+    for (size_t i = 0; i < list.size(); ++i) {
+      RawPass p;
+      p.index = i;
+      p.doc = &list[i];
+      p.label = "renderpass[" + std::to_string(i) + "]";
+      if (!p.doc->is_object()) return fail(p.label + " is " + json_type(*p.doc) + ", not a pass");
+      for (const char* key : {"inputs", "outputs"}) {
+        auto it = p.doc->find(key);
+        if (it != p.doc->end() && !it->is_null() && !it->is_array()) {
+          return fail(p.label + ": \"" + key + "\" is " + json_type(*it) + ", not an array");
+        }
+      }
+      p.type = str(*p.doc, "type");
+      const json* output = first_output(*p.doc);
+      if (output != nullptr && !output->is_object()) {
+        return fail(p.label + ": outputs[0] is " + json_type(*output) + ", not an object");
+      }
+      if (p.type == "buffer") {
+        p.buffer = output ? buffer_index(output->value("id", json())) : -1;
+        if (p.buffer < 0) {
+          return fail(p.label + ": buffer pass '" + str(*p.doc, "name") +
+                      "' has no output id 257-260");
+        }
+        if (writer[p.buffer] >= 0) {
+          return fail(p.label + " and renderpass[" + std::to_string(writer[p.buffer]) +
+                      "] both write " + buffer_name(p.buffer) + " (output id " +
+                      std::to_string(257 + p.buffer) + ")");
+        }
+        writer[p.buffer] = static_cast<int>(i);
+        p.label += " (" + buffer_name(p.buffer) + ")";
+      } else if (p.type == "cubemap") {
+        if (cube_seen_) return fail(p.label + ": a second Cube A pass");
+        cube_seen_ = true;
+        cube_id_ = output ? output->value("id", json()) : json();
+        p.label += " (Cube A)";
+      } else if (p.type == "image") {
+        if (image >= 0) {
+          return fail(p.label + ": a second image pass (renderpass[" + std::to_string(image) +
+                      "] is the first)");
+        }
+        image = static_cast<int>(i);
+        p.label += " (Image)";
+      } else if (p.type != "common" && p.type != "sound") {
+        return fail(p.label + ": unknown pass type '" + p.type + "'");
+      }
+      for (const char* key : {"code", "name"}) {
+        auto it = p.doc->find(key);
+        if (it != p.doc->end() && !it->is_null() && !it->is_string()) {
+          return fail(p.label + ": \"" + key + "\" is " + json_type(*it) + ", not a string");
+        }
+      }
+      raw.push_back(std::move(p));
+    }
+    if (image < 0) return fail("no image pass");
+    has_pass_ = writer;
+    return raw;
+  }
+
+  static const json* first_output(const json& pass) {
+    auto it = pass.find("outputs");
+    if (it == pass.end() || !it->is_array() || it->empty()) return nullptr;
+    return &(*it)[0];
+  }
+
+  // Buffers in list order, then Cube A, then Image: the order the site draws them.
+  Result<Scene> assemble(const std::vector<RawPass>& raw) {
+    Scene scene;
+    std::vector<const RawPass*> order;
+    for (const char* type : {"buffer", "cubemap", "image"}) {
+      for (const RawPass& p : raw) {
+        if (p.type == type) order.push_back(&p);
+      }
+    }
+    for (const RawPass& p : raw) {
+      if (p.type == "common") {
+        auto loaded = load_source_from_string(str(*p.doc, "code"), path_ + "#Common");
+        if (!loaded) return std::move(loaded).error();
+        scene.common = std::move(loaded).value();
+      } else if (p.type == "sound") {
+        scene.warnings.push_back({Severity::kWarning, path_, 0, 0,
+                                  "the Sound pass is not run (toyrun renders images)", "toyrun"});
+      }
+    }
+    // Inputs load in the export's list order, which decides whose wrap a buffer keeps.
+    std::vector<size_t> scene_index(raw.size());
+    for (size_t k = 0; k < order.size(); ++k) scene_index[order[k]->index] = k;
+    scene.passes.resize(order.size());
+    for (const RawPass& p : raw) {
+      if (p.type != "buffer" && p.type != "cubemap" && p.type != "image") continue;
+      auto pass = load_pass(p, scene_index[p.index]);
+      if (!pass) return std::move(pass).error();
+      scene.passes[scene_index[p.index]] = std::move(pass).value();
+    }
+    PassDesc& image = scene.passes.back();
+    for (int i = 0; i < kChannelCount; ++i) {
+      if (options_.channel_overrides[i]) image.channels[i] = *options_.channel_overrides[i];
+    }
+    apply_buffer_wraps(scene);
+    scene.defines = options_.defines;
+    scene.webgl = options_.webgl;
+    scene.no_unroll = options_.no_unroll;
+    return scene;
+  }
+
+  Result<PassDesc> load_pass(const RawPass& p, size_t scene_index) {
+    std::string name = str(*p.doc, "name");
+    PassDesc pass;
+    pass.kind = p.type == "image"     ? PassKind::kImage
+                : p.type == "cubemap" ? PassKind::kCubeMap
+                                      : PassKind::kBuffer;
+    pass.name = pass.kind == PassKind::kBuffer  ? buffer_name(p.buffer)
+                : pass.kind == PassKind::kImage ? "Image"
+                                                : "Cube A";
+    auto loaded =
+        load_source_from_string(str(*p.doc, "code"), path_ + "#" + (name.empty() ? p.type : name));
+    if (!loaded) return std::move(loaded).error();
+    pass.source = std::move(loaded).value();
+    auto inputs = p.doc->find("inputs");
+    if (inputs != p.doc->end() && inputs->is_array()) {
+      for (size_t k = 0; k < inputs->size(); ++k) {
+        const std::string where = p.label + ": inputs[" + std::to_string(k) + "]";
+        if (Status s = add_input((*inputs)[k], where, pass, scene_index); !s) {
+          return std::move(s).error();
+        }
+      }
+    }
+    return pass;
+  }
+
+  Status add_input(const json& input, const std::string& where, PassDesc& pass,
+                   size_t scene_index) {
+    if (!input.is_object()) return fail(where + " is " + json_type(input) + ", not an object");
+    auto ch = input.find("channel");
+    if (ch == input.end() || !ch->is_number_integer() || ch->get<int64_t>() < 0 ||
+        ch->get<int64_t>() >= kChannelCount) {
+      return fail(
+          where + ": \"channel\" must be a number 0-3" +
+          (ch == input.end() ? std::string(" (missing)") : std::string(", not ") + ch->dump()));
+    }
+    const int channel = static_cast<int>(ch->get<int64_t>());
     std::string ctype = str(input, "ctype");
     if (ctype.empty()) ctype = str(input, "type");
     std::string src = str(input, "src");
@@ -152,7 +280,14 @@ class JsonLoader {
       int b = buffer_index(input.value("id", json()));
       if (b < 0) return fail(spec.origin + ": a buffer input with an unknown id");
       spec.type = ChannelType::kBuffer;
-      spec.source = std::string("Buffer ") + static_cast<char>('A' + b);
+      spec.source = buffer_name(b);
+      if (has_pass_[b] < 0) {
+        pass.source.warnings.push_back(
+            {Severity::kWarning, path_, 0, 0,
+             spec.origin + ": reads " + spec.source +
+                 ", which no pass of the export writes; it reads zeros, as on shadertoy.com",
+             "toyrun"});
+      }
     } else if (ctype == "keyboard") {
       spec.type = ChannelType::kKeyboard;
       spec.source = "keyboard";
@@ -171,40 +306,84 @@ class JsonLoader {
            "toyrun"});
       return {};
     }
-    if (input.contains("sampler")) {
-      const json& s = input["sampler"];
-      std::string filter = str(s, "filter"), wrap = str(s, "wrap"), vflip = str(s, "vflip");
-      // Unknown values are reported, not ignored; the channel keeps the type's default.
-      auto unknown = [&](const char* field, const std::string& value, const char* expected) {
-        pass.source.warnings.push_back({Severity::kWarning, path_, 0, 0,
-                                        spec.origin + ": sampler " + field + " '" + value +
-                                            "' is not " + expected + "; the default is used",
-                                        "toyrun"});
-      };
-      if (!filter.empty()) {
-        if (auto f = parse_filter(filter)) {
-          spec.filter = *f;
-        } else {
-          unknown("filter", filter, "nearest, linear or mipmap");
-        }
-      }
-      if (!wrap.empty()) {
-        if (auto w = parse_wrap(wrap)) {
-          spec.wrap = *w;
-        } else {
-          unknown("wrap", wrap, "clamp or repeat");
-        }
-      }
-      if (!vflip.empty()) {
-        if (auto v = parse_bool(vflip)) {
-          spec.vflip = *v;
-        } else {
-          unknown("vflip", vflip, "true or false");
-        }
-      }
+    if (Status s = read_sampler(input, spec, pass); !s) return s;
+    if (spec.type == ChannelType::kBuffer && spec.source != "Cube A") {
+      wraps_[spec.source].push_back({scene_index, channel, spec.sampler().wrap});
     }
     pass.channels[channel] = spec;
     return {};
+  }
+
+  Status read_sampler(const json& input, ChannelSpec& spec, PassDesc& pass) {
+    auto it = input.find("sampler");
+    if (it == input.end() || it->is_null()) return {};
+    if (!it->is_object()) {
+      return fail(spec.origin + ": \"sampler\" is " + json_type(*it) + ", not an object");
+    }
+    const json& s = *it;
+    std::string filter = str(s, "filter"), wrap = str(s, "wrap"), vflip = str(s, "vflip");
+    // Unknown values are reported, not ignored; the channel keeps the type's default.
+    auto unknown = [&](const char* field, const std::string& value, const char* expected) {
+      pass.source.warnings.push_back({Severity::kWarning, path_, 0, 0,
+                                      spec.origin + ": sampler " + field + " '" + value +
+                                          "' is not " + expected + "; the default is used",
+                                      "toyrun"});
+    };
+    if (!filter.empty()) {
+      if (auto f = parse_filter(filter)) {
+        spec.filter = *f;
+      } else {
+        unknown("filter", filter, "nearest, linear or mipmap");
+      }
+    }
+    if (!wrap.empty()) {
+      if (auto w = parse_wrap(wrap)) {
+        spec.wrap = *w;
+      } else {
+        unknown("wrap", wrap, "clamp or repeat");
+      }
+    }
+    if (!vflip.empty()) {
+      if (auto v = parse_bool(vflip)) {
+        spec.vflip = *v;
+      } else {
+        unknown("vflip", vflip, "true or false");
+      }
+    }
+    return {};
+  }
+
+  // The site sets a buffer's wrap on the buffer's texture as each input is loaded, so the last
+  // one loaded holds for every reader. Readers that asked for another wrap are told.
+  void apply_buffer_wraps(Scene& scene) const {
+    for (const auto& [buffer, all_uses] : wraps_) {
+      std::vector<WrapUse> uses;  // without the Image channels a --channelN flag replaced
+      for (const WrapUse& u : all_uses) {
+        const ChannelSpec& spec = scene.passes[u.pass].channels[u.channel];
+        if (spec.type == ChannelType::kBuffer && spec.source == buffer) uses.push_back(u);
+      }
+      if (uses.empty()) continue;
+      const Wrap final_wrap = uses.back().wrap;
+      std::vector<std::string> overridden;
+      for (const WrapUse& u : uses) {
+        ChannelSpec& spec = scene.passes[u.pass].channels[u.channel];
+        if (u.wrap != final_wrap) overridden.push_back(spec.origin);
+        spec.wrap = final_wrap;
+      }
+      if (overridden.empty()) continue;
+      std::string list;
+      for (const std::string& o : overridden) list += (list.empty() ? "" : ", ") + o;
+      const ChannelSpec& last = scene.passes[uses.back().pass].channels[uses.back().channel];
+      scene.warnings.push_back(
+          {Severity::kWarning, path_, 0, 0,
+           buffer +
+               " is read with different wrap modes; as on shadertoy.com the last input "
+               "loaded (" +
+               last.origin + ", " + to_string(final_wrap) + ") sets it for every reader (" + list +
+               " asked for " +
+               to_string(final_wrap == Wrap::kClamp ? Wrap::kRepeat : Wrap::kClamp) + ")",
+           "toyrun"});
+    }
   }
 
   // "/media/a/<hash>.png" beside the JSON: media/a/<hash>.png or <hash>.png. A cube map's other
@@ -228,7 +407,10 @@ class JsonLoader {
 
   std::string path_;
   fs::path dir_;
-  json cube_id_;
+  json cube_id_;  // the Cube A pass's output id, which its readers name
+  bool cube_seen_ = false;
+  std::array<int, 4> has_pass_{-1, -1, -1, -1};
+  std::map<std::string, std::vector<WrapUse>> wraps_;  // by buffer name, in load order
   const SceneOptions& options_;
 };
 

@@ -297,8 +297,9 @@ function loadJsonScene(file, overrides) {
     throw new InputError(`${file}: input '${src}' not found beside the JSON`);
   };
   let common = null;
-  const buffers = [null, null, null, null];
+  const buffers = [];  // in the export's order: the site draws them so, not A..D
   let cube = null, image = null;
+  const loads = [];  // [pass, channel] in the order the site loads inputs (the list order)
   for (const p of list) {
     const type = str(p.type);
     if (type === 'common') { common = str(p.code); continue; }
@@ -342,16 +343,20 @@ function loadJsonScene(file, overrides) {
       if (['clamp', 'repeat'].includes(str(s.wrap))) ch.wrap = str(s.wrap);
       if (str(s.vflip) === 'true' || str(s.vflip) === 'false') ch.vflip = str(s.vflip) === 'true';
       pass.channels[c] = ch;
+      loads.push([pass, c]);
     }
     if (pass.kind === 'image') image = pass;
     else if (pass.kind === 'cube') cube = pass;
-    else buffers[pass.buffer] = pass;
+    else buffers.push(pass);
   }
   if (!image) throw new InputError(`${file}: no image pass`);
   overrides.forEach((o, i) => { if (o) image.channels[i] = o; });
-  const passes = [...buffers.filter(Boolean), ...(cube ? [cube] : []), image];
+  const passes = [...buffers, ...(cube ? [cube] : []), image];
   for (const p of passes) p.channels = finishChannels(p.channels, store);
-  return { common, passes, images: store.images };
+  // The site sets a buffer's wrap on its textures as each input loads: renderer.js replays this.
+  const wrapLoads = loads.map(([pass, c]) => ({ pass: passes.indexOf(pass), channel: c }))
+    .filter(({ pass, channel }) => passes[pass].channels[channel]?.type === 'buffer');
+  return { common, passes, images: store.images, wrapLoads };
 }
 
 // overrides: up to four channel objects from parseChannelFlag (the Image pass's channels).

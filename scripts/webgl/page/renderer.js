@@ -7,8 +7,11 @@
 //    (Common first, followed by a newline); `#line 1` before it keeps line numbers the user's;
 //  * Image: alpha forced to 1; buffers A-D: RGBA32F ping-pong, cleared to zero, alpha kept;
 //    Cube A: six 1024x1024 RGBA16F faces, rays from the site's per-face corners;
-//  * per frame the passes run A, B, C, D, Cube A, Image; a reader of a buffer that already ran this
-//    frame sees this frame, a reader of itself or a later one the previous frame;
+//  * per frame the buffers run in the export's order, then Cube A, then Image; a reader of a
+//    buffer that already ran this frame sees this frame, a reader of itself or a later one the
+//    previous frame; a buffer no pass writes reads zeros;
+//  * a buffer's sampler state lives on its textures: the wrap set as inputs load (the last wins),
+//    the filter set by each reader as it binds;
 //  * textures: RGBA8, no premultiplication or colour conversion, vflip on upload, filters
 //    nearest / linear / mipmap (LINEAR_MIPMAP_LINEAR + generateMipmap), wrap clamp / repeat;
 //  * the Image pass is drawn into an RGBA8 framebuffer and read back with readPixels.
@@ -132,7 +135,9 @@
       version: gl.getParameter(gl.VERSION),
       glsl: gl.getParameter(gl.SHADING_LANGUAGE_VERSION),
     };
-    const usesBuffers = scene.passes.some((p) => p.kind !== 'image');
+    // Buffers, and reads of a buffer that no pass writes (the site still has its textures).
+    const usesBuffers = scene.passes.some((p) => p.kind !== 'image' ||
+                                           p.channels.some((ch) => ch && ch.type === 'buffer'));
     if (usesBuffers && !gl.getExtension('EXT_color_buffer_float')) {
       throw new RenderError('EXT_color_buffer_float is missing: no RGBA32F buffers');
     }
@@ -280,28 +285,44 @@
     });
 
     // Which buffers some reader samples with mipmaps (the site regenerates only those).
-    const needsMips = scene.passes.map(() => false);
-    // Sampler objects for buffer reads (the site sets the filter on the buffer's textures before
-    // each pass: the same thing while no two readers disagree).
+    const needsMips = targets.map(() => false);
+    // A buffer that no pass writes still exists on the site, cleared, and is never drawn.
+    const bufferTarget = (b) => {
+      if (bufferPass[b] < 0) {
+        bufferPass[b] = targets.length;
+        targets.push(makeTarget(false));
+        needsMips.push(false);
+      }
+      return bufferPass[b];
+    };
+    // Buffer reads, the site's way: no sampler objects; the sampler state lives on the buffer's
+    // two textures. The wrap is set as each input loads (the last one loaded holds for every
+    // reader); the filter is set by each reader when it binds the texture.
     const samplers = scene.passes.map((pass) => pass.channels.map((ch) => {
       if (!ch || (ch.type !== 'buffer' && ch.type !== 'cubepass')) return null;
-      const src = ch.type === 'buffer' ? bufferPass[ch.buffer] : cubePass;
-      if (src < 0) {
-        throw new RenderError(pass.name + ': reads ' + (ch.type === 'buffer' ?
-                              'Buffer ' + 'ABCD'[ch.buffer] : 'Cube A') + ', which the scene lacks');
-      }
+      const src = ch.type === 'buffer' ? bufferTarget(ch.buffer) : cubePass;
+      if (src < 0) throw new RenderError(pass.name + ': reads Cube A, which the scene lacks');
       if (ch.filter === 'mipmap') needsMips[src] = true;
-      const s = gl.createSampler();
-      gl.samplerParameteri(s, gl.TEXTURE_MAG_FILTER, ch.filter === 'nearest' ? gl.NEAREST : gl.LINEAR);
-      gl.samplerParameteri(s, gl.TEXTURE_MIN_FILTER,
-                           ch.filter === 'nearest' ? gl.NEAREST : ch.filter === 'linear' ? gl.LINEAR
-                                                                  : gl.LINEAR_MIPMAP_LINEAR);
-      const wrap = ch.wrap === 'repeat' ? gl.REPEAT : gl.CLAMP_TO_EDGE;
-      gl.samplerParameteri(s, gl.TEXTURE_WRAP_S, wrap);
-      gl.samplerParameteri(s, gl.TEXTURE_WRAP_T, wrap);
-      gl.samplerParameteri(s, gl.TEXTURE_WRAP_R, wrap);
-      return { sampler: s, source: src };
+      return { source: src, filter: ch.filter };
     }));
+    const setTextureParam = (tg, pname, value) => {
+      const target = tg.cube ? gl.TEXTURE_CUBE_MAP : gl.TEXTURE_2D;
+      for (const tex of tg.textures) {
+        gl.bindTexture(target, tex);
+        gl.texParameteri(target, pname, value);
+      }
+      gl.bindTexture(target, null);
+    };
+    const loads = scene.wrapLoads.length ? scene.wrapLoads :
+      scene.passes.flatMap((pass, p) => pass.channels.map((ch, c) => ({ pass: p, channel: c })));
+    for (const { pass, channel } of loads) {
+      const s = samplers[pass][channel];
+      if (!s) continue;
+      const wrap = scene.passes[pass].channels[channel].wrap === 'repeat' ? gl.REPEAT : gl.CLAMP_TO_EDGE;
+      for (const pname of [gl.TEXTURE_WRAP_S, gl.TEXTURE_WRAP_T, gl.TEXTURE_WRAP_R]) {
+        setTextureParam(targets[s.source], pname, wrap);
+      }
+    }
     // The keyboard: 256x3, one byte per key code (rows: down, pressed, toggled); nothing held.
     let keyboard = null;
     function keyboardTexture() {
@@ -345,7 +366,10 @@
           const tg = targets[s.source];
           const target = tg.cube ? gl.TEXTURE_CUBE_MAP : gl.TEXTURE_2D;
           gl.bindTexture(target, tg.textures[tg.current]);
-          gl.bindSampler(i, s.sampler);
+          gl.bindSampler(i, null);
+          gl.texParameteri(target, gl.TEXTURE_MAG_FILTER, s.filter === 'nearest' ? gl.NEAREST : gl.LINEAR);
+          gl.texParameteri(target, gl.TEXTURE_MIN_FILTER, s.filter === 'nearest' ? gl.NEAREST :
+                           s.filter === 'linear' ? gl.LINEAR : gl.LINEAR_MIPMAP_LINEAR);
           const size = tg.cube ? CUBE_SIZE : null;
           res.set([size || scene.width, size || scene.height, 1], i * 3);
         } else if (t) {

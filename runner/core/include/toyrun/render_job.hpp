@@ -53,6 +53,14 @@ Result<RenderStats> run_render_job(Session& session, const Scene& scene, const R
 // the job. RenderStats::load_ms and context_ms include those steps.
 Result<RenderStats> render_once(const RenderJob& job, const ProgressFn& progress = {});
 
+// An --opt request of a process that has not made its first context yet (bench, test, view):
+// decides with decide_compile_policy() for `workload`, from the heaviest of `scenes` when the
+// request is kAuto, and sets GALLIVM_PERF for an LLVM level other than the default (llvmpipe
+// reads it once, at the first context; a user's own GALLIVM_PERF wins). The caller sets
+// Scene::no_unroll (SceneOptions::no_unroll) from decision.mode.no_unroll.
+CompileDecision plan_compile(OptRequest request, const Workload& workload,
+                             const std::vector<const Scene*>& scenes);
+
 // The compile weight of the scene's heaviest pass, as the driver will see it (WebGL2-rewritten,
 // preprocessed);
 // unset when no pass could be preprocessed.

@@ -79,8 +79,11 @@ class Renderer {
   const DeviceInfo& device() const;
 
   // Compiles and binds. On failure the previously loaded scene stays usable (the viewer keeps
-  // the last good program running). ErrorKind::kCompile carries every diagnostic.
-  Result<CompileReport> load(const Scene& scene);
+  // the last good program running). ErrorKind::kCompile carries every diagnostic. With
+  // `timeout_s` > 0 a watchdog times the compile and link of every pass (glslang and the driver):
+  // past the limit it calls the process's timeout handler (see draw), and a compile that does
+  // finish late is ErrorKind::kTimeout.
+  Result<CompileReport> load(const Scene& scene, double timeout_s = 0);
   bool loaded() const;
 
   // (Re)allocates the framebuffer. Sizes beyond the driver's limit are ErrorKind::kUsage.
@@ -95,6 +98,10 @@ class Renderer {
   // The same without the Image pass: advances the buffers (and Cube A) by one frame. Frames
   // before the one wanted are run this way.
   Status simulate(const FrameInput& input, double timeout_s = 0);
+
+  // Clears every buffer (and Cube A) to zeros, as before frame 0; the programs stay loaded. A
+  // caller that renders frame N of a feedback scene more than once starts each from here.
+  Status reset_buffers();
 
   // The output of the last draw, top row first. RGBA32F reads need a float target.
   Result<Image> read_pixels(PixelFormat format);

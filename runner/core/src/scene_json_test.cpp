@@ -1,0 +1,191 @@
+// The JSON export loader's rules that need no GL: pass order, buffers without a pass, the
+// buffer wrap that the last loaded input sets, and type errors named by their place.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "toyrun/scene.hpp"
+
+namespace toyrun {
+namespace {
+
+namespace fs = std::filesystem;
+
+class SceneJson : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("toyrun_scene_json_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // Writes `passes` (the renderpass array's items) as an export and loads it.
+  Result<Scene> load(const std::string& passes) {
+    path_ = (dir_ / "export.json").string();
+    std::ofstream(path_) << R"({"Shader": {"renderpass": [)" << passes << "]}}";
+    return load_shadertoy_json(path_);
+  }
+
+  std::string path_;
+  fs::path dir_;
+};
+
+constexpr const char* kCode = R"("void mainImage(out vec4 c, in vec2 f) { c = vec4(0.0); }")";
+
+std::string pass(const std::string& type, const std::string& name, int output,
+                 const std::string& inputs = "") {
+  std::string outputs =
+      output ? R"([{"id": )" + std::to_string(output) + R"(, "channel": 0}])" : "[]";
+  return R"({"type": ")" + type + R"(", "name": ")" + name + R"(", "code": )" + kCode +
+         R"(, "inputs": [)" + inputs + R"(], "outputs": )" + outputs + "}";
+}
+
+std::string buffer_input(int channel, int id, const std::string& wrap = "",
+                         const std::string& filter = "") {
+  std::string sampler;
+  if (!wrap.empty() || !filter.empty()) {
+    sampler = R"(, "sampler": {)" + (wrap.empty() ? std::string() : R"("wrap": ")" + wrap + "\"") +
+              (!wrap.empty() && !filter.empty() ? ", " : "") +
+              (filter.empty() ? std::string() : R"("filter": ")" + filter + "\"") + "}";
+  }
+  return R"({"channel": )" + std::to_string(channel) + R"(, "ctype": "buffer", "id": )" +
+         std::to_string(id) + sampler + "}";
+}
+
+std::vector<std::string> names(const Scene& s) {
+  std::vector<std::string> out;
+  for (const PassDesc& p : s.passes) out.push_back(p.name);
+  return out;
+}
+
+std::string all_warnings(const Scene& s) {
+  std::string out;
+  for (const Diagnostic& d : s.warnings) out += d.message + "\n";
+  for (const PassDesc& p : s.passes) {
+    for (const Diagnostic& d : p.source.warnings) out += d.message + "\n";
+  }
+  return out;
+}
+
+// The site draws buffers in the order the export lists them: D listed first runs first.
+TEST_F(SceneJson, BuffersRunInTheExportsOrder) {
+  auto s = load(pass("image", "Image", 0) + "," + pass("buffer", "Buffer D", 260) + "," +
+                pass("buffer", "Buffer A", 257) + "," + pass("buffer", "Buffer B", 258));
+  ASSERT_TRUE(s.ok()) << s.error().format();
+  EXPECT_EQ(names(*s), (std::vector<std::string>{"Buffer D", "Buffer A", "Buffer B", "Image"}));
+}
+
+TEST_F(SceneJson, CubeAComesAfterTheBuffersAndImageLast) {
+  auto s = load(pass("cubemap", "Cube A", 41) + "," + pass("image", "Image", 0) + "," +
+                pass("buffer", "Buffer C", 259));
+  ASSERT_TRUE(s.ok()) << s.error().format();
+  EXPECT_EQ(names(*s), (std::vector<std::string>{"Buffer C", "Cube A", "Image"}));
+}
+
+// A buffer no pass writes is still a buffer input (the renderer binds zeros), with a warning.
+TEST_F(SceneJson, ABufferWithoutAPassIsReadWithAWarning) {
+  auto s = load(pass("image", "Image", 0, buffer_input(1, 259)));
+  ASSERT_TRUE(s.ok()) << s.error().format();
+  const ChannelSpec& ch = s->passes.back().channels[1];
+  EXPECT_EQ(ch.type, ChannelType::kBuffer);
+  EXPECT_EQ(ch.source, "Buffer C");
+  EXPECT_NE(all_warnings(*s).find("reads Buffer C, which no pass of the export writes; it reads "
+                                  "zeros, as on shadertoy.com"),
+            std::string::npos)
+      << all_warnings(*s);
+}
+
+// Two readers of Buffer A disagree on wrap: the last loaded (the Image pass, listed last) sets
+// it for both; each keeps its own filter.
+TEST_F(SceneJson, TheLastLoadedInputSetsABuffersWrapForEveryReader) {
+  auto s = load(pass("buffer", "Buffer A", 257, buffer_input(0, 257, "clamp", "nearest")) + "," +
+                pass("image", "Image", 0, buffer_input(0, 257, "repeat", "linear")));
+  ASSERT_TRUE(s.ok()) << s.error().format();
+  const ChannelSpec& in_a = s->passes[0].channels[0];
+  const ChannelSpec& in_image = s->passes[1].channels[0];
+  EXPECT_EQ(in_a.sampler().wrap, Wrap::kRepeat);
+  EXPECT_EQ(in_image.sampler().wrap, Wrap::kRepeat);
+  EXPECT_EQ(in_a.sampler().filter, Filter::kNearest);
+  EXPECT_EQ(in_image.sampler().filter, Filter::kLinear);
+  std::string w = all_warnings(*s);
+  EXPECT_NE(w.find("Buffer A is read with different wrap modes; as on shadertoy.com the last "
+                   "input loaded (" +
+                   path_ + "#Image iChannel0, repeat) sets it for every reader (" + path_ +
+                   "#Buffer A iChannel0 asked for clamp)"),
+            std::string::npos)
+      << w;
+}
+
+// Load order is the list order, not the draw order: the Image listed first loads first, so the
+// buffer (listed later) has the last word.
+TEST_F(SceneJson, LoadOrderIsTheListOrderNotTheDrawOrder) {
+  auto s = load(pass("image", "Image", 0, buffer_input(0, 257, "repeat")) + "," +
+                pass("buffer", "Buffer A", 257, buffer_input(0, 257, "clamp")));
+  ASSERT_TRUE(s.ok()) << s.error().format();
+  EXPECT_EQ(s->passes[0].channels[0].sampler().wrap, Wrap::kClamp);
+  EXPECT_EQ(s->passes[1].channels[0].sampler().wrap, Wrap::kClamp);
+}
+
+TEST_F(SceneJson, AgreeingReadersGiveNoWarning) {
+  auto s = load(pass("buffer", "Buffer A", 257, buffer_input(0, 257, "repeat")) + "," +
+                pass("image", "Image", 0, buffer_input(0, 257, "repeat")));
+  ASSERT_TRUE(s.ok()) << s.error().format();
+  EXPECT_EQ(all_warnings(*s), "");
+  EXPECT_EQ(s->passes[0].channels[0].sampler().wrap, Wrap::kRepeat);
+}
+
+// Wrong JSON types are input errors naming the pass (and input) by its place in the list.
+TEST_F(SceneJson, TypeErrorsNameThePlace) {
+  struct Case {
+    std::string passes, message;
+  };
+  const std::vector<Case> cases = {
+      {R"({"type": "image", "code": "", "inputs": 3})",
+       "renderpass[0]: \"inputs\" is a number, not an array"},
+      {R"({"type": "image", "code": "", "outputs": "x"})",
+       "renderpass[0]: \"outputs\" is a string, not an array"},
+      {R"({"type": "image", "code": 7})",
+       "renderpass[0] (Image): \"code\" is a number, not a string"},
+      {R"(42)", "renderpass[0] is a number, not a pass"},
+      {pass("image", "Image", 0, R"({"channel": "0", "ctype": "buffer", "id": 257})"),
+       "renderpass[0] (Image): inputs[0]: \"channel\" must be a number 0-3, not \"0\""},
+      {pass("image", "Image", 0, R"({"ctype": "keyboard"})"),
+       "renderpass[0] (Image): inputs[0]: \"channel\" must be a number 0-3 (missing)"},
+      {pass("image", "Image", 0, "5"),
+       "renderpass[0] (Image): inputs[0] is a number, not an object"},
+      {pass("image", "Image", 0, R"({"channel": 0, "ctype": "keyboard", "sampler": 1})"),
+       "#Image iChannel0: \"sampler\" is a number, not an object"},
+  };
+  for (const Case& c : cases) {
+    auto s = load(c.passes);
+    ASSERT_FALSE(s.ok()) << c.passes;
+    EXPECT_EQ(s.error().kind, ErrorKind::kInput);
+    EXPECT_NE(s.error().message.find(c.message), std::string::npos)
+        << s.error().message << "\nexpected: " << c.message;
+  }
+}
+
+TEST_F(SceneJson, TwoPassesWritingOneBufferAreAnError) {
+  auto s = load(pass("buffer", "A", 257) + "," + pass("buffer", "A again", 257) + "," +
+                pass("image", "Image", 0));
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.error().message, path_ +
+                                   ": renderpass[1] and renderpass[0] both write Buffer A (output "
+                                   "id 257)");
+}
+
+TEST_F(SceneJson, ASecondImagePassIsAnError) {
+  auto s = load(pass("image", "Image", 0) + "," + pass("image", "Image 2", 0));
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.error().message,
+            path_ + ": renderpass[1]: a second image pass (renderpass[0] is the first)");
+}
+
+}  // namespace
+}  // namespace toyrun
