@@ -88,9 +88,31 @@ Result<RenderSpec> resolve_spec(const std::string& shader, const SceneFlags& fla
   return spec;
 }
 
-Result<OpenedSpec> open_spec(const RenderSpec& spec) {
+void add_opt_flag(CLI::App& cmd, std::string& value, const char* what_auto_does) {
+  cmd.add_option("--opt", value,
+                 std::string("How the driver compiles: auto (") + what_auto_does +
+                     "), full, fast (GALLIVM_PERF=nopt), nounroll (docs/compile-time.md)")
+      ->capture_default_str();
+}
+
+Result<CompileDecision> plan_opt(const std::string& value, const Workload& workload,
+                                 const std::vector<const Scene*>& scenes, bool quiet) {
+  auto request = from_flag(parse_opt_request(value), "--opt");
+  if (!request) return std::move(request).error();
+  CompileDecision d = plan_compile(*request, workload, scenes);
+  if (!quiet && (d.mode.no_unroll || d.mode.llvm != LlvmOpt::kFull)) {
+    std::fprintf(stderr, "compile mode %s: %s\n", to_string(d.mode).c_str(), d.reason.c_str());
+  }
+  return d;
+}
+
+Result<OpenedSpec> open_spec(const RenderSpec& spec, const std::string& opt,
+                             const Workload& workload, bool quiet) {
   auto scene = load_scene(spec.shader, spec.scene);
   if (!scene) return std::move(scene).error();
+  auto decision = plan_opt(opt, workload, {&*scene}, quiet);
+  if (!decision) return std::move(decision).error();
+  scene->no_unroll = scene->no_unroll || decision->mode.no_unroll;
   auto session = Session::open(spec.context);
   if (!session) return std::move(session).error();
   return OpenedSpec{std::move(scene).value(), std::move(session).value()};

@@ -39,12 +39,21 @@ Result<T> from_flag(Result<T> result, const std::string& flag) {
 // keep their defaults for the subcommand to set.
 Result<RenderSpec> resolve_spec(const std::string& shader, const SceneFlags& flags);
 
+// --opt of bench, test and view (render's own is in render_once): how the driver compiles.
+void add_opt_flag(CLI::App& cmd, std::string& value, const char* what_auto_does);
+// An --opt value resolved for a workload before the first context (plan_compile); errors name
+// the flag. Prints the decision on stderr unless `quiet`.
+Result<CompileDecision> plan_opt(const std::string& value, const Workload& workload,
+                                 const std::vector<const Scene*>& scenes, bool quiet);
+
 // A spec's scene loaded (first: a missing file costs no GL start-up) and a session to render it.
+// With `opt`, the compile is planned for `workload` between the two (Scene::no_unroll set).
 struct OpenedSpec {
   Scene scene;
   Session session;
 };
-Result<OpenedSpec> open_spec(const RenderSpec& spec);
+Result<OpenedSpec> open_spec(const RenderSpec& spec, const std::string& opt = "full",
+                             const Workload& workload = {}, bool quiet = true);
 
 nlohmann::json to_json(const Diagnostic& d);
 nlohmann::json to_json(const std::vector<Diagnostic>& ds);

@@ -13,6 +13,7 @@ namespace {
 
 struct BenchFlags {
   std::string shader, sizes, supersample = "1", reference, reference_image, metric = "rmse", out;
+  std::string opt = "auto";
   std::vector<std::string> sweeps;
   SceneFlags scene;
   int reference_supersample = 1;
@@ -89,6 +90,10 @@ void print_table(const BenchResult& r) {
                 p.frame_ms.p90, p.error.rmse, p.error.max_abs, p.error.ssim,
                 p.error.fraction_over * 100, p.pareto ? "pareto" : "", nf.c_str());
   }
+  if (r.frames_simulated > 0) {
+    std::printf("(%lld frames run before the frame measured: the buffers read their last frame)\n",
+                static_cast<long long>(r.frames_simulated));
+  }
 }
 
 int run(const BenchFlags& f) {
@@ -107,7 +112,12 @@ int run(const BenchFlags& f) {
       std::fflush(stderr);
     };
   }
-  auto opened = open_spec(options->spec);
+  Workload workload;
+  workload.command = Command::kBench;
+  workload.frames = options->warmup_frames + options->max_repeats;
+  workload.pixels =
+      static_cast<double>(options->sizes.front().first) * options->sizes.front().second;
+  auto opened = open_spec(options->spec, f.opt, workload, f.json);
   if (!opened) return report_error(opened.error(), f.json);
   auto result = run_bench(opened->session, opened->scene, *options, progress);
   if (!result) return report_error(result.error(), f.json);
@@ -162,6 +172,7 @@ void register_bench(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--max-repeats", f->o.max_repeats, "At most this many timed frames")
       ->capture_default_str();
+  add_opt_flag(*cmd, f->opt, "Mesa's default: bench times the code users get");
   cmd->add_option("--timeout", f->timeout, "Seconds a frame may take (0: no limit)")
       ->capture_default_str();
   cmd->add_option("--out", f->out, "Write PREFIX.csv, PREFIX.json and PREFIX.svg");

@@ -73,6 +73,10 @@ void print_report(const StressReport& r) {
                   row.note.empty() ? "" : "  # ", row.note.c_str());
     }
   }
+  if (r.frames_simulated > 0) {
+    std::printf("(%lld frames run before the frames checked: the buffers read their last frame)\n",
+                static_cast<long long>(r.frames_simulated));
+  }
   std::printf("overall: %s\n", to_string(r.overall()));
 }
 
@@ -157,6 +161,11 @@ void register_stress(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--large-factor", t.large_factor, "The large render is size x this (capped)")
       ->capture_default_str();
+  cmd->add_option("--max-simulated-frames", f->o.max_simulated_frames,
+                  "Buffers reading their last frame: frame N runs frames 0..N-1 first; at most "
+                  "this many (larger iTimes are left out of the time check)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, kMaxSimulatedFrames));
   cmd->add_option("--timeout", f->timeout, "Seconds a frame may take (0: no limit)")
       ->capture_default_str();
   cmd->add_option("--out", f->out, "Folder for report.json and one heatmap PNG per check");

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <memory>
 #include <mutex>
+#include <set>
 
 #include "cli_common.hpp"
 #include "toyrun/harness/golden.hpp"
@@ -17,6 +18,7 @@ struct TestFlags {
   std::vector<std::string> filters, cases;
   std::optional<double> timeout;
   std::string shard, artifacts = "artifacts/golden", json, junit, require_renderer;
+  std::string opt = "auto";
   bool update = false, list = false, quiet = false;
 };
 
@@ -25,6 +27,32 @@ struct PartialRun {
   SuiteReport report;  // the cases finished so far
   std::string running, running_backend;
 };
+
+// --opt for the selected cases: one LLVM level for the process, so the heaviest shader decides
+// (auto reads every distinct shader of the selection; a light suite stays on Mesa's default).
+Status plan_cases_compile(const TestFlags& f, std::vector<GoldenCase>& cases) {
+  std::vector<Scene> scenes;
+  std::set<std::string> seen;
+  if (f.opt == "auto") {
+    for (const GoldenCase& c : cases) {
+      std::string key = c.spec.shader;
+      for (const std::string& d : c.define_flags) key += "|" + d;
+      if (!c.error.empty() || !seen.insert(key).second) continue;
+      if (auto scene = load_scene(c.spec.shader, c.spec.scene)) scenes.push_back(*scene);
+    }
+  }
+  std::vector<const Scene*> ptrs;
+  for (const Scene& s : scenes) ptrs.push_back(&s);
+  Workload workload;
+  workload.command = Command::kTest;
+  workload.exact_pixels = true;  // goldens: only nopt leaves every pixel as it is
+  auto decision = plan_opt(f.opt, workload, ptrs, f.quiet);
+  if (!decision) return std::move(decision).error();
+  if (decision->mode.no_unroll) {
+    for (GoldenCase& c : cases) c.spec.scene.no_unroll = true;
+  }
+  return {};
+}
 
 // Writes the --json and --junit files; 0 or the exit code of a write error.
 int write_reports(const SuiteReport& run, const TestFlags& f) {
@@ -87,6 +115,7 @@ int run(const TestFlags& f) {
     std::cerr << "toyrun: no case matches the selection\n";
     return static_cast<int>(ExitCode::kUsage);
   }
+  if (Status s = plan_cases_compile(f, cases); !s) return report_error(s.error(), false);
   SuiteOptions options;
   options.update = f.update;
   options.artifacts_dir = f.artifacts;
@@ -156,6 +185,9 @@ void register_test(CLI::App& app, int& exit_code) {
   cmd->add_option("--timeout", flags->timeout,
                   "Seconds each case's frame may take, instead of the manifests' (0: no limit)")
       ->check(CLI::NonNegativeNumber);
+  add_opt_flag(*cmd, flags->opt,
+               "a heavy shader in the selection makes the process use LLVM's fast mode, whose "
+               "pixels are Mesa's default's");
   cmd->add_flag("-q,--quiet", flags->quiet, "Print only cases that did not pass");
   cmd->callback([flags, &exit_code] { exit_code = run(*flags); });
 }

@@ -17,6 +17,7 @@ struct ViewFlags {
   SceneFlags scene;
   viewer::ViewerOptions options;
   bool no_vsync = false;
+  std::string opt = "auto";
 };
 
 int run(ViewFlags& f) {
@@ -35,6 +36,20 @@ int run(ViewFlags& f) {
   viewer::ViewerOptions o = f.options;
   o.shader = f.shader;
   o.scene = *scene;
+  {
+    // The compile plan of the first load (a reload keeps it): a heavy shader starts with loops
+    // that do not unroll, so the first picture comes in seconds.
+    auto loaded = load_scene(f.shader, *scene);
+    std::vector<const Scene*> scenes;
+    if (loaded) scenes.push_back(&*loaded);
+    Workload workload;
+    workload.command = Command::kView;
+    workload.frames = kUnboundedFrames;
+    workload.pixels = static_cast<double>(size->first) * size->second * o.scale * o.scale;
+    auto decision = plan_opt(f.opt, workload, scenes, false);
+    if (!decision) return report_error(decision.error(), false);
+    o.scene.no_unroll = o.scene.no_unroll || decision->mode.no_unroll;
+  }
   o.width = size->first;
   o.height = size->second;
   o.prefer_es = *backend == Backend::kEgl;
@@ -55,6 +70,7 @@ void register_view(CLI::App& app, int& exit_code) {
   cmd->footer(viewer::controls_help());
   cmd->add_option("shader", flags->shader, "Shadertoy-style shader (mainImage)")->required();
   add_scene_flags(*cmd, flags->scene);
+  add_opt_flag(*cmd, flags->opt, "a heavy shader starts with loops that do not unroll");
   viewer::ViewerOptions& o = flags->options;
   cmd->add_option("--scale", o.scale, "Resolution scale: the render target is the window x S")
       ->capture_default_str();

@@ -113,3 +113,50 @@ TEST(BenchCli, UsageErrors) {
 
 }  // namespace
 }  // namespace toyrun::testing
+
+namespace toyrun::testing {
+namespace {
+
+// Buffer A adds 1/255 to itself each frame, so frame N shows (N + 1)/255: exactly N + 1 in 8 bits.
+constexpr const char* kAccumulate = R"({"Shader": {"renderpass": [
+  {"type": "buffer", "code": "void mainImage(out vec4 c, in vec2 f) { c = texelFetch(iChannel0, ivec2(f), 0) + 1.0 / 255.0; }",
+   "inputs": [{"channel": 0, "ctype": "buffer", "id": 257}], "outputs": [{"id": 257}]},
+  {"type": "image", "code": "void mainImage(out vec4 c, in vec2 f) { c = vec4(texelFetch(iChannel0, ivec2(f), 0).rgb, 1.0); }",
+   "inputs": [{"channel": 0, "ctype": "buffer", "id": 257}], "outputs": []}]}})";
+
+// bench of a feedback scene at iTime 0.5 measures frame 30, what frames 0..30 leave: the image
+// it compares is the one `render --frame 30` writes (31/255), not the state after the timed
+// draws.
+TEST(BenchCli, AFeedbackSceneIsMeasuredAtItsFrame) {
+  TempDir tmp;
+  tmp.write("acc.json", kAccumulate);
+  CommandResult ref = run_toyrun("render acc.json --size 8x8 --frame 30 -o ref.png", tmp.path());
+  ASSERT_EQ(ref.exit_code, 0) << ref.err;
+  CommandResult r = run_toyrun(
+      std::string("bench acc.json --size 8x8 --time 0.5 --reference-image ref.png --json") + kFast,
+      tmp.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto j = parse_json(r);
+  ASSERT_EQ(j["points"].size(), 1u) << j.dump();
+  EXPECT_EQ(j["points"][0]["error"]["max_abs"], 0.0) << j.dump();
+  EXPECT_GE(j["frames_simulated"].get<int>(), 30) << j.dump();
+}
+
+TEST(BenchCli, OptIsAFlagWithItsVocabulary) {
+  TempDir tmp;
+  tmp.write("acc.json", kAccumulate);
+  CommandResult bad = run_toyrun(
+      std::string("bench acc.json --size 8x8 --reference-supersample 2 --opt o3") + kFast,
+      tmp.path());
+  EXPECT_EQ(bad.exit_code, 2) << bad.err;
+  EXPECT_NE(bad.err.find("--opt"), std::string::npos) << bad.err;
+  CommandResult nounroll = run_toyrun(
+      std::string("bench acc.json --size 8x8 --reference-supersample 2 --opt nounroll") + kFast,
+      tmp.path());
+  EXPECT_EQ(nounroll.exit_code, 0) << nounroll.err;
+  EXPECT_NE(nounroll.err.find("compile mode nounroll: --opt nounroll"), std::string::npos)
+      << nounroll.err;
+}
+
+}  // namespace
+}  // namespace toyrun::testing

@@ -120,3 +120,36 @@ TEST(StressCli, KnobSweepsFindTheCourseKnobs) {
 
 }  // namespace
 }  // namespace toyrun::testing
+
+namespace toyrun::testing {
+namespace {
+
+// stress of a feedback scene renders each frame after the frames before it; an iTime whose frame
+// is past --max-simulated-frames is left out of the time check, and said so.
+TEST(StressCli, AFeedbackSceneRunsTheFramesBeforeEachCheckedFrame) {
+  TempDir tmp;
+  tmp.write("acc.json", R"({"Shader": {"renderpass": [
+    {"type": "buffer", "code": "void mainImage(out vec4 c, in vec2 f) { c = texelFetch(iChannel0, ivec2(f), 0) + 1.0 / 255.0; }",
+     "inputs": [{"channel": 0, "ctype": "buffer", "id": 257}], "outputs": [{"id": 257}]},
+    {"type": "image", "code": "void mainImage(out vec4 c, in vec2 f) { c = vec4(texelFetch(iChannel0, ivec2(f), 0).rgb, 1.0); }",
+     "inputs": [{"channel": 0, "ctype": "buffer", "id": 257}], "outputs": []}]}})");
+  CommandResult r = run_toyrun(
+      "stress acc.json --size 8x8 --time 0.5 --times 0,1,1000 --no-knobs --max-simulated-frames "
+      "600 --json",
+      tmp.path());
+  auto j = parse_json(r);
+  EXPECT_GT(j["frames_simulated"].get<int>(), 60) << r.out;
+  bool skipped = false;
+  for (const auto& c : j["checks"]) {
+    if (c["name"] != "time") continue;
+    for (const auto& row : c["rows"]) {
+      skipped |= row["label"] == "skipped" &&
+                 row["note"].get<std::string>().find("iTime 1000:") != std::string::npos;
+      EXPECT_NE(row["label"], "iTime=1000") << "frame 60000 is past the cap";
+    }
+  }
+  EXPECT_TRUE(skipped) << r.out;
+}
+
+}  // namespace
+}  // namespace toyrun::testing

@@ -16,12 +16,24 @@ struct BenchState {
   Renderer& renderer;
   Scene scene;  // the base scene; defines replaced per configuration
   FrameInput input;
-  double timeout_s;
+  const RenderSpec& spec;
+  int64_t frames_simulated = 0;
 };
+
+// Frame N of a scene whose buffers read their last frame is what frames 0..N-1 leave: from
+// cleared buffers, run them (nothing for other scenes).
+Status warm_up(BenchState& s) {
+  if (!s.renderer.usage().feedback || first_frame(s.spec) <= 0) return {};
+  if (Status st = s.renderer.reset_buffers(); !st) return st;
+  auto n = simulate_frames_before(s.renderer, s.spec);
+  if (!n) return std::move(n).error();
+  s.frames_simulated += *n;
+  return {};
+}
 
 Result<CompileReport> load_config(BenchState& s, const BenchConfig& c) {
   s.scene.defines = c.defines;
-  return s.renderer.load(s.scene);
+  return s.renderer.load(s.scene, s.spec.timeout_s);
 }
 
 // One frame of the loaded program at the configuration's render size, read back and
@@ -29,7 +41,8 @@ Result<CompileReport> load_config(BenchState& s, const BenchConfig& c) {
 Result<Image> render_frame(BenchState& s, const BenchConfig& c, bool float_target) {
   TargetOptions t{c.width * c.supersample, c.height * c.supersample, float_target};
   if (Status st = s.renderer.set_target(t); !st) return std::move(st).error();
-  if (Status st = s.renderer.draw(s.input, s.timeout_s); !st) return std::move(st).error();
+  if (Status st = warm_up(s); !st) return std::move(st).error();
+  if (Status st = s.renderer.draw(s.input, s.spec.timeout_s); !st) return std::move(st).error();
   auto img = s.renderer.read_pixels(float_target ? PixelFormat::kRGBA32F : PixelFormat::kRGBA8);
   if (!img) return img;
   return box_downsample(*img, c.supersample);
@@ -43,10 +56,13 @@ struct Timed {
 Result<Timed> time_frames(BenchState& s, const BenchConfig& c, const BenchOptions& o) {
   TargetOptions t{c.width * c.supersample, c.height * c.supersample, false};
   if (Status st = s.renderer.set_target(t); !st) return std::move(st).error();
+  // A feedback scene's timed frames run on from frame N's state (each draw is one more frame of
+  // the simulation, as on the site); the image compared is rendered afresh after.
+  if (Status st = warm_up(s); !st) return std::move(st).error();
   Timed timed;
   for (int i = 0; i < o.warmup_frames; ++i) {
     auto t0 = Clock::now();
-    if (Status st = s.renderer.draw(s.input, s.timeout_s); !st) return std::move(st).error();
+    if (Status st = s.renderer.draw(s.input, s.spec.timeout_s); !st) return std::move(st).error();
     if (i == 0) timed.first_ms = ms_since(t0);
   }
   std::vector<double>& samples = timed.samples;
@@ -55,7 +71,7 @@ Result<Timed> time_frames(BenchState& s, const BenchConfig& c, const BenchOption
       static_cast<int>(samples.size()) < o.min_repeats ||
       (ms_since(start) < o.budget_s * 1000.0 && static_cast<int>(samples.size()) < o.max_repeats)) {
     auto t0 = Clock::now();
-    if (Status st = s.renderer.draw(s.input, s.timeout_s); !st) return std::move(st).error();
+    if (Status st = s.renderer.draw(s.input, s.spec.timeout_s); !st) return std::move(st).error();
     samples.push_back(ms_since(t0));
   }
   if (o.warmup_frames == 0) timed.first_ms = samples.front();
@@ -141,10 +157,7 @@ Result<BenchResult> run_bench(Session& session, const Scene& scene, const BenchO
   result.warnings = scene.warnings;
   for (const SweepAxis& a : o.sweeps) result.axes.push_back(a.name);
 
-  BenchState s{renderer, scene, {}, o.spec.timeout_s};
-  s.input.timing = fixed_timestep(std::nullopt, o.spec.time.value_or(0.0), 60.0);
-  s.input.date = kDefaultOfflineDate;
-  s.input.date.seconds += static_cast<float>(o.spec.time.value_or(0.0));
+  BenchState s{renderer, scene, frame_input(o.spec, std::nullopt), o.spec};
 
   // The reference, per output size.
   std::map<std::pair<int, int>, Image> references;
@@ -201,9 +214,12 @@ Result<BenchResult> run_bench(Session& session, const Scene& scene, const BenchO
     if (!samples) return std::move(samples).error();
     p.first_frame_ms = samples->first_ms;
     p.frame_ms = summarize_times(std::move(samples->samples));
-    auto img = s.renderer.read_pixels(PixelFormat::kRGBA8);
+    // The timed draws ran a feedback scene on past its frame: render that frame again.
+    auto img = renderer.usage().feedback ? render_frame(s, p.config, false)
+                                         : s.renderer.read_pixels(PixelFormat::kRGBA8);
     if (!img) return std::move(img).error();
-    Image out = box_downsample(*img, p.config.supersample);
+    Image out = renderer.usage().feedback ? std::move(img).value()
+                                          : box_downsample(*img, p.config.supersample);
     const Image& ref = references.count({p.config.width, p.config.height})
                            ? references[{p.config.width, p.config.height}]
                            : references.begin()->second;
@@ -225,6 +241,7 @@ Result<BenchResult> run_bench(Session& session, const Scene& scene, const BenchO
     if (progress.done) progress.done(i, n, result.points.back());
   }
   mark_pareto(result.points, o.metric);
+  result.frames_simulated = s.frames_simulated;
   return result;
 }
 

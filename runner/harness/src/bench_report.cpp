@@ -96,6 +96,7 @@ std::string bench_json(const BenchResult& r) {
                       {"reference_frame_ms", r.reference_frame_ms},
                       {"metric", to_string(r.metric)},
                       {"threshold", r.threshold},
+                      {"frames_simulated", r.frames_simulated},
                       {"points", points}};
   return j.dump(2) + "\n";
 }

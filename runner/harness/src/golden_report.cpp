@@ -40,12 +40,13 @@ std::string summary_table(const SuiteReport& report) {
   for (const CaseReport& c : report.cases) name_width = std::max(name_width, c.name.size());
   std::string out;
   char buf[512];
-  std::snprintf(buf, sizeof buf, "%-*s  %-7s  %9s  %s\n", static_cast<int>(name_width), "case",
-                "result", "time", "worst metric");
+  std::snprintf(buf, sizeof buf, "%-*s  %-7s  %9s  %9s  %9s  %s\n", static_cast<int>(name_width),
+                "case", "result", "time", "compile", "draw", "worst metric");
   out += buf;
   for (const CaseReport& c : report.cases) {
-    std::snprintf(buf, sizeof buf, "%-*s  %-7s  %6.0f ms  %s%s\n", static_cast<int>(name_width),
-                  c.name.c_str(), to_string(c.result), c.time_ms, worst_text(c).c_str(),
+    std::snprintf(buf, sizeof buf, "%-*s  %-7s  %6.0f ms  %6.0f ms  %6.0f ms  %s%s\n",
+                  static_cast<int>(name_width), c.name.c_str(), to_string(c.result), c.time_ms,
+                  c.compile_ms, c.draw_ms, worst_text(c).c_str(),
                   c.reused ? " (render reused)" : "");
     out += buf;
   }
@@ -72,10 +73,21 @@ std::string report_json(const SuiteReport& report) {
                         {"ok", o.ok},
                         {"budget_used", number(o.budget_used())}});
     }
-    json j = {{"name", c.name},       {"result", to_string(c.result)}, {"manifest", c.manifest},
-              {"golden", c.golden},   {"backend", c.backend},          {"renderer", c.renderer},
-              {"time_ms", c.time_ms}, {"reused_render", c.reused},     {"messages", c.messages},
-              {"checks", checks},     {"artifacts", c.artifacts}};
+    json j = {{"name", c.name},
+              {"result", to_string(c.result)},
+              {"manifest", c.manifest},
+              {"golden", c.golden},
+              {"backend", c.backend},
+              {"renderer", c.renderer},
+              {"time_ms", c.time_ms},
+              {"reused_render", c.reused},
+              {"messages", c.messages},
+              {"checks", checks},
+              {"artifacts", c.artifacts},
+              {"compile_ms", c.compile_ms},
+              {"draw_ms", c.draw_ms},
+              {"simulate_ms", c.simulate_ms},
+              {"frames_simulated", c.frames_simulated}};
     if (c.comparison) {
       const Comparison& m = *c.comparison;
       j["metrics"] = {{"max_abs", number(m.max_abs)},

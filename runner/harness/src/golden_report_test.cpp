@@ -70,5 +70,24 @@ TEST(GoldenReport, SummaryListsEveryCase) {
   EXPECT_NE(table.find("3 cases: 1 passed, 1 failed, 1 errors"), std::string::npos) << table;
 }
 
+// Where a case's time went is in the table and the JSON: compile (0 for a cached program) and
+// the frame's draw, which holds llvmpipe's code generation for a new program.
+TEST(GoldenReport, CompileAndDrawTimesAreReported) {
+  SuiteReport r = sample();
+  r.cases[0].time_ms = 400;
+  r.cases[0].compile_ms = 12;
+  r.cases[0].draw_ms = 340;
+  r.cases[0].frames_simulated = 59;
+  const std::string table = summary_table(r);
+  EXPECT_NE(table.find("a/8x8/t0/egl     pass        400 ms      12 ms     340 ms"),
+            std::string::npos)
+      << table;
+  auto j = nlohmann::json::parse(report_json(r));
+  const auto& c = j["cases"][0];
+  EXPECT_EQ(c["compile_ms"], 12.0);
+  EXPECT_EQ(c["draw_ms"], 340.0);
+  EXPECT_EQ(c["frames_simulated"], 59);
+}
+
 }  // namespace
 }  // namespace toyrun

@@ -143,11 +143,12 @@ class SuiteRunner {
       error(r, scene.error().format());
       return std::nullopt;
     }
-    auto report = renderer.load(*scene);
+    auto report = renderer.load(*scene, c.spec.timeout_s);
     if (!report) {
       error(r, report.error().format());
       return std::nullopt;
     }
+    r.compile_ms = report->compile_ms;
     const std::string key = render_key(c, report->usage);
     if (auto it = images_.find(key); it != images_.end()) {
       r.reused = true;
@@ -162,14 +163,20 @@ class SuiteRunner {
       }
     }
     // Frame N of a scene with feedback is what frames 0..N give, as on the site.
-    if (auto simulated = simulate_frames_before(renderer, c.spec); !simulated) {
+    const auto t_sim = Clock::now();
+    auto simulated = simulate_frames_before(renderer, c.spec);
+    if (!simulated) {
       error(r, simulated.error().format());
       return std::nullopt;
     }
+    r.frames_simulated = *simulated;
+    r.simulate_ms = ms_since(t_sim);
+    const auto t_draw = Clock::now();
     if (Status s = renderer.draw(frame_input(c.spec, std::nullopt), c.spec.timeout_s); !s) {
       error(r, s.error().format());
       return std::nullopt;
     }
+    r.draw_ms = ms_since(t_draw);
     auto pixels = renderer.read_pixels(c.spec.target.float_target ? PixelFormat::kRGBA32F
                                                                   : PixelFormat::kRGBA8);
     if (!pixels) {

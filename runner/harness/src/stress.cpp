@@ -21,13 +21,33 @@ FrameInput input_at(double time) {
 
 Status load(Ctx& ctx, const std::vector<Define>& defines) {
   ctx.scene.defines = defines;
-  auto report = ctx.renderer.load(ctx.scene);  // programs are cached by source
+  auto report =
+      ctx.renderer.load(ctx.scene, ctx.options.spec.timeout_s);  // programs are cached by source
   if (!report) return std::move(report).error();
   return {};
 }
 
+// Frame N of a scene whose buffers read their last frame is what frames 0..N-1 leave in them
+// (render_spec.hpp): each render of one starts from cleared buffers and runs those frames first.
 Result<Image> render(Ctx& ctx, int width, int height, const FrameInput& input) {
   if (Status s = ctx.renderer.set_target({width, height, true}); !s) return std::move(s).error();
+  if (ctx.renderer.usage().feedback && input.timing.frame > 0) {
+    if (input.timing.frame > ctx.options.max_simulated_frames) {
+      return make_error(ErrorKind::kUsage,
+                        "frame " + std::to_string(input.timing.frame) +
+                            " of a scene whose buffers read their last frame needs every frame "
+                            "before it drawn; stress runs at most " +
+                            std::to_string(ctx.options.max_simulated_frames));
+    }
+    if (Status s = ctx.renderer.reset_buffers(); !s) return std::move(s).error();
+    RenderSpec spec = ctx.options.spec;
+    spec.frames.reset();
+    spec.frame = input.timing.frame;
+    spec.time = input.timing.time;
+    auto simulated = simulate_frames_before(ctx.renderer, spec);
+    if (!simulated) return std::move(simulated).error();
+    ctx.frames_simulated += *simulated;
+  }
   if (Status s = ctx.renderer.draw(input, ctx.options.spec.timeout_s); !s)
     return std::move(s).error();
   return ctx.renderer.read_pixels(PixelFormat::kRGBA32F);
@@ -114,12 +134,33 @@ Result<StressCheck> check_time(Ctx& ctx) {
   c.name = "time";
   const double dt = 1.0 / 60.0;
   bool animated = ctx.renderer.usage().animated();
+  // A feedback scene's frame at iTime t needs t * 60 frames run before it: times past the cap
+  // are left out, and said so.
+  std::vector<double> times;
+  std::string skipped;
+  for (double time : o.times) {
+    if (!ctx.renderer.usage().feedback ||
+        input_at(time + dt).timing.frame <= o.max_simulated_frames) {
+      times.push_back(time);
+    } else {
+      skipped += (skipped.empty() ? "" : ", ") + fmt("%g", time);
+    }
+  }
+  if (!skipped.empty()) {
+    c.rows.push_back({"skipped",
+                      {},
+                      "iTime " + skipped +
+                          ": the buffers read their last frame, and reaching it "
+                          "would need more than " +
+                          std::to_string(o.max_simulated_frames) +
+                          " frames (--max-simulated-frames)"});
+  }
   auto first = render(ctx, o.spec.target.width, o.spec.target.height,
-                      input_at(o.times.empty() ? 0 : o.times[0]));
+                      input_at(times.empty() ? 0 : times[0]));
   if (!first) return std::move(first).error();
   if (!animated) {
     double worst = -1;
-    for (double time : o.times) {
+    for (double time : times) {
       auto img = render(ctx, o.spec.target.width, o.spec.target.height, input_at(time));
       if (!img) return std::move(img).error();
       auto cmp = compare_images(*img, *first);
@@ -137,14 +178,14 @@ Result<StressCheck> check_time(Ctx& ctx) {
     c.figures = {{"max_abs", worst}};
     c.summary = c.verdict == Verdict::kPass
                     ? "static shader: identical output at every iTime tested (up to " +
-                          fmt("%g", o.times.empty() ? 0 : o.times.back()) + " s)"
+                          fmt("%g", times.empty() ? 0 : times.back()) + " s)"
                     : "static shader changes with iTime: max |f(t) - f(0)| = " + fmt("%.4g", worst);
     return c;
   }
   // Animated: how many pixels change over one 1/60 s step, relative to the change at t = 0.
   double base_changed = -1, worst_ratio = 2;
   std::string first_loss;
-  for (double time : o.times) {
+  for (double time : times) {
     auto a = render(ctx, o.spec.target.width, o.spec.target.height, input_at(time));
     if (!a) return std::move(a).error();
     auto b = render(ctx, o.spec.target.width, o.spec.target.height, input_at(time + dt));
@@ -235,7 +276,7 @@ Result<StressReport> run_stress(Session& session, const Scene& scene, const Stre
     return make_error(ErrorKind::kUsage, "stress: the size must be at least 1x1");
   }
   Renderer& renderer = session.renderer();
-  auto loaded = renderer.load(scene);
+  auto loaded = renderer.load(scene, o.spec.timeout_s);
   if (!loaded) return std::move(loaded).error();
 
   StressReport report;
@@ -299,6 +340,7 @@ Result<StressReport> run_stress(Session& session, const Scene& scene, const Stre
   auto res = check_resolution(ctx);
   if (!res) return std::move(res).error();
   report.checks.push_back(std::move(res).value());
+  report.frames_simulated = ctx.frames_simulated;
   return report;
 }
 

@@ -12,6 +12,7 @@ struct Ctx {
   Scene scene;       // defines replaced by the knob sweeps
   FrameInput input;  // the base frame (options.time)
   Image base;        // RGBA32F at the base size and input
+  int64_t frames_simulated = 0;  // run before the frames asked for (feedback scenes)
 };
 
 FrameInput input_at(double time);

@@ -66,6 +66,7 @@ std::string stress_json(const StressReport& r, const std::string& heatmap_dir) {
                         {"backend", r.device.backend},
                         {"max_size", {r.device.max_width, r.device.max_height}}}},
                       {"usage", usage},
+                      {"frames_simulated", r.frames_simulated},
                       {"checks", checks}};
   return j.dump(2) + "\n";
 }

@@ -69,6 +69,9 @@ struct BenchResult {
   double threshold = 1.0 / 255.0;
   std::pair<int, int> size{0, 0};    // the first output size (for titles)
   std::vector<Diagnostic> warnings;  // the scene's and the first compile's
+  // Frames run before the frame measured, over all configurations: a scene whose buffers read
+  // their last frame draws frame N after frames 0..N-1 (render_spec.hpp).
+  int64_t frames_simulated = 0;
 };
 
 // Called before each configuration is measured (index, count, label) and after (with the point).

@@ -31,6 +31,11 @@ struct CaseReport {
   std::vector<std::string> artifacts;    // files written for a failure
   bool reused = false;  // the image of an earlier case was reused (the shader is not animated)
   double time_ms = 0;
+  // Where a render's time went: GL compile + link (0 when the program was cached by an earlier
+  // case), the frames run before a feedback scene's frame, and the frame's draw (llvmpipe
+  // generates the shader's code inside the first draw of a new program).
+  double compile_ms = 0, simulate_ms = 0, draw_ms = 0;
+  int frames_simulated = 0;
 
   // The check that used most of its tolerance (the failed one first); nullptr without checks.
   const CheckOutcome* worst() const;

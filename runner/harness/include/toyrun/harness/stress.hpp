@@ -55,6 +55,9 @@ struct StressOptions {
   std::vector<SweepAxis> sweeps;  // user sweeps, coarse to fine; empty: found from the knobs
   bool auto_knobs = true;
   std::vector<double> times{0, 1e2, 1e4, 1e5, 1e6, 16777216.0};
+  // A scene whose buffers read their last frame renders frame N after running frames 0..N-1;
+  // frames (and `time` check iTimes) past this are left out: 6000 is iTime 100 s at 60 fps.
+  int max_simulated_frames = 6000;
 
   static RenderSpec default_spec() {
     RenderSpec s;
@@ -87,6 +90,7 @@ struct StressReport {
   int width = 0, height = 0;
   std::vector<StressCheck> checks;
   std::vector<Diagnostic> warnings;
+  int64_t frames_simulated = 0;  // frames run before the ones checked (feedback scenes)
   Verdict overall() const;  // the worst verdict
 };
 
