@@ -7,6 +7,7 @@
 #include <iostream>
 #include <mutex>
 
+#include "toyrun/strict_number.hpp"
 #include "toyrun/watchdog.hpp"
 #include "toyrun/webgl_semantics.hpp"
 
@@ -65,6 +66,32 @@ void install_timeout_exit() {
     std::fflush(nullptr);
     _exit(static_cast<int>(ExitCode::kTimeout));
   });
+}
+
+CLI::Validator real_in(double min, double max) {
+  return CLI::Validator(
+      [min, max](std::string& text) {
+        auto v = parse_real(text, min, max);
+        return v ? std::string() : v.error().message;
+      },
+      "NUMBER " + describe_range(min, max));
+}
+
+CLI::Validator integer_in(int64_t min, int64_t max) {
+  return CLI::Validator(
+      [min, max](std::string& text) {
+        auto v = parse_integer(text, min, max);
+        return v ? std::string() : v.error().message;
+      },
+      "INTEGER " + describe_range(min, max));
+}
+
+CLI::Validator not_empty(const std::string& expected) {
+  return CLI::Validator(
+      [expected](std::string& text) {
+        return text.empty() ? "empty value (expected " + expected + ")" : std::string();
+      },
+      "");
 }
 
 Error flag_error(Error error, const std::string& flag) {

@@ -26,6 +26,14 @@ struct SceneFlags {
 void add_scene_flags(CLI::App& app, SceneFlags& flags, bool with_size = true);
 Result<SceneOptions> resolve_scene_options(const SceneFlags& flags);
 
+// Strict checks for a flag's value (toyrun/strict_number.hpp): CLI11 alone takes "nan", "inf"
+// and "1e-300" as doubles and wraps large integers. A bad value is a usage error (exit 2),
+// printed by main as "toyrun: --fps: '0': expected a number from 0.001 to 10000".
+CLI::Validator real_in(double min, double max);
+CLI::Validator integer_in(int64_t min, int64_t max);
+// An empty string given explicitly (--mouse "") is an error, not "flag not given".
+CLI::Validator not_empty(const std::string& expected);
+
 // A core error names the value; the front end adds the flag it came from:
 // "9x: expected WxH" -> "--size 9x: expected WxH".
 Error flag_error(Error error, const std::string& flag);

@@ -144,6 +144,7 @@ void register_bench(CLI::App& app, int& exit_code) {
                   "The reference configuration: NAME=VALUE,... over the base defines");
   cmd->add_option("--reference-supersample", f->reference_supersample,
                   "Supersampling factor of the reference configuration")
+      ->check(integer_in(1, 16))
       ->capture_default_str();
   cmd->add_option("--reference-image", f->reference_image, "A reference image instead");
   cmd->add_option("--metric", f->metric,
@@ -152,17 +153,25 @@ void register_bench(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--threshold", f->o.threshold,
                   "A pixel counts in fraction_over when a channel differs by more")
+      ->check(real_in(0, 1e30))
       ->capture_default_str();
-  cmd->add_option("--time", f->time, "iTime of the benchmarked frame")->capture_default_str();
+  cmd->add_option("--time", f->time, "iTime of the benchmarked frame")
+      ->check(real_in(0, kMaxTimeSeconds))
+      ->capture_default_str();
   cmd->add_option("--warmup", f->o.warmup_frames, "Untimed frames per configuration")
+      ->check(integer_in(0, 1000000))
       ->capture_default_str();
   cmd->add_option("--budget", f->o.budget_s, "Seconds of timed frames per configuration")
+      ->check(real_in(0, kMaxTimeoutSeconds))
       ->capture_default_str();
   cmd->add_option("--min-repeats", f->o.min_repeats, "At least this many timed frames")
+      ->check(integer_in(1, 1000000))
       ->capture_default_str();
   cmd->add_option("--max-repeats", f->o.max_repeats, "At most this many timed frames")
+      ->check(integer_in(1, 1000000))
       ->capture_default_str();
   cmd->add_option("--timeout", f->timeout, "Seconds a frame may take (0: no limit)")
+      ->check(real_in(0, kMaxTimeoutSeconds))
       ->capture_default_str();
   cmd->add_option("--out", f->out, "Write PREFIX.csv, PREFIX.json and PREFIX.svg");
   cmd->add_flag("--json", f->json, "Print the full result as JSON");

@@ -150,11 +150,13 @@ void register_compare(CLI::App& app, int& exit_code) {
                   "ssim>=0.99, fraction_over@0.05<=0.001 (repeatable; exit 1 if one fails)");
   cmd->add_option("--threshold", flags->threshold,
                   "A pixel differs when a channel differs by more than this (fraction_over)")
+      ->check(real_in(0, 1e30))
       ->capture_default_str();
   cmd->add_flag("--alpha", flags->alpha, "Include alpha in max_abs, rmse and fraction_over");
   cmd->add_option("--heatmap", flags->heatmap, "Write a difference heatmap (PNG) here");
   cmd->add_option("--heatmap-scale", flags->heatmap_scale,
-                  "Difference shown as white (default: the largest difference)");
+                  "Difference shown as white (default: the largest difference)")
+      ->check(real_in(0, 1e30));
   cmd->add_flag("--json", flags->json, "Print the result as JSON");
   cmd->callback([flags, &exit_code] { exit_code = run(*flags); });
 }

@@ -125,17 +125,23 @@ void register_render(CLI::App& app, int& exit_code) {
                   "sequence takes a pattern such as f%04d.png")
       ->required();
   add_scene_flags(*cmd, flags->scene);
-  cmd->add_option("--time", flags->time, "iTime in seconds (default: frame / fps)");
-  cmd->add_option("--frame", flags->frame, "iFrame (default 0, or floor(time * fps))");
-  cmd->add_option("--frames", flags->frames, "Render a sequence: FIRST:LAST (inclusive)");
+  cmd->add_option("--time", flags->time, "iTime in seconds (default: frame / fps)")
+      ->check(real_in(0, kMaxTimeSeconds));
+  cmd->add_option("--frame", flags->frame, "iFrame (default 0, or floor(time * fps))")
+      ->check(integer_in(0, kMaxFrameIndex));
+  cmd->add_option("--frames", flags->frames, "Render a sequence: FIRST:LAST (inclusive)")
+      ->check(not_empty("FIRST:LAST"));
   cmd->add_option("--fps", flags->fps, "Frames per second of the fixed timestep")
+      ->check(real_in(kMinFps, kMaxFps))
       ->capture_default_str();
-  cmd->add_option("--mouse", flags->mouse, "iMouse as x,y,z,w in pixels, bottom-left origin");
-  cmd->add_option(
-      "--date", flags->date,
-      "iDate as YYYY-MM-DD[THH:MM:SS[.fff]] (default 2025-01-01, advancing with iTime)");
+  cmd->add_option("--mouse", flags->mouse, "iMouse as x,y,z,w in pixels, bottom-left origin")
+      ->check(not_empty("x,y or x,y,z,w"));
+  cmd->add_option("--date", flags->date,
+                  "iDate as YYYY-MM-DD[THH:MM:SS[.fff]] (default 2025-01-01, advancing with iTime)")
+      ->check(not_empty("YYYY-MM-DD[THH:MM:SS[.fff]]"));
   cmd->add_option("--timeout", flags->timeout,
                   "Seconds a frame may take before the render is stopped (0: no limit)")
+      ->check(real_in(0, kMaxTimeoutSeconds))
       ->capture_default_str();
   cmd->add_option("--opt", flags->opt,
                   "How the driver compiles: auto (estimate the shader's compile cost and, for a "

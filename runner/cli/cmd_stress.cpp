@@ -122,6 +122,7 @@ void register_stress(CLI::App& app, int& exit_code) {
                   "step and epsilon knobs");
   cmd->add_flag("--no-knobs", f->no_knobs, "Do not sweep the shader's knobs");
   cmd->add_option("--time", f->time, "iTime of the checks other than `time`")
+      ->check(real_in(0, kMaxTimeSeconds))
       ->capture_default_str();
   cmd->add_option("--times", f->times,
                   "iTime values of the time check (default 0,1e2,1e4,1e5,"
@@ -158,6 +159,7 @@ void register_stress(CLI::App& app, int& exit_code) {
   cmd->add_option("--large-factor", t.large_factor, "The large render is size x this (capped)")
       ->capture_default_str();
   cmd->add_option("--timeout", f->timeout, "Seconds a frame may take (0: no limit)")
+      ->check(real_in(0, kMaxTimeoutSeconds))
       ->capture_default_str();
   cmd->add_option("--out", f->out, "Folder for report.json and one heatmap PNG per check");
   cmd->add_flag("--json", f->json, "Print the report as JSON");

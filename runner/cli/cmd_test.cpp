@@ -155,7 +155,7 @@ void register_test(CLI::App& app, int& exit_code) {
                   "Fail the cases unless GL_RENDERER contains this (e.g. softpipe)");
   cmd->add_option("--timeout", flags->timeout,
                   "Seconds each case's frame may take, instead of the manifests' (0: no limit)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(real_in(0, kMaxTimeoutSeconds));
   cmd->add_flag("-q,--quiet", flags->quiet, "Print only cases that did not pass");
   cmd->callback([flags, &exit_code] { exit_code = run(*flags); });
 }

@@ -57,9 +57,11 @@ void register_view(CLI::App& app, int& exit_code) {
   add_scene_flags(*cmd, flags->scene);
   viewer::ViewerOptions& o = flags->options;
   cmd->add_option("--scale", o.scale, "Resolution scale: the render target is the window x S")
+      ->check(real_in(0.125, 4))
       ->capture_default_str();
   cmd->add_option("--timeout", o.timeout_s,
                   "Seconds a frame may take before the viewer is stopped (exit 6; 0: no limit)")
+      ->check(real_in(0, kMaxTimeoutSeconds))
       ->capture_default_str();
   cmd->add_option("--event-log", o.event_log,
                   "Write machine-readable events (load, frame, screenshot...) as JSON lines");
@@ -69,8 +71,10 @@ void register_view(CLI::App& app, int& exit_code) {
                 "Also write a screenshot of the first frame after every reload attempt");
   cmd->add_flag("--paused", o.start_paused, "Start paused (time stands still at 0)");
   cmd->add_flag("--no-vsync", flags->no_vsync, "Do not wait for the display's refresh");
-  cmd->add_option("--exit-after", o.exit_after_s, "Quit after S seconds (for scripts and tests)");
-  cmd->add_option("--max-frames", o.max_frames, "Quit after drawing N frames");
+  cmd->add_option("--exit-after", o.exit_after_s, "Quit after S seconds (for scripts and tests)")
+      ->check(real_in(0, kMaxTimeoutSeconds));
+  cmd->add_option("--max-frames", o.max_frames, "Quit after drawing N frames")
+      ->check(integer_in(0, kMaxFrameIndex));
   cmd->callback([flags, &exit_code] { exit_code = run(*flags); });
 #else
   CLI::App* cmd =

@@ -27,6 +27,10 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
+  } catch (const CLI::ValidationError& e) {
+    // A flag's value failed its check: the message names the flag and what it accepts.
+    std::cerr << "toyrun: " << e.what() << "\n";
+    return static_cast<int>(toyrun::ExitCode::kUsage);
   } catch (const CLI::ParseError& e) {
     app.exit(e);  // prints the message and usage
     return static_cast<int>(toyrun::ExitCode::kUsage);

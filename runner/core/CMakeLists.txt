@@ -14,6 +14,7 @@ add_library(toyrun_core STATIC
   src/glsl_scan.cpp
   src/image.cpp
   src/image_io.cpp
+  src/input_file.cpp
   src/knobs.cpp
   src/metrics.cpp
   src/mipmap.cpp
@@ -29,6 +30,7 @@ add_library(toyrun_core STATIC
   src/session.cpp
   src/shader_info.cpp
   src/source.cpp
+  src/strict_number.cpp
   src/uniforms.cpp
   src/validate.cpp
   src/watchdog.cpp
@@ -58,12 +60,14 @@ if(TOYRUN_BUILD_TESTS)
     src/glsl_scan_test.cpp
     src/image_io_test.cpp
     src/image_test.cpp
+    src/input_file_test.cpp
     src/knobs_test.cpp
     src/metrics_test.cpp
     src/mipmap_test.cpp
     src/prelude_test.cpp
     src/result_test.cpp
     src/source_test.cpp
+    src/strict_number_test.cpp
     src/uniforms_test.cpp
     src/validate_test.cpp
     src/webgl_semantics_test.cpp)

@@ -20,6 +20,8 @@ list(TRANSFORM argv REPLACE "^out\\.png$" "${WORK}/${NAME}.png")
 file(MAKE_DIRECTORY "${WORK}")
 execute_process(COMMAND "${TOYRUN}" ${argv} WORKING_DIRECTORY "${CASES}/cases"
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+# Paths the CLI made absolute (channel files) read as relative to cases/, on any machine.
+string(REPLACE "${CASES}/cases/" "" err "${err}")
 file(READ "${CASES}/cases/${NAME}.expect" expected)
 if(NOT rc STREQUAL code)
   message(FATAL_ERROR "toyrun ${args}: exit code ${rc}, expected ${code}\nstderr:\n${err}")

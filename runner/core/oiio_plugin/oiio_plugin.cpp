@@ -73,6 +73,15 @@ int32_t read_impl(const char* path, int32_t want, ToyrunOiioImage* out, char** e
     set_error(error, "not a 2D image with at least one channel");
     return 1;
   }
+  if (spec.width > TOYRUN_MAX_IMAGE_SIDE || spec.height > TOYRUN_MAX_IMAGE_SIDE ||
+      static_cast<int64_t>(spec.width) * spec.height > TOYRUN_MAX_IMAGE_PIXELS) {
+    set_error(error,
+              (std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+               " pixels; images may be at most " + std::to_string(TOYRUN_MAX_IMAGE_SIDE) +
+               " pixels a side and " + std::to_string(TOYRUN_MAX_IMAGE_PIXELS) + " pixels in all")
+                  .c_str());
+    return 1;
+  }
   const bool as_float =
       want == kToyrunOiioWantRgba32f || (want == kToyrunOiioWantNative && !is_8bit(spec.format));
   const size_t pixel_count = static_cast<size_t>(spec.width) * spec.height;

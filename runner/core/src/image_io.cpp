@@ -5,6 +5,7 @@
 
 #include <dlfcn.h>
 #include <fcntl.h>
+#include <signal.h>
 #include <spng.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -21,6 +22,7 @@
 #include <vector>
 
 #include "oiio_plugin_abi.h"
+#include "toyrun/input_file.hpp"
 
 namespace toyrun {
 namespace {
@@ -32,7 +34,8 @@ namespace {
 // Paeth-only costs ~8% size on noise only. Renders are written far more often than archived.
 constexpr int kPngCompressionLevel = 1;
 constexpr int kPngFilterChoice = SPNG_FILTER_CHOICE_PAETH;
-constexpr uint32_t kMaxPngDimension = 1u << 15;
+static_assert(kMaxImageSide == TOYRUN_MAX_IMAGE_SIDE && kMaxImagePixels == TOYRUN_MAX_IMAGE_PIXELS,
+              "the OpenImageIO plugin checks the same limits");
 constexpr const char* kPluginFileName = "libtoyrun_oiio.so";
 constexpr unsigned char kPngSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
 
@@ -65,7 +68,65 @@ Status check_image(const std::string& path, const Image& image) {
 struct TempFile {
   std::string path;
   int fd = -1;
+  int slot = -1;  // in g_temp_slots, or -1
 };
+
+// The temporary files being written, for the SIGINT/SIGTERM/SIGHUP handler to remove: a
+// sequence stopped by Ctrl+C leaves no `.NAME.tmp.PID.RAND` behind (no final file is ever
+// partial: it appears only by rename). The handler may only use async-signal-safe calls, so
+// the paths live in static buffers and each slot's state is a lock-free atomic:
+// 0 free, 1 being filled or emptied, 2 holds a path the handler may unlink.
+constexpr int kTempSlots = 16;
+struct TempSlot {
+  std::atomic<int> state{0};
+  char path[4096] = {};
+};
+TempSlot g_temp_slots[kTempSlots];
+static_assert(std::atomic<int>::is_always_lock_free, "the signal handler reads these");
+
+void remove_temps_and_reraise(int sig) {
+  for (TempSlot& slot : g_temp_slots) {
+    if (slot.state.load() == 2) unlink(slot.path);
+  }
+  signal(sig, SIG_DFL);  // then die of the signal, as without the handler
+  raise(sig);
+}
+
+// Installs the handler once, only for signals nobody else handles (SIG_DFL), so a front end
+// with its own handler (the viewer) keeps it.
+void install_temp_cleanup() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    for (int sig : {SIGINT, SIGTERM, SIGHUP}) {
+      struct sigaction old {};
+      if (sigaction(sig, nullptr, &old) != 0 || old.sa_handler != SIG_DFL) continue;
+      struct sigaction sa {};
+      sa.sa_handler = remove_temps_and_reraise;
+      sigemptyset(&sa.sa_mask);
+      sigaction(sig, &sa, nullptr);
+    }
+  });
+}
+
+// The slot now holding `path` (-1: none free or the path is too long; the file is then only
+// not cleaned up on a signal).
+int track_temp(const std::string& path) {
+  install_temp_cleanup();
+  if (path.size() >= sizeof(TempSlot::path)) return -1;
+  for (int i = 0; i < kTempSlots; ++i) {
+    int expected = 0;
+    if (g_temp_slots[i].state.compare_exchange_strong(expected, 1)) {
+      std::memcpy(g_temp_slots[i].path, path.c_str(), path.size() + 1);
+      g_temp_slots[i].state.store(2);
+      return i;
+    }
+  }
+  return -1;
+}
+
+void untrack_temp(int slot) {
+  if (slot >= 0) g_temp_slots[slot].state.store(0);
+}
 
 // Creates `.<name>.tmp.<pid>.<random>` beside `path`, exclusively.
 Result<TempFile> create_temp_beside(const std::string& path) {
@@ -81,9 +142,12 @@ Result<TempFile> create_temp_beside(const std::string& path) {
     char suffix[64];
     std::snprintf(suffix, sizeof suffix, ".tmp.%ld.%08x", static_cast<long>(getpid()),
                   static_cast<unsigned>(seed >> 32));
-    TempFile temp{dir + "." + name + suffix, -1};
+    TempFile temp{dir + "." + name + suffix, -1, -1};
     temp.fd = open(temp.path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-    if (temp.fd >= 0) return temp;
+    if (temp.fd >= 0) {
+      temp.slot = track_temp(temp.path);
+      return temp;
+    }
     if (errno != EEXIST) {
       return input_error("cannot write " + quoted(path) + ": " + errno_text(errno));
     }
@@ -91,13 +155,24 @@ Result<TempFile> create_temp_beside(const std::string& path) {
   return input_error("cannot write " + quoted(path) + ": cannot create a unique temporary file");
 }
 
-// Renames `temp` over `path`; removes `temp` when that fails.
-Status commit_temp(const std::string& temp, const std::string& path) {
-  if (std::rename(temp.c_str(), path.c_str()) != 0) {
+void remove_temp(const TempFile& temp) {
+  unlink(temp.path.c_str());
+  untrack_temp(temp.slot);
+}
+
+// Renames `temp` over `path`; removes `temp` when that fails. A file replaced keeps its mode
+// (a 600 file stays 600); a new one gets the umask's.
+Status commit_temp(const TempFile& temp, const std::string& path) {
+  struct stat old {};
+  if (stat(path.c_str(), &old) == 0 && S_ISREG(old.st_mode)) {
+    chmod(temp.path.c_str(), old.st_mode & 07777);
+  }
+  if (std::rename(temp.path.c_str(), path.c_str()) != 0) {
     int error = errno;
-    unlink(temp.c_str());
+    remove_temp(temp);
     return input_error("cannot write " + quoted(path) + ": " + errno_text(error));
   }
+  untrack_temp(temp.slot);
   return Status::success();
 }
 
@@ -119,10 +194,10 @@ Status write_bytes_atomic(const std::string& path, const void* data, size_t size
   }
   if (close(temp->fd) != 0 && error == 0) error = errno;
   if (error != 0) {
-    unlink(temp->path.c_str());
+    remove_temp(*temp);
     return input_error("cannot write " + quoted(path) + ": " + errno_text(error));
   }
-  return commit_temp(temp->path, path);
+  return commit_temp(*temp, path);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -137,14 +212,25 @@ Error png_error(const std::string& path, int code) {
   return input_error("unsupported or corrupt PNG " + quoted(path) + ": " + spng_strerror(code));
 }
 
+Error too_large_image(const std::string& path, uint64_t width, uint64_t height) {
+  return input_error("cannot read " + quoted(path) + ": " + std::to_string(width) + "x" +
+                     std::to_string(height) + " pixels; images may be at most " +
+                     std::to_string(kMaxImageSide) + " pixels a side and " +
+                     std::to_string(kMaxImagePixels) + " pixels in all");
+}
+
 Result<Image> decode_png(const std::string& path, const std::string& file, ReadAs as) {
   SpngContext ctx(spng_ctx_new(0));
   if (!ctx) return input_error("cannot read " + quoted(path) + ": out of memory");
-  int r = spng_set_image_limits(ctx.get(), kMaxPngDimension, kMaxPngDimension);
-  if (r == 0) r = spng_set_png_buffer(ctx.get(), file.data(), file.size());
+  int r = spng_set_png_buffer(ctx.get(), file.data(), file.size());
   spng_ihdr ihdr{};
   if (r == 0) r = spng_get_ihdr(ctx.get(), &ihdr);
   if (r != 0) return png_error(path, r);
+  if (ihdr.width > static_cast<uint32_t>(kMaxImageSide) ||
+      ihdr.height > static_cast<uint32_t>(kMaxImageSide) ||
+      static_cast<uint64_t>(ihdr.width) * ihdr.height > static_cast<uint64_t>(kMaxImagePixels)) {
+    return too_large_image(path, ihdr.width, ihdr.height);
+  }
   const int width = static_cast<int>(ihdr.width), height = static_cast<int>(ihdr.height);
   const size_t values = static_cast<size_t>(width) * height * 4;
 
@@ -309,17 +395,30 @@ Status write_with_plugin(const std::string& path, const Image& image) {
   char* error = nullptr;
   if ((*plugin)->write(temp->path.c_str(), path.c_str(), image.width, image.height, pixels,
                        image.bytes.data(), &error) != 0) {
-    unlink(temp->path.c_str());
+    remove_temp(*temp);
     return input_error("cannot write " + quoted(path) + ": " + take_plugin_error(**plugin, error));
   }
-  return commit_temp(temp->path, path);
+  return commit_temp(*temp, path);
 }
 
 }  // namespace
 
 Result<Image> read_image(const std::string& path, ReadAs as) {
-  FILE* file = std::fopen(path.c_str(), "rb");
-  if (file == nullptr) return input_error("cannot open " + quoted(path) + ": " + errno_text(errno));
+  // A folder, FIFO or device is refused before it is opened (a FIFO would block here); a
+  // missing file is open's error below.
+  struct stat st {};
+  if (stat(path.c_str(), &st) == 0) {
+    if (Status s = check_input_file(path, kMaxImageFileBytes); !s) {
+      return input_error("cannot read " + quoted(path) + ": " + s.error().message);
+    }
+  }
+  const int fd = open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  FILE* file = fd >= 0 ? fdopen(fd, "rb") : nullptr;
+  if (file == nullptr) {
+    const int error = errno;
+    if (fd >= 0) close(fd);
+    return input_error("cannot open " + quoted(path) + ": " + errno_text(error));
+  }
   unsigned char head[8] = {};
   size_t got = std::fread(head, 1, sizeof head, file);
   bool is_png = got == sizeof head && std::memcmp(head, kPngSignature, sizeof head) == 0;

@@ -25,6 +25,11 @@ extern "C" {
 #define TOYRUN_OIIO_EXPORT
 #endif
 
+// The largest image either side reads (the core's kMaxImageSide / kMaxImagePixels): checked on
+// the header, before any pixel is decoded or allocated.
+#define TOYRUN_MAX_IMAGE_SIDE 16384
+#define TOYRUN_MAX_IMAGE_PIXELS (1 << 26)
+
 // Pixel layouts: always 4 interleaved channels, RGBA, rows top row first, no padding.
 enum ToyrunOiioPixels {
   kToyrunOiioRgba8 = 0,    // uint8_t per channel

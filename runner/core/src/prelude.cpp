@@ -132,8 +132,18 @@ Result<Define> parse_define(const std::string& flag) {
                       "-D " + flag + ": '" + d.name +
                           "' is not a macro name (expected -D NAME or -D NAME=VALUE)");
   }
-  if (d.value.find('\n') != std::string::npos) {
-    return make_error(ErrorKind::kUsage, "-D " + d.name + ": the value may not contain a newline");
+  // A line break (CR too: the preprocessor ends a line there) would start a directive of its
+  // own; a final backslash would splice the prelude's next line into the macro.
+  if (d.value.find_first_of("\n\r") != std::string::npos) {
+    return make_error(ErrorKind::kUsage,
+                      "-D " + d.name + ": the value may not contain a line break (CR or LF)");
+  }
+  const size_t last = d.value.find_last_not_of(" \t\f\v");
+  if (last != std::string::npos && d.value[last] == '\\') {
+    return make_error(ErrorKind::kUsage,
+                      "-D " + d.name +
+                          ": the value may not end in a backslash (it would join the "
+                          "next line)");
   }
   return d;
 }

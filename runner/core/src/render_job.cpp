@@ -2,15 +2,18 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <string_view>
 
 #include "toyrun/clock.hpp"
 #include "toyrun/compile_pipeline.hpp"
 #include "toyrun/image_io.hpp"
+#include "toyrun/strict_number.hpp"
 #include "toyrun/webgl_semantics.hpp"
 
 namespace toyrun {
@@ -29,22 +32,68 @@ std::string read_whole_file(const std::string& path) {
 }  // namespace
 
 Result<FrameRange> parse_frame_range(const std::string& text) {
-  FrameRange r;
-  char extra = 0;
-  if (std::sscanf(text.c_str(), "%d:%d%c", &r.first, &r.last, &extra) == 2 ||
-      (std::sscanf(text.c_str(), "%d%c", &r.first, &extra) == 1 && (r.last = r.first, true))) {
-    if (r.first >= 0 && r.last >= r.first) return r;
-  }
-  return make_error(ErrorKind::kUsage, text + ": expected N or FIRST:LAST with 0 <= FIRST <= LAST");
+  const auto bad = [&] {
+    return make_error(ErrorKind::kUsage, text +
+                                             ": expected N or FIRST:LAST with 0 <= FIRST <= "
+                                             "LAST <= " +
+                                             std::to_string(kMaxFrameIndex));
+  };
+  const size_t colon = text.find(':');
+  const std::string_view all(text);
+  auto first = parse_integer(all.substr(0, colon), 0, kMaxFrameIndex);
+  auto last =
+      colon == std::string::npos ? first : parse_integer(all.substr(colon + 1), 0, kMaxFrameIndex);
+  if (!first || !last || *last < *first) return bad();
+  return FrameRange{static_cast<int>(*first), static_cast<int>(*last)};
 }
 
 Result<std::pair<int, int>> parse_size(const std::string& text) {
-  int w = 0, h = 0;
-  char extra = 0;
-  if (std::sscanf(text.c_str(), "%dx%d%c", &w, &h, &extra) != 2 || w < 1 || h < 1) {
-    return make_error(ErrorKind::kUsage, text + ": expected WxH, e.g. 800x450");
+  const size_t x = text.find('x');
+  if (x != std::string::npos) {
+    const std::string_view all(text);
+    auto w = parse_integer(all.substr(0, x), 1, kMaxSizeSide);
+    auto h = parse_integer(all.substr(x + 1), 1, kMaxSizeSide);
+    if (w && h) return std::pair{static_cast<int>(*w), static_cast<int>(*h)};
   }
-  return std::pair{w, h};
+  return make_error(ErrorKind::kUsage, text + ": expected WxH, e.g. 800x450, each side from 1 to " +
+                                           std::to_string(kMaxSizeSide));
+}
+
+Status check_frame_inputs(const RenderSpec& spec) {
+  const auto bad = [](const std::string& what) {
+    return Status(make_error(ErrorKind::kUsage, what));
+  };
+  if (!(spec.fps >= kMinFps && spec.fps <= kMaxFps)) {
+    return bad("fps " + exact_number(spec.fps) + ": expected a number " +
+               describe_range(kMinFps, kMaxFps));
+  }
+  if (!(spec.timeout_s >= 0 && spec.timeout_s <= kMaxTimeoutSeconds)) {
+    return bad("timeout " + exact_number(spec.timeout_s) + ": expected seconds " +
+               describe_range(0.0, kMaxTimeoutSeconds) + " (0: no limit)");
+  }
+  if (spec.frame && (*spec.frame < 0 || *spec.frame > kMaxFrameIndex)) {
+    return bad("frame " + std::to_string(*spec.frame) + ": expected an integer " +
+               describe_range(int64_t{0}, int64_t{kMaxFrameIndex}));
+  }
+  if (spec.frames && (spec.frames->first < 0 || spec.frames->last < spec.frames->first ||
+                      spec.frames->last > kMaxFrameIndex)) {
+    return bad("frames " + std::to_string(spec.frames->first) + ":" +
+               std::to_string(spec.frames->last) +
+               ": expected 0 <= FIRST <= LAST <= " + std::to_string(kMaxFrameIndex));
+  }
+  if (spec.time) {
+    const double t = *spec.time;
+    if (!(t >= 0 && t <= kMaxTimeSeconds)) {
+      return bad("time " + exact_number(t) + ": expected seconds " +
+                 describe_range(0.0, kMaxTimeSeconds));
+    }
+    if (!spec.frame && std::floor(t * spec.fps) > kMaxFrameIndex) {
+      return bad("time " + exact_number(t) + " at " + exact_number(spec.fps) + " fps is frame " +
+                 exact_number(std::floor(t * spec.fps)) + ", past the last frame allowed (" +
+                 std::to_string(kMaxFrameIndex) + ")");
+    }
+  }
+  return Status::success();
 }
 
 bool has_frame_conversion(const std::string& pattern) {
@@ -131,6 +180,7 @@ Result<RenderStats> run_render_job(Session& session, const Scene& scene, const R
   const auto t_start = Clock::now();
   const RenderSpec& spec = job.spec;
   RenderStats stats;
+  if (Status s = check_frame_inputs(spec); !s) return std::move(s).error();
   const bool sequence = spec.frames.has_value();
   if (sequence && spec.frames->count() > 1 && !has_frame_conversion(job.output)) {
     return make_error(ErrorKind::kUsage, "-o " + job.output +
@@ -179,9 +229,13 @@ Result<RenderStats> run_render_job(Session& session, const Scene& scene, const R
     auto path = format_frame_path(job.output, f);
     if (!path) return std::move(path).error();
     std::filesystem::path parent = std::filesystem::path(*path).parent_path();
-    if (!parent.empty()) {
+    if (!parent.empty()) {  // missing folders are created; failing to is the error
       std::error_code ec;
       std::filesystem::create_directories(parent, ec);
+      if (ec) {
+        return make_error(ErrorKind::kInput, "-o " + *path + ": cannot create the folder '" +
+                                                 parent.string() + "': " + ec.message());
+      }
     }
     if (draw_once && !first_file.empty() && encoded.empty()) encoded = read_whole_file(first_file);
     if (!encoded.empty()) {
@@ -217,6 +271,7 @@ std::optional<CompileWeight> scene_compile_weight(const Scene& scene) {
 Result<RenderStats> render_once(const RenderJob& job, const ProgressFn& progress) {
   const auto t_start = Clock::now();
   const RenderSpec& spec = job.spec;
+  if (Status s = check_frame_inputs(spec); !s) return std::move(s).error();  // before any GL
   auto t0 = Clock::now();
   auto scene = load_scene(spec.shader, spec.scene);
   if (!scene) return std::move(scene).error();

@@ -11,6 +11,7 @@
 #include <system_error>
 
 #include "toyrun/builtin_names.hpp"
+#include "toyrun/input_file.hpp"
 
 namespace toyrun {
 namespace fs = std::filesystem;
@@ -75,17 +76,10 @@ std::string file_key(const std::string& path) {
   return (ec ? abs.lexically_normal() : canon).generic_string();
 }
 
+// Only regular files, at most kMaxSourceFileBytes each (a FIFO or /dev/zero is refused before
+// it is opened).
 Result<std::string> read_text_file(const std::string& path) {
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) return make_error(ErrorKind::kInput, "is a folder");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    return make_error(ErrorKind::kInput, fs::exists(path, ec) ? "cannot be read" : "no such file");
-  }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) return make_error(ErrorKind::kInput, "read failed");
-  return ss.str();
+  return read_input_file(path, kMaxSourceFileBytes);
 }
 
 Error located_error(const std::string& summary, const std::string& file, int line, int column,
@@ -145,12 +139,54 @@ class Loader {
   Status apply_option(const Directive& d, const Place& place);  // #iChannelN::Option "..."
   Status build_spec(int index, PendingChannel& p);
 
+  // `#if 0` ... `#endif` (and the `#else` branch of an `#if 1`): an #include there is not
+  // resolved. One entry per open #if: whether its current branch is known to be skipped.
+  bool in_skipped_branch() const;
+  void track_conditional(std::string_view word, std::string_view rest);
+
   LoadOptions options_;
   LoadedSource out_;
+  uint64_t bytes_read_ = 0;  // every file so far, against kMaxSourceTotalBytes
+  struct Conditional {
+    bool literal = false;  // #if 0 or #if 1: its branches are known
+    bool skipped = false;  // the current branch is not compiled
+  };
+  std::vector<Conditional> conditionals_;
   std::vector<std::string> stack_keys_;
   std::vector<std::string> stack_names_;
   std::array<PendingChannel, kChannelCount> pending_;
 };
+
+bool Loader::in_skipped_branch() const {
+  return std::any_of(conditionals_.begin(), conditionals_.end(),
+                     [](const Conditional& c) { return c.skipped; });
+}
+
+// Only the literal forms are followed (`#if 0`, `#if 1`, their #else and #endif); any other
+// condition depends on macros the loader does not evaluate, so its includes are resolved.
+void Loader::track_conditional(std::string_view word, std::string_view rest) {
+  rest = rest.substr(skip_blanks(rest, 0));
+  const size_t comment = rest.find("//");
+  if (comment != std::string_view::npos) rest = rest.substr(0, comment);
+  while (!rest.empty() && is_blank(rest.back())) rest.remove_suffix(1);
+  if (word == "if" || word == "ifdef" || word == "ifndef") {
+    const bool literal = word == "if" && (rest == "0" || rest == "1");
+    conditionals_.push_back({literal, literal && rest == "0"});
+  } else if (word == "else" || word == "elif") {
+    if (!conditionals_.empty() && conditionals_.back().literal) {
+      Conditional& c = conditionals_.back();
+      if (!c.skipped) {
+        c.skipped = true;  // after `#if 1`, every later branch is out
+      } else if (word == "else") {
+        c.skipped = false;  // `#if 0` ... `#else`: compiled
+      } else {
+        c = Conditional{};  // `#if 0` ... `#elif X`: X is not evaluated here
+      }
+    }
+  } else if (word == "endif") {
+    if (!conditionals_.empty()) conditionals_.pop_back();
+  }
+}
 
 // Tracks /* */ comments so that a directive written inside one is left alone.
 bool ends_in_block_comment(std::string_view line, bool in_block) {
@@ -177,6 +213,7 @@ bool only_trailing_comment(std::string_view line, size_t pos) {
 }
 
 Status Loader::load_text(std::string_view text, const std::string& file, int depth) {
+  if (depth == 0) bytes_read_ += text.size();
   if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // UTF-8 byte order mark
   stack_keys_.push_back(file_key(file));
   stack_names_.push_back(file);
@@ -197,11 +234,25 @@ Status Loader::load_text(std::string_view text, const std::string& file, int dep
       const size_t word = skip_blanks(line, first + 1);
       size_t word_end = word;
       while (word_end < line.size() && is_ident(line[word_end])) ++word_end;
-      if (line.substr(word, word_end - word) == "include") {
+      const std::string_view directive = line.substr(word, word_end - word);
+      if (directive == "include" && in_skipped_branch()) {
+        out_.code += '\n';  // not compiled: left out, not resolved
+        out_.line_map.push(SourceLocation{file, line_no});
+        continue;
+      }
+      if (directive == "include") {
         Status s = include(line, word_end, file, line_no, depth);
         if (!s.ok()) return s;
         continue;
       }
+      if (directive == "line" && !in_skipped_branch()) {
+        // The prelude's `#line 1` numbers the user's lines; another #line (0, or past the end)
+        // would move every later error off them, onto "<prelude>" or a wrong line.
+        return located_error("unsupported #line", file, line_no, static_cast<int>(first) + 1,
+                             "#line is not supported: toyrun numbers the lines itself, so that "
+                             "every error points at this file's own lines");
+      }
+      track_conditional(directive, line.substr(word_end));
     }
     in_block = ends_in_block_comment(line, in_block);
     out_.code.append(line);
@@ -249,10 +300,18 @@ Status Loader::include(std::string_view line, size_t after_word, const std::stri
                              std::to_string(options_.max_include_depth) + " levels");
   }
   Result<std::string> text = read_text_file(path);
+  if (text.ok() && bytes_read_ + text->size() > kMaxSourceTotalBytes) {
+    text = make_error(ErrorKind::kInput, "the shader and its includes would be " +
+                                             std::to_string(bytes_read_ + text->size()) +
+                                             " bytes; at most " +
+                                             std::to_string(kMaxSourceTotalBytes) + " (" +
+                                             describe_bytes(kMaxSourceTotalBytes) + ") are read");
+  }
   if (!text.ok()) {
     return located_error("cannot include " + path, file, line_no, column,
                          "cannot include \"" + name + "\" (" + path + "): " + text.error().message);
   }
+  bytes_read_ += text->size();
   if (std::find(out_.files.begin(), out_.files.end(), path) == out_.files.end()) {
     out_.files.push_back(path);
   }

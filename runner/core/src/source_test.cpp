@@ -1,7 +1,11 @@
 #include "toyrun/source.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
+#include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -342,5 +346,104 @@ TEST(SourceDirective, OptionsWithoutSourceWarn) {
   EXPECT_EQ(r->warnings[0].line, 1);
 }
 
+// Bounded inputs (issue 14): devices, FIFOs and folders are refused unopened; sizes are capped.
+TEST(SourceBounds, IncludeOfADeviceIsAnInputErrorNotAHang) {
+  for (const char* dev : {"/dev/zero", "/dev/urandom"}) {
+    auto r = from_text(std::string("#include \"") + dev + "\"\n");
+    ASSERT_FALSE(r.ok()) << dev;
+    EXPECT_EQ(r.error().kind, ErrorKind::kInput);
+    EXPECT_EQ(first_diag(r).message, std::string("cannot include \"") + dev + "\" (" + dev +
+                                         "): is a device, not a regular file");
+    EXPECT_EQ(first_diag(r).line, 1);
+  }
+}
+
+TEST(SourceBounds, AFifoAsShaderOrIncludeIsRefusedWithoutBlocking) {
+  const std::string dir = ::testing::TempDir() + "toyrun_source_fifo_" + std::to_string(getpid());
+  ASSERT_EQ(system(("rm -rf '" + dir + "' && mkdir -p '" + dir + "'").c_str()), 0);
+  const std::string fifo = dir + "/pipe.glsl";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  auto main = load_source(fifo);
+  ASSERT_FALSE(main.ok());
+  EXPECT_EQ(main.error().message, "cannot read " + fifo + ": is a FIFO, not a regular file");
+  auto inc = load_source_from_string("#include \"pipe.glsl\"\n", dir + "/main.glsl");
+  ASSERT_FALSE(inc.ok());
+  EXPECT_EQ(first_diag(inc).message,
+            "cannot include \"pipe.glsl\" (" + fifo + "): is a FIFO, not a regular file");
+  auto folder = load_source(dir);
+  ASSERT_FALSE(folder.ok());
+  EXPECT_EQ(folder.error().message, "cannot read " + dir + ": is a folder");
+  ASSERT_EQ(system(("rm -rf '" + dir + "'").c_str()), 0);
+}
+
+TEST(SourceBounds, FilesPastTheSizeLimitAreRefused) {
+  const std::string dir = ::testing::TempDir() + "toyrun_source_big_" + std::to_string(getpid());
+  ASSERT_EQ(system(("rm -rf '" + dir + "' && mkdir -p '" + dir + "'").c_str()), 0);
+  const std::string big = dir + "/big.glsl";
+  {
+    FILE* f = fopen(big.c_str(), "wb");
+    ASSERT_NE(f, nullptr);
+    const std::string line(1023, ' ');
+    for (int i = 0; i <= 4096; ++i) fprintf(f, "%s\n", line.c_str());  // 4 MiB + 1 KiB
+    fclose(f);
+  }
+  auto r = load_source(big);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().message,
+            "cannot read " + big + ": is 4195328 bytes; at most 4194304 (4 MiB) are read");
+  // Five includes of 3.5 MiB each pass the per-file limit but not the 16 MiB total.
+  {
+    FILE* f = fopen((dir + "/part.glsl").c_str(), "wb");
+    ASSERT_NE(f, nullptr);
+    const std::string line(1023, ' ');
+    for (int i = 0; i < 3584; ++i) fprintf(f, "%s\n", line.c_str());
+    fclose(f);
+  }
+  std::string text;
+  for (int i = 0; i < 5; ++i) text += "#include \"part.glsl\"\n";
+  auto total = load_source_from_string(text, dir + "/main.glsl");
+  ASSERT_FALSE(total.ok());
+  EXPECT_EQ(first_diag(total).line, 5);
+  EXPECT_EQ(first_diag(total).message,
+            "cannot include \"part.glsl\" (" + dir +
+                "/part.glsl): the shader and its includes would be 18350185 bytes; at most "
+                "16777216 (16 MiB) are read");
+  ASSERT_EQ(system(("rm -rf '" + dir + "'").c_str()), 0);
+}
+
+TEST(SourceBounds, AnIncludeInsideIfZeroIsNotResolved) {
+  auto r = from_text(
+      "#if 0\n#include \"missing.glsl\"\n#else\nfloat a;\n#endif\n"
+      "#if 1\nfloat b;\n#else\n#include \"missing_too.glsl\"\n#endif\n");
+  ASSERT_TRUE(r.ok()) << (r.ok() ? "" : first_diag(r).message);
+  EXPECT_EQ(line_of(r->code, 2), "");  // the skipped include leaves its line empty
+  EXPECT_EQ(line_of(r->code, 4), "float a;");
+  expect_loc(*r, 7, "shaders/toy.glsl", 7);
+  // #else of #if 0 is compiled: an include there is resolved (and missing here).
+  auto live = from_text("#if 0\n#else\n#include \"missing.glsl\"\n#endif\n");
+  ASSERT_FALSE(live.ok());
+  EXPECT_EQ(first_diag(live).line, 3);
+  // Any other condition is not evaluated: its includes are resolved.
+  auto unknown = from_text("#ifdef NOPE\n#include \"missing.glsl\"\n#endif\n");
+  ASSERT_FALSE(unknown.ok());
+  EXPECT_EQ(first_diag(unknown).line, 2);
+  // Nested: an #if inside #if 0 keeps the outer branch skipped.
+  auto nested = from_text("#if 0\n#ifdef X\n#endif\n#include \"missing.glsl\"\n#endif\n");
+  EXPECT_TRUE(nested.ok());
+}
+
+TEST(SourceBounds, LineDirectivesAreRejectedWithTheirPlace) {
+  for (const char* directive : {"#line 0", "  #line 2147483647", "# line 5 3"}) {
+    auto r = from_text(std::string("float a;\n") + directive +
+                       "\nvoid mainImage(out vec4 c, in vec2 p) { c = vec4(x); }\n");
+    ASSERT_FALSE(r.ok()) << directive;
+    EXPECT_EQ(r.error().kind, ErrorKind::kInput);
+    EXPECT_EQ(first_diag(r).file, "shaders/toy.glsl");
+    EXPECT_EQ(first_diag(r).line, 2);
+    EXPECT_EQ(first_diag(r).message,
+              "#line is not supported: toyrun numbers the lines itself, so that every error "
+              "points at this file's own lines");
+  }
+}
 }  // namespace
 }  // namespace toyrun

@@ -1,5 +1,6 @@
 #include "toyrun/uniforms.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <ctime>
@@ -152,7 +153,8 @@ FrameTiming fixed_timestep(std::optional<int> frame, std::optional<double> time,
     t.time = static_cast<float>(*time);
     // The small epsilon keeps e.g. 0.29 s at 100 fps (28.999999999999996) on frame 29.
     const double f = std::floor(*time * fps + 1e-9);
-    t.frame = frame ? *frame : (f > 0 ? static_cast<int>(f) : 0);
+    // Saturated, never undefined: the front ends keep frames <= kMaxFrameIndex anyway.
+    t.frame = frame ? *frame : (f > 0 ? static_cast<int>(std::min(f, 2147483647.0)) : 0);
   } else {
     t.frame = frame.value_or(0);
     t.time = static_cast<float>(t.frame / fps);

@@ -328,8 +328,13 @@ TEST(WebglSemantics, ParseFailureLeavesTheTextAsItIs) {
 }
 
 TEST(WebglSemantics, UserLineDirectivesStopTheStructuralRewrite) {
+  // The loader rejects #line (source.cpp); a source built in memory may still hold one.
   const std::string code = "#line 10\nfloat g() { float x; return x; }\n";
-  Rewrite r = apply_webgl_semantics(wrapped(code), {});
+  LoadedSource src;
+  src.code = code;
+  src.line_map.push({"a.glsl", 1});
+  src.line_map.push({"a.glsl", 2});
+  Rewrite r = apply_webgl_semantics(wrap_source(src, nullptr, {}).text, {});
   EXPECT_EQ(user_part(r.text), code);
   EXPECT_NE(notes(r).find("#line"), std::string::npos);
 }

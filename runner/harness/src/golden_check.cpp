@@ -8,6 +8,8 @@
 #include <limits>
 #include <optional>
 
+#include "toyrun/strict_number.hpp"
+
 namespace toyrun {
 namespace {
 
@@ -125,6 +127,24 @@ std::string Check::describe() const {
   return s + number(bound);
 }
 
+Status check_bound(const Check& c) {
+  const std::string name = to_string(c.metric);
+  const auto bad = [](const std::string& why) {
+    return Status(make_error(ErrorKind::kUsage, why));
+  };
+  if (!std::isfinite(c.bound)) return bad(exact_number(c.bound) + ": expected a finite number");
+  if (!std::isfinite(c.threshold) || c.threshold < 0) {
+    return bad("threshold " + exact_number(c.threshold) + ": expected a finite number >= 0");
+  }
+  if (!is_lower_bound(c.metric) && c.bound < 0) {
+    return bad(exact_number(c.bound) + " can never be met: " + name + " is never below 0");
+  }
+  if (c.metric == Metric::kSsim && c.bound > 1) {
+    return bad(exact_number(c.bound) + " can never be met: ssim is at most 1");
+  }
+  return Status::success();
+}
+
 Result<Check> parse_check_spec(const std::string& text) {
   const bool lower = text.find(">=") != std::string::npos;
   const size_t op = lower ? text.find(">=") : text.find("<=");
@@ -137,14 +157,15 @@ Result<Check> parse_check_spec(const std::string& text) {
   std::string left = text.substr(0, op);
   const std::string right = text.substr(op + 2);
   Check check;
-  char* end = nullptr;
-  check.bound = std::strtod(right.c_str(), &end);
-  if (right.empty() || *end != '\0') return bad("bad value '" + right + "'");
+  const double kHuge = std::numeric_limits<double>::max();
+  auto bound = parse_real(right, -kHuge, kHuge);
+  if (!bound) return bad("bad value '" + right + "': expected a finite number");
+  check.bound = *bound;
   if (size_t at = left.find('@'); at != std::string::npos) {
     const std::string t = left.substr(at + 1);
-    check.threshold = std::strtod(t.c_str(), &end);
-    if (t.empty() || *end != '\0' || !(check.threshold >= 0))
-      return bad("bad threshold '" + t + "'");
+    auto threshold = parse_real(t, 0, kHuge);
+    if (!threshold) return bad("bad threshold '" + t + "': expected a finite number >= 0");
+    check.threshold = *threshold;
     left.resize(at);
   }
   if (size_t dot = left.find('.'); dot != std::string::npos) {
@@ -160,6 +181,7 @@ Result<Check> parse_check_spec(const std::string& text) {
     return bad(std::string(to_string(check.metric)) + " takes " +
                (is_lower_bound(check.metric) ? ">=" : "<="));
   }
+  if (Status s = check_bound(check); !s) return bad(s.error().message);
   return check;
 }
 

@@ -8,11 +8,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 
+#include "toyrun/input_file.hpp"
 #include "toyrun/render_spec.hpp"
+#include "toyrun/strict_number.hpp"
 #include "toyrun/webgl_semantics.hpp"
 
 namespace toyrun {
@@ -55,10 +58,19 @@ struct FieldError {
   std::string field, message;
 };
 
-std::string format_time(double t) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", t);
-  return buf;
+// Exact: two different times never share a case name or a golden (%g made 1000000 and 1000001
+// both "1e+06").
+std::string format_time(double t) { return exact_number(t); }
+
+// A JSON number within [min, max] (nlohmann reads 1e999 as infinity).
+bool real_in(const json& v, double min, double max) {
+  return v.is_number() && v.get<double>() >= min && v.get<double>() <= max;
+}
+
+// A JSON integer within [min, max] (a huge one is unsigned or does not fit int).
+bool integer_in(const json& v, int64_t min, int64_t max) {
+  if (v.is_number_unsigned()) return v.get<uint64_t>() <= static_cast<uint64_t>(max) && min <= 0;
+  return v.is_number_integer() && v.get<int64_t>() >= min && v.get<int64_t>() <= max;
 }
 
 // Returns the array form of a field that may be given once (`one`) or as a list (`many`).
@@ -108,12 +120,14 @@ std::optional<FieldError> parse_checks(const json& value, std::vector<Check>& ou
       return FieldError{field + "." + bound, "missing or not a number"};
     }
     check.bound = c[bound].get<double>();
+    if (Status s = check_bound(check); !s)
+      return FieldError{field + "." + bound, s.error().message};
     if (c.contains("threshold")) {
       if (check.metric != Metric::kFractionOver) {
         return FieldError{field + ".threshold", "only fraction_over takes a threshold"};
       }
-      if (!c["threshold"].is_number() || !(c["threshold"].get<double>() >= 0)) {
-        return FieldError{field + ".threshold", "expected a number >= 0"};
+      if (!real_in(c["threshold"], 0, std::numeric_limits<double>::max())) {
+        return FieldError{field + ".threshold", "expected a finite number >= 0"};
       }
       check.threshold = c["threshold"].get<double>();
     }
@@ -142,14 +156,15 @@ std::optional<FieldError> parse_common(const json& e, const fs::path& dir, Golde
     c.golden_base = e["golden"].get<std::string>();
   }
   if (e.contains("fps")) {
-    if (!e["fps"].is_number() || !(e["fps"].get<double>() > 0)) {
-      return FieldError{"fps", "expected a positive number"};
+    if (!real_in(e["fps"], kMinFps, kMaxFps)) {
+      return FieldError{"fps", "expected a number " + describe_range(kMinFps, kMaxFps)};
     }
     c.spec.fps = e["fps"].get<double>();
   }
   if (e.contains("timeout")) {
-    if (!e["timeout"].is_number() || !(e["timeout"].get<double>() >= 0)) {
-      return FieldError{"timeout", "expected a number of seconds >= 0"};
+    if (!real_in(e["timeout"], 0, kMaxTimeoutSeconds)) {
+      return FieldError{"timeout", "expected seconds " + describe_range(0.0, kMaxTimeoutSeconds) +
+                                       " (0: no limit)"};
     }
     c.spec.timeout_s = e["timeout"].get<double>();
   }
@@ -210,7 +225,7 @@ std::optional<FieldError> parse_common(const json& e, const fs::path& dir, Golde
   return std::nullopt;
 }
 
-std::optional<FieldError> expand(const json& e, const GoldenCase& proto,
+std::optional<FieldError> expand(const json& e, const GoldenCase& proto, size_t cases_left,
                                  std::vector<GoldenCase>& out) {
   std::vector<json> sizes = {json("800x450")}, times, frames, backends = {json("egl")};
   if (auto err = list_of(e, "size", "sizes", sizes)) return err;
@@ -226,16 +241,32 @@ std::optional<FieldError> expand(const json& e, const GoldenCase& proto,
   };
   std::vector<When> whens;
   for (const json& t : times) {
-    if (!t.is_number() || !(t.get<double>() >= 0))
-      return FieldError{"times", "expected numbers >= 0"};
+    if (!real_in(t, 0, kMaxTimeSeconds)) {
+      return FieldError{"times", "expected numbers " + describe_range(0.0, kMaxTimeSeconds)};
+    }
     whens.push_back({t.get<double>(), std::nullopt});
   }
   for (const json& f : frames) {
-    if (!f.is_number_integer() || f.get<int>() < 0)
-      return FieldError{"frames", "expected integers >= 0"};
+    if (!integer_in(f, 0, kMaxFrameIndex)) {
+      return FieldError{"frames",
+                        "expected integers " + describe_range(int64_t{0}, int64_t{kMaxFrameIndex})};
+    }
     whens.push_back({std::nullopt, f.get<int>()});
   }
   if (whens.empty()) whens.push_back({0.0, std::nullopt});
+  // Counted before anything is built: lists of a few thousand entries each multiply fast.
+  const double count = static_cast<double>(sizes.size()) * static_cast<double>(whens.size()) *
+                       static_cast<double>(backends.size());
+  if (count > static_cast<double>(cases_left)) {
+    return FieldError{sizes.size() > 1   ? "sizes"
+                      : whens.size() > 1 ? "times"
+                                         : "backends",
+                      "expands to " + exact_number(count) + " cases (" +
+                          std::to_string(sizes.size()) + " sizes x " +
+                          std::to_string(whens.size()) + " times x " +
+                          std::to_string(backends.size()) + " backends); a manifest may have " +
+                          "at most " + std::to_string(kMaxManifestCases) + " cases"};
+  }
   for (const json& s : sizes) {
     auto size = s.is_string() ? parse_size(s.get<std::string>())
                               : Result<std::pair<int, int>>(make_error(ErrorKind::kInput, ""));
@@ -309,13 +340,19 @@ namespace {
 
 // The top level: an object with known fields and a "cases" array.
 Result<json> parse_top_level(const std::string& text, const std::string& path) {
-  json doc = json::parse(text, nullptr, false);
+  json doc;
+  try {
+    // nlohmann throws on a number past double's range (1e999) even without exceptions.
+    doc = json::parse(text, nullptr, false);
+  } catch (const json::exception& e) {
+    return file_error(path, std::string("JSON syntax error: ") + e.what());
+  }
   if (doc.is_discarded()) {
     // Parse again with exceptions enabled to get the position of the error.
     try {
       json again = json::parse(text);
       (void)again;
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {
       return file_error(path, std::string("JSON syntax error: ") + e.what());
     }
     return file_error(path, "JSON syntax error");
@@ -391,7 +428,7 @@ Result<Manifest> parse_manifest(const std::string& text, const std::string& path
       doc.contains("golden_dir") ? doc["golden_dir"].get<std::string>() : "golden";
   m.golden_dir = (dir / golden_dir).lexically_normal().string();
   const json defaults = doc.contains("defaults") ? doc["defaults"] : json::object();
-  std::set<std::string> names;
+  std::set<std::string> names, case_names;
   const json& cases = doc["cases"];
   for (size_t i = 0; i < cases.size(); ++i) {
     const json& entry = cases[i];
@@ -423,8 +460,22 @@ Result<Manifest> parse_manifest(const std::string& text, const std::string& path
       continue;
     }
     std::vector<GoldenCase> expanded;
-    if (auto e = expand(merged, proto, expanded)) {
+    const size_t cases_left = kMaxManifestCases - std::min(m.cases.size(), kMaxManifestCases);
+    if (auto e = expand(merged, proto, cases_left, expanded)) {
       fail(*e);
+      continue;
+    }
+    // A repeated size, time or backend (or another entry's expansion) would give two cases one
+    // name, one golden and one render.
+    const auto dup = std::find_if(expanded.begin(), expanded.end(), [&](const GoldenCase& c) {
+      return !case_names.insert(c.name).second;
+    });
+    if (dup != expanded.end()) {
+      GoldenCase bad = proto;
+      bad.name = proto.base;
+      bad.error = path + ": case '" + proto.base + "': expands to the case name '" + dup->name +
+                  "' twice (a repeated size, time or backend, or another entry's case)";
+      m.cases.push_back(std::move(bad));
       continue;
     }
     for (GoldenCase& c : expanded) m.cases.push_back(std::move(c));
@@ -433,11 +484,10 @@ Result<Manifest> parse_manifest(const std::string& text, const std::string& path
 }
 
 Result<Manifest> load_manifest(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return file_error(path, "cannot read the manifest");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_manifest(text.str(), path);
+  // A regular file of at most kMaxManifestBytes: a FIFO or a device is refused unopened.
+  auto text = read_input_file(path, kMaxManifestBytes);
+  if (!text) return file_error(path, "cannot read the manifest: " + text.error().message);
+  return parse_manifest(*text, path);
 }
 
 Result<std::vector<std::string>> find_manifests(const std::vector<std::string>& paths) {

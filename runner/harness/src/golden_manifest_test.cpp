@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <set>
 
 namespace toyrun {
@@ -119,5 +120,125 @@ TEST(GoldenManifest, SelectionByFilterGlobExactAndShard) {
   EXPECT_TRUE(parse_shard("3/3").ok());
 }
 
+// The one errored case an entry becomes, or "" when it expanded cleanly.
+std::string entry_error(const std::string& entry_fields) {
+  Manifest m = parse_ok(R"({"cases": [{"name": "e", "shader": "e.glsl", )" + entry_fields + "}]}");
+  for (const GoldenCase& c : m.cases) {
+    if (!c.error.empty()) return c.error;
+  }
+  return "";
+}
+
+TEST(GoldenManifest, TimesThatPercentGMergedGetTheirOwnCasesAndGoldens) {
+  Manifest m = parse_ok(R"({"cases": [{"name": "t", "shader": "t.glsl",
+      "times": [1000000, 1000001, 0.1], "checks": [{"metric": "rmse", "max": 0.1}]}]})");
+  ASSERT_EQ(m.cases.size(), 3u);
+  EXPECT_EQ(m.cases[0].name, "t/800x450/t1e+06/egl");
+  EXPECT_EQ(m.cases[1].name, "t/800x450/t1000001/egl");
+  EXPECT_EQ(m.cases[2].name, "t/800x450/t0.1/egl");
+  EXPECT_NE(m.cases[0].golden_path(), m.cases[1].golden_path());
+}
+
+TEST(GoldenManifest, DuplicateExpandedNamesAreAnErrorNamingFileAndCase) {
+  const std::string checks = R"("checks": [{"metric": "rmse", "max": 0.1}])";
+  EXPECT_EQ(entry_error(R"("sizes": ["8x8", "8x8"], )" + checks),
+            std::string(kPath) +
+                ": case 'e': expands to the case name 'e/8x8/t0/egl' twice (a repeated size, "
+                "time or backend, or another entry's case)");
+  EXPECT_EQ(entry_error(R"("times": [0.5, 0.50], )" + checks),
+            std::string(kPath) +
+                ": case 'e': expands to the case name 'e/800x450/t0.5/egl' twice (a repeated "
+                "size, time or backend, or another entry's case)");
+  // A repeated backend (as written in the issue's report, sizes and times alike).
+  Manifest m = parse_ok(R"({"defaults": {"checks": [{"metric": "rmse", "max": 0.1}]}, "cases": [
+      {"name": "a", "shader": "a.glsl", "backends": ["egl", "egl"]}]})");
+  ASSERT_EQ(m.cases.size(), 1u);
+  EXPECT_NE(m.cases[0].error.find("'a/800x450/t0/egl' twice"), std::string::npos);
+}
+
+TEST(GoldenManifest, ListExpansionIsCapped) {
+  std::string times;
+  for (int i = 0; i < 1001; ++i) times += (i ? "," : "") + std::to_string(i);
+  std::string sizes;
+  for (int i = 1; i <= 10; ++i)
+    sizes += std::string(i > 1 ? "," : "") + "\"" + std::to_string(i) + "x1\"";
+  EXPECT_EQ(entry_error("\"times\": [" + times + "], \"sizes\": [" + sizes +
+                        "], \"checks\": [{\"metric\": \"rmse\", \"max\": 0.1}]"),
+            std::string(kPath) +
+                ": case 'e': field 'sizes': expands to 10010 cases (10 sizes x 1001 times x 1 "
+                "backends); a manifest may have at most 10000 cases");
+  // 1000 x 10 is exactly the cap: accepted.
+  std::string fewer;
+  for (int i = 0; i < 1000; ++i) fewer += (i ? "," : "") + std::to_string(i);
+  EXPECT_EQ(entry_error("\"times\": [" + fewer + "], \"sizes\": [" + sizes +
+                        "], \"checks\": [{\"metric\": \"rmse\", \"max\": 0.1}]"),
+            "");
+}
+
+TEST(GoldenManifest, NumbersOutOfRangeAreEntryErrors) {
+  const std::string checks = R"("checks": [{"metric": "rmse", "max": 0.1}])";
+  const std::string head = std::string(kPath) + ": case 'e': field ";
+  EXPECT_EQ(entry_error(R"("times": [1e7, 10000000.5], )" + checks),
+            head + "'times': expected numbers from 0 to 1e+07");
+  EXPECT_EQ(entry_error(R"("frames": [99999999999], )" + checks),
+            head + "'frames': expected integers from 0 to 10000000");
+  EXPECT_EQ(entry_error(R"("frames": [18446744073709551615], )" + checks),
+            head + "'frames': expected integers from 0 to 10000000");
+  EXPECT_EQ(entry_error(R"("fps": 1e-300, )" + checks),
+            head + "'fps': expected a number from 0.001 to 10000");
+  EXPECT_EQ(entry_error(R"("timeout": 1e19, )" + checks),
+            head + "'timeout': expected seconds from 0 to 1e+06 (0: no limit)");
+  EXPECT_EQ(entry_error(R"("size": "4294967297x1", )" + checks),
+            head + "'sizes': expected \"WxH\" strings such as \"800x450\"");
+}
+
+TEST(GoldenManifest, InfiniteNonNumericAndUnsatisfiableBoundsAreEntryErrors) {
+  const std::string head = std::string(kPath) + ": case 'e': field ";
+  // A number past double's range is no number JSON can hold: the whole file is refused.
+  auto inf = parse_manifest(R"({"cases": [{"name": "e", "shader": "e.glsl",
+      "checks": [{"metric": "rmse", "max": 1e999}]}]})",
+                            kPath);
+  ASSERT_FALSE(inf.ok());
+  EXPECT_EQ(inf.error().kind, ErrorKind::kInput);
+  EXPECT_EQ(inf.error().message, std::string(kPath) +
+                                     ": JSON syntax error: [json.exception.out_of_range.406] "
+                                     "number overflow parsing '1e999'");
+  EXPECT_EQ(entry_error(R"("checks": [{"metric": "rmse", "max": "0.1"}])"),
+            head + "'checks[0].max': missing or not a number");
+  EXPECT_EQ(entry_error(R"("checks": [{"metric": "max_abs", "max": -1}])"),
+            head + "'checks[0].max': -1 can never be met: max_abs is never below 0");
+  EXPECT_EQ(entry_error(R"("checks": [{"metric": "ssim", "min": 1.5}])"),
+            head + "'checks[0].min': 1.5 can never be met: ssim is at most 1");
+  EXPECT_EQ(entry_error(R"("checks": [{"metric": "fraction_over", "max": 0.1, "threshold": -1}])"),
+            head + "'checks[0].threshold': expected a finite number >= 0");
+  // A non-finite bound built in memory (parse_check_spec, a manifest written by code).
+  Check c;
+  c.metric = Metric::kPsnr;
+  c.bound = -std::numeric_limits<double>::infinity();
+  EXPECT_EQ(check_bound(c).error().message, "-inf: expected a finite number");
+  EXPECT_EQ(entry_error(R"("checks": [{"metric": "max_abs", "max": 0}])"), "");  // exact match
+}
+
+TEST(GoldenManifest, DefinesWithABackslashOrCarriageReturnAreRejected) {
+  const std::string checks = R"(, "checks": [{"metric": "rmse", "max": 0.1}])";
+  const std::string head = std::string(kPath) + ": case 'e': field 'defines': ";
+  EXPECT_EQ(entry_error(R"("defines": ["K=1\\"])" + checks),
+            head + "-D K: the value may not end in a backslash (it would join the next line)");
+  EXPECT_EQ(entry_error(R"("defines": ["K=1\r#define iResolution x"])" + checks),
+            head + "-D K: the value may not contain a line break (CR or LF)");
+}
+
+TEST(GoldenManifest, AFifoOrFolderAsManifestIsAnInputError) {
+  auto folder = load_manifest("/");
+  ASSERT_FALSE(folder.ok());
+  EXPECT_EQ(folder.error().kind, ErrorKind::kInput);
+  EXPECT_NE(folder.error().message.find("cannot read the manifest: is a folder"), std::string::npos)
+      << folder.error().message;
+  auto dev = load_manifest("/dev/zero");
+  ASSERT_FALSE(dev.ok());
+  EXPECT_NE(dev.error().message.find("cannot read the manifest: is a device, not a regular file"),
+            std::string::npos)
+      << dev.error().message;
+}
 }  // namespace
 }  // namespace toyrun

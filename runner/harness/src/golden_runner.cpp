@@ -15,6 +15,8 @@
 #include "toyrun/image_io.hpp"
 #include "toyrun/render_spec.hpp"
 #include "toyrun/session.hpp"
+#include "toyrun/strict_number.hpp"
+#include "toyrun/webgl_semantics.hpp"
 
 #ifndef TOYRUN_VERSION
 #define TOYRUN_VERSION "unknown"
@@ -107,17 +109,23 @@ class SuiteRunner {
   // The identity of a render: two cases with equal keys draw the same pixels.
   static std::string render_key(const GoldenCase& c, const ShaderUsage& usage) {
     std::string key = std::string(to_string(c.spec.context.backend)) + "|" + c.spec.shader + "|" +
-                      c.size_tag() + (c.spec.target.float_target ? "|f" : "|8");
+                      c.size_tag() + (c.spec.target.float_target ? "|f" : "|8") + "|p" +
+                      to_string(c.spec.scene.webgl.precision);
     for (const std::string& d : c.define_flags) key += "|D" + d;
     for (const std::string& ch : c.channel_flags) key += "|C" + ch;
     if (usage.animated()) {
-      char buf[160];
-      std::snprintf(buf, sizeof buf, "|%s|%.9g|%g,%g,%g,%g|%d", c.time_tag().c_str(), c.spec.fps,
-                    c.spec.mouse.x, c.spec.mouse.y, c.spec.mouse.z, c.spec.mouse.w,
-                    c.spec.date ? 1 : 0);
-      key += buf;
-      if (c.spec.date)
-        key += "|" + std::to_string(c.spec.date->year) + std::to_string(c.spec.date->seconds);
+      // Every value exactly (shortest round-trip text): %g once merged t1000000 and t1000001,
+      // and a date keyed by year and seconds merged January and June.
+      const auto n = [](double v) { return exact_number(v); };
+      const Mouse& m = c.spec.mouse;
+      key += "|" + c.time_tag() + "|fps" + n(c.spec.fps) + "|m" + n(m.x) + "," + n(m.y) + "," +
+             n(m.z) + "," + n(m.w);
+      if (c.spec.date) {
+        const Date& d = *c.spec.date;
+        key += "|d" + n(d.year) + "-" + n(d.month) + "-" + n(d.day) + "+" + n(d.seconds);
+      } else {
+        key += "|d-";
+      }
     }
     return key;
   }

@@ -3,12 +3,20 @@
 // OpenImageIO, which lives in a plugin (libtoyrun_oiio.so) opened on first use.
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include "toyrun/image.hpp"
 #include "toyrun/result.hpp"
 
 namespace toyrun {
+
+// The largest image read_image decodes, checked on the file's header before any pixel is
+// allocated (a 74-byte PNG may claim 32768x32768): 16384 a side (llvmpipe's
+// GL_MAX_TEXTURE_SIZE; a larger texture could not be uploaded anyway) and 64 Mpixels (256 MiB
+// as RGBA8, 1 GiB as RGBA32F). Only regular files of at most kMaxImageFileBytes are read.
+inline constexpr int kMaxImageSide = 16384;
+inline constexpr int64_t kMaxImagePixels = int64_t{1} << 26;
 
 enum class ReadAs { kNative, kRGBA8, kRGBA32F };
 

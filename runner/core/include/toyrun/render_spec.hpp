@@ -19,15 +19,28 @@ inline constexpr double kDefaultTimeoutSeconds = 10.0;
 // advances with iTime. 2025-01-01 00:00:00.
 inline constexpr Date kDefaultOfflineDate{2025.0f, 0.0f, 1.0f, 0.0f};
 
+// Limits of the frame inputs (docs/reliability.md), checked by the parsers below, by the front
+// ends' flags and by check_frame_inputs. A frame index (--frame, the last of --frames, or
+// floor(time * fps)) is at most kMaxFrameIndex (46 hours at 60 fps), so frame counters and
+// sequence loops stay far from int overflow.
+inline constexpr int kMaxFrameIndex = 10000000;
+inline constexpr double kMaxTimeSeconds = 10000000.0;  // iTime, --time
+inline constexpr double kMinFps = 0.001, kMaxFps = 10000.0;
+inline constexpr double kMaxTimeoutSeconds = 1000000.0;  // --timeout (0: no limit)
+// Each side of WxH as parsed (the driver's own maximum, checked when the target is made, is
+// usually far lower: 16384 for llvmpipe).
+inline constexpr int kMaxSizeSide = 1000000;
+
 struct FrameRange {
   int first = 0;
   int last = 0;  // inclusive
   int count() const { return last - first + 1; }
 };
-// "N" or "A:B" (inclusive). Errors name the text, not where it came from.
+// "N" or "A:B" (inclusive), 0 <= A <= B <= kMaxFrameIndex. Errors name the text, not where it
+// came from.
 Result<FrameRange> parse_frame_range(const std::string& text);
 
-// "WxH", both at least 1. Errors name the text, not where it came from.
+// "WxH", each from 1 to kMaxSizeSide. Errors name the text, not where it came from.
 Result<std::pair<int, int>> parse_size(const std::string& text);
 
 struct RenderSpec {
@@ -43,6 +56,10 @@ struct RenderSpec {
   std::optional<Date> date;  // unset: kDefaultOfflineDate advanced by iTime
   double timeout_s = kDefaultTimeoutSeconds;
 };
+
+// The spec's time, fps, frame, frames and timeout within the limits above (ErrorKind::kUsage
+// naming the values): a time of 1e7 s at 60 fps is frame 6e8, past kMaxFrameIndex.
+Status check_frame_inputs(const RenderSpec& spec);
 
 // The uniforms of frame `frame_index` of a sequence, or of the spec's single frame when unset.
 FrameInput frame_input(const RenderSpec& spec, std::optional<int> frame_index);

@@ -35,6 +35,11 @@ struct Check {
   std::string describe() const;
 };
 
+// A check's bound (and threshold) must be finite and satisfiable: no metric is below 0, ssim is
+// at most 1 and fraction_over at most 1. The error (ErrorKind::kUsage) names the value and why:
+// "-1 can never be met: rmse is never below 0".
+Status check_bound(const Check& check);
+
 // The compact form used by `toyrun compare --check`: METRIC[.CHANNEL][@THRESHOLD](<=|>=)VALUE,
 // e.g. "ssim>=0.99", "max_abs<=0.02", "fraction_over@0.05<=0.001", "mean_diff.r<=0.01".
 // The operator must match the metric's direction.

@@ -4,6 +4,7 @@
 // combination, named BASE/WxH/tTIME/BACKEND (or .../fFRAME/...).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -21,6 +22,10 @@ namespace toyrun {
 
 // Manifests in a folder are the files whose names end in this.
 inline constexpr const char* kManifestSuffix = ".golden.json";
+
+// A manifest expands to at most this many cases (its lists multiply: 100 sizes x 100 times is
+// already 10000); past it, the entry that crosses the cap is an error naming its count.
+inline constexpr size_t kMaxManifestCases = 10000;
 
 struct GoldenCase {
   std::string name;         // BASE/WxH/tTIME/BACKEND
