@@ -184,7 +184,7 @@ void register_test(CLI::App& app, int& exit_code) {
                   "Fail the cases unless GL_RENDERER contains this (e.g. softpipe)");
   cmd->add_option("--timeout", flags->timeout,
                   "Seconds each case's frame may take, instead of the manifests' (0: no limit)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(real_in(0, kMaxTimeoutSeconds));
   add_opt_flag(*cmd, flags->opt,
                "a heavy shader in the selection makes the process use LLVM's fast mode, whose "
                "pixels are Mesa's default's");

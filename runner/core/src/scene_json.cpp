@@ -8,11 +8,10 @@
 //   each reader's own;
 // * an input naming a buffer that no pass writes reads zeros (the site's buffer exists, cleared).
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
+#include "toyrun/input_file.hpp"
 #include "toyrun/scene.hpp"
 
 namespace toyrun {
@@ -88,9 +87,15 @@ class JsonLoader {
       : path_(std::move(path)), dir_(fs::path(path_).parent_path()), options_(options) {}
 
   Result<Scene> load() {
-    std::ifstream in(path_, std::ios::binary);
-    if (!in) return fail("cannot open the file");
-    json doc = json::parse(in, nullptr, false);
+    auto text = read_input_file(path_, kMaxManifestBytes);
+    if (!text) return fail(text.error().message);
+    json doc;
+    try {
+      // nlohmann throws on a number past double's range (1e999) even without exceptions.
+      doc = json::parse(*text, nullptr, false);
+    } catch (const json::exception& e) {
+      return fail(std::string("not valid JSON (") + e.what() + ")");
+    }
     if (doc.is_discarded()) return fail("not valid JSON");
     auto list = pass_list(doc);
     if (!list) return std::move(list).error();

@@ -171,6 +171,22 @@ TEST_F(SceneJson, TypeErrorsNameThePlace) {
   }
 }
 
+// A number past double's range makes nlohmann throw even when asked not to.
+TEST_F(SceneJson, AHugeNumberIsAnInputErrorNotACrash) {
+  auto s = load(R"({"type": "image", "code": "", "inputs": [{"channel": 1e999}]})");
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.error().kind, ErrorKind::kInput);
+  EXPECT_NE(s.error().message.find(path_ + ": not valid JSON"), std::string::npos)
+      << s.error().message;
+}
+
+TEST_F(SceneJson, OnlyARegularFileIsRead) {
+  auto s = load_shadertoy_json(dir_.string());
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.error().kind, ErrorKind::kInput);
+  EXPECT_EQ(s.error().message.rfind(dir_.string() + ": ", 0), 0u) << s.error().message;
+}
+
 TEST_F(SceneJson, TwoPassesWritingOneBufferAreAnError) {
   auto s = load(pass("buffer", "A", 257) + "," + pass("buffer", "A again", 257) + "," +
                 pass("image", "Image", 0));
