@@ -13,7 +13,7 @@ add_executable(gl_tests gl/channels_test.cpp gl/course_scenes_test.cpp gl/multip
 target_link_libraries(gl_tests PRIVATE test_support GTest::gtest_main)
 toyrun_discover_tests(gl_tests LABELS gl TIMEOUT 120)
 
-add_executable(cli_tests cli/render_cli_test.cpp cli/compile_timeout_test.cpp)
+add_executable(cli_tests cli/render_cli_test.cpp cli/compile_timeout_test.cpp cli/batch_cli_test.cpp)
 target_link_libraries(cli_tests PRIVATE test_support GTest::gtest_main)
 add_dependencies(cli_tests toyrun)
 toyrun_discover_tests(cli_tests LABELS cli gl TIMEOUT 120)

@@ -1,17 +1,24 @@
 // toyrun render: one shader to PNG/EXR, a frame or a sequence.
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
+#include <iterator>
 #include <memory>
 
 #include "cli_common.hpp"
+#include "toyrun/clock.hpp"
+#include "toyrun/harness/batch.hpp"
 
 namespace toyrun::cli {
 namespace {
 
 struct RenderFlags {
-  std::string shader, output, frames, mouse, date;
+  std::vector<std::string> shaders;
+  std::string shader, output, frames, mouse, date, batch;
+  int jobs = 2;
   SceneFlags scene;
   std::optional<int> frame;
   std::optional<double> time;
@@ -60,6 +67,7 @@ nlohmann::json stats_json(const RenderStats& s) {
           {"compile_ms", s.compile_ms},
           {"upload_ms", s.upload_ms},
           {"draw_ms", s.draw_ms},
+          {"first_draw_ms", s.first_draw_ms},
           {"readback_ms", s.readback_ms},
           {"encode_ms", s.encode_ms},
           {"total_ms", s.total_ms},
@@ -78,15 +86,78 @@ void print_stats(const RenderStats& s) {
                "device    %s (%s)\n"
                "load      %8.2f ms\ncontext   %8.2f ms\ncompile   %8.2f ms  (GL + glslang in "
                "parallel)\nupload    %8.2f ms\ndraw      %8.2f ms  (%d frame%s)\n"
+               "  first   %8.2f ms  (the first frame: the driver compiles the shader inside it)\n"
                "simulate  %8.2f ms  (%d frame%s before the first: buffers with feedback)\n"
                "readback  %8.2f ms\nencode    %8.2f ms  (%d file%s)\ntotal     %8.2f ms\n",
                s.device.renderer.c_str(), s.device.backend.c_str(), s.load_ms, s.context_ms,
                s.compile_ms, s.upload_ms, s.draw_ms, s.frames_drawn, s.frames_drawn == 1 ? "" : "s",
-               s.simulate_ms, s.frames_simulated, s.frames_simulated == 1 ? "" : "s", s.readback_ms,
-               s.encode_ms, s.frames_written, s.frames_written == 1 ? "" : "s", s.total_ms);
+               s.first_draw_ms, s.simulate_ms, s.frames_simulated,
+               s.frames_simulated == 1 ? "" : "s", s.readback_ms, s.encode_ms, s.frames_written,
+               s.frames_written == 1 ? "" : "s", s.total_ms);
 }
 
-int run(const RenderFlags& f) {
+// The shaders of a batch: the arguments, then the list file's (`-`: standard input).
+Result<std::vector<std::string>> batch_shaders(const RenderFlags& f) {
+  std::vector<std::string> shaders = f.shaders;
+  if (f.batch.empty()) return shaders;
+  std::string text;
+  if (f.batch == "-") {
+    text.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
+  } else {
+    std::ifstream in(f.batch, std::ios::binary);
+    if (!in) return make_error(ErrorKind::kInput, "--batch " + f.batch + ": cannot read the list");
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  auto listed = from_flag(harness::parse_batch_list(text, f.batch), "--batch");
+  if (!listed) return std::move(listed).error();
+  shaders.insert(shaders.end(), listed->begin(), listed->end());
+  return shaders;
+}
+
+// Several shaders (or --batch): worker processes render them, the report comes at the end.
+int run_batch(const RenderFlags& f) {
+  if (f.jobs < 1) return report_error(make_error(ErrorKind::kUsage, "--jobs must be >= 1"), f.json);
+  auto shaders = batch_shaders(f);
+  if (!shaders) return report_error(shaders.error(), f.json);
+  auto outputs = harness::batch_outputs(f.output, *shaders);
+  if (!outputs) return report_error(outputs.error(), f.json);
+  std::vector<RenderJob> jobs;
+  for (size_t i = 0; i < shaders->size(); ++i) {
+    RenderFlags one = f;
+    one.shader = (*shaders)[i];
+    auto job = make_job(one);
+    if (!job) return report_error(job.error(), f.json);
+    job->output = (*outputs)[i];
+    jobs.push_back(std::move(job).value());
+  }
+  harness::BatchOptions options;
+  options.workers = f.jobs;
+  if (isatty(STDERR_FILENO) && !f.json) {
+    options.on_result = [](const harness::BatchResult&, int done, int total) {
+      std::fprintf(stderr, "\rrendered %d/%d", done, total);
+      if (done == total) std::fputc('\n', stderr);
+      std::fflush(stderr);
+    };
+  }
+  const auto t0 = Clock::now();
+  auto results = harness::run_batch(jobs, options);
+  const harness::BatchSummary summary = harness::summarize(
+      results, std::min<int>(f.jobs, static_cast<int>(jobs.size())), ms_since(t0));
+  std::cerr << harness::batch_summary_text(results, summary);
+  if (f.json) std::cout << harness::batch_report_json(results, summary) << "\n";
+  return harness::batch_exit_code(summary);
+}
+
+int run(RenderFlags& f) {
+  if (f.shaders.empty() && f.batch.empty()) {
+    return report_error(make_error(ErrorKind::kUsage, "render needs a shader (or --batch FILE)"),
+                        f.json);
+  }
+  if (f.shaders.size() > 1 || !f.batch.empty()) return run_batch(f);
+  f.shader = f.shaders.front();
+  if (harness::has_name_conversion(f.output)) {
+    f.output = harness::expand_output_name(f.output, f.shader);
+  }
   auto job = make_job(f);
   if (!job) return report_error(job.error(), f.json);
   bool tty = isatty(STDERR_FILENO) && !f.json;
@@ -119,11 +190,18 @@ int run(const RenderFlags& f) {
 void register_render(CLI::App& app, int& exit_code) {
   auto flags = std::make_shared<RenderFlags>();
   CLI::App* cmd = app.add_subcommand("render", "Render a shader offscreen to PNG or EXR");
-  cmd->add_option("shader", flags->shader, "Shadertoy-style shader (mainImage)")->required();
+  cmd->add_option("shader", flags->shaders,
+                  "Shadertoy-style shader (mainImage); several render as a batch");
   cmd->add_option("-o,--output", flags->output,
                   "Output image: .png (RGBA8), .exr/.hdr/.tif (with --float, RGBA32F); a "
-                  "sequence takes a pattern such as f%04d.png")
+                  "sequence takes a pattern such as f%04d.png; a batch takes %s, the shader's "
+                  "file name without its extension (out/%s.png)")
       ->required();
+  cmd->add_option("--batch", flags->batch,
+                  "Render the shaders listed in FILE (one per line, # comments; -: standard "
+                  "input) as a batch, after any given as arguments");
+  cmd->add_option("-j,--jobs", flags->jobs, "Batch: worker processes rendering side by side")
+      ->capture_default_str();
   add_scene_flags(*cmd, flags->scene);
   cmd->add_option("--time", flags->time, "iTime in seconds (default: frame / fps)");
   cmd->add_option("--frame", flags->frame, "iFrame (default 0, or floor(time * fps))");

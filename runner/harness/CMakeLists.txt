@@ -2,6 +2,7 @@
 # plots. It renders through a caller-owned toyrun::Session (or SessionPool) and never creates a
 # context itself.
 add_library(toyrun_harness STATIC
+  src/batch.cpp
   src/bench.cpp
   src/bench_report.cpp
   src/golden_check.cpp
@@ -21,6 +22,7 @@ target_link_libraries(toyrun_harness PUBLIC toyrun_core PRIVATE nlohmann_json::n
 
 if(TOYRUN_BUILD_TESTS)
   add_executable(harness_tests
+    src/batch_test.cpp
     src/bench_report_test.cpp
     src/golden_check_test.cpp
     src/golden_manifest_test.cpp

@@ -168,7 +168,9 @@ Result<RenderStats> run_render_job(Session& session, const Scene& scene, const R
       auto t0 = Clock::now();
       const FrameInput input = frame_input(spec, sequence ? std::optional<int>(f) : std::nullopt);
       if (Status s = renderer.draw(input, spec.timeout_s); !s) return std::move(s).error();
-      stats.draw_ms += ms_since(t0);
+      const double frame_ms = ms_since(t0);
+      if (stats.frames_drawn == 0) stats.first_draw_ms = frame_ms;
+      stats.draw_ms += frame_ms;
       ++stats.frames_drawn;
       t0 = Clock::now();
       if (Status s = renderer.read_pixels_into(format, image); !s) return std::move(s).error();
@@ -264,6 +266,37 @@ Result<RenderStats> render_once(const RenderJob& job, const ProgressFn& progress
   stats->compile_mode = to_string(decision.mode);
   stats->compile_reason = decision.reason;
   stats->context_ms = session->open_ms();
+  stats->total_ms = ms_since(t_start);
+  return stats;
+}
+
+Result<RenderStats> render_in_session(Session& session, const RenderJob& job,
+                                      const ProgressFn& progress, Image* image) {
+  const auto t_start = Clock::now();
+  const RenderSpec& spec = job.spec;
+  auto t0 = Clock::now();
+  auto scene = load_scene(spec.shader, spec.scene);
+  if (!scene) return std::move(scene).error();
+  const double load_ms = ms_since(t0);
+  Workload workload;
+  workload.command = Command::kRender;
+  workload.frames = (spec.frames ? spec.frames->count() : 1) + std::max(0, first_frame(spec));
+  workload.pixels = static_cast<double>(spec.target.width) * spec.target.height;
+  const char* user_perf_env = std::getenv("GALLIVM_PERF");
+  const std::string user_perf = user_perf_env ? user_perf_env : "";
+  std::optional<CompileWeight> weight;
+  if (job.opt == OptRequest::kAuto) weight = scene_compile_weight(*scene);
+  CompileDecision decision = decide_compile_policy(job.opt, workload, weight, user_perf);
+  if (job.opt == OptRequest::kAuto && decision.mode.llvm == LlvmOpt::kFast) {
+    decision.mode.llvm = LlvmOpt::kFull;  // the session's context was made already
+    decision.reason += "; LLVM's level stays full (--opt fast sets it)";
+  }
+  scene->no_unroll = decision.mode.no_unroll;
+  auto stats = run_render_job(session, *scene, job, progress, image);
+  if (!stats) return stats;
+  stats->load_ms = load_ms;
+  stats->compile_mode = to_string(decision.mode);
+  stats->compile_reason = decision.reason;
   stats->total_ms = ms_since(t_start);
   return stats;
 }

@@ -31,6 +31,9 @@ struct RenderStats {
   double context_ms = 0, load_ms = 0, validate_ms = 0, compile_ms = 0, upload_ms = 0;
   double draw_ms = 0, readback_ms = 0, encode_ms = 0, total_ms = 0;
   double simulate_ms = 0;  // the frames before the first one asked for (buffers with feedback)
+  // The first frame's draw (part of draw_ms): llvmpipe compiles the shader's code for the CPU
+  // inside it, so this is the driver's compile plus one frame.
+  double first_draw_ms = 0;
   int frames_drawn = 0, frames_written = 0;
   int frames_simulated = 0;
   std::string compile_mode = "full";  // compile_policy's mode ("full", "fast", "nounroll", ...)
@@ -52,6 +55,13 @@ Result<RenderStats> run_render_job(Session& session, const Scene& scene, const R
 // file costs none), opens a session while the other core prefaults the output image, then runs
 // the job. RenderStats::load_ms and context_ms include those steps.
 Result<RenderStats> render_once(const RenderJob& job, const ProgressFn& progress = {});
+
+// The same in a session that stays open (a batch renders many jobs through one): loads the
+// scene, decides the compile policy as render_once does (kFast cannot change LLVM's level of a
+// context made already: the caller sets GALLIVM_PERF before the session opens) and runs the job.
+// RenderStats::context_ms is 0; total_ms is this job's.
+Result<RenderStats> render_in_session(Session& session, const RenderJob& job,
+                                      const ProgressFn& progress = {}, Image* image = nullptr);
 
 // The compile weight of the scene's heaviest pass, as the driver will see it (WebGL2-rewritten,
 // preprocessed);

@@ -22,6 +22,7 @@ enum class ExitCode : int {
   kCompile = 4,
   kRender = 5,
   kTimeout = 6,
+  kBatch = 7,  // a batch render (several shaders) where at least one did not render
 };
 
 enum class ErrorKind {
