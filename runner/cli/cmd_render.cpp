@@ -18,7 +18,7 @@ namespace {
 struct RenderFlags {
   std::vector<std::string> shaders;
   std::string shader, output, frames, mouse, date, batch;
-  int jobs = 2;
+  int jobs = 1;
   SceneFlags scene;
   std::optional<int> frame;
   std::optional<double> time;
@@ -134,7 +134,7 @@ int run_batch(const RenderFlags& f) {
   options.workers = f.jobs;
   if (isatty(STDERR_FILENO) && !f.json) {
     options.on_result = [](const harness::BatchResult&, int done, int total) {
-      std::fprintf(stderr, "\rrendered %d/%d", done, total);
+      std::fprintf(stderr, "\rbatch: %d/%d done", done, total);
       if (done == total) std::fputc('\n', stderr);
       std::fflush(stderr);
     };
