@@ -218,7 +218,9 @@ Result<RenderStats> run_render_job(Session& session, const Scene& scene, const R
       auto t0 = Clock::now();
       const FrameInput input = frame_input(spec, sequence ? std::optional<int>(f) : std::nullopt);
       if (Status s = renderer.draw(input, spec.timeout_s); !s) return std::move(s).error();
-      stats.draw_ms += ms_since(t0);
+      const double frame_ms = ms_since(t0);
+      if (stats.frames_drawn == 0) stats.first_draw_ms = frame_ms;
+      stats.draw_ms += frame_ms;
       ++stats.frames_drawn;
       t0 = Clock::now();
       if (Status s = renderer.read_pixels_into(format, image); !s) return std::move(s).error();
@@ -291,6 +293,44 @@ CompileDecision plan_compile(OptRequest request, const Workload& workload,
   return d;
 }
 
+namespace {
+
+// What a render job asks of the compile: its frames (simulated ones too) and their size.
+Workload render_workload(const RenderSpec& spec) {
+  Workload workload;
+  workload.command = Command::kRender;
+  workload.frames = (spec.frames ? spec.frames->count() : 1) + std::max(0, first_frame(spec));
+  workload.pixels = static_cast<double>(spec.target.width) * spec.target.height;
+  return workload;
+}
+
+// --opt auto once the context exists: it chooses between full and nounroll (a per-shader source
+// rewrite); LLVM's level was fixed when the context was made.
+CompileDecision decide_after_context(const RenderJob& job, const Workload& workload,
+                                     const std::optional<CompileWeight>& weight) {
+  const char* user_perf = std::getenv("GALLIVM_PERF");
+  CompileDecision d = decide_compile_policy(job.opt, workload, weight, user_perf ? user_perf : "");
+  if (job.opt == OptRequest::kAuto && d.mode.llvm == LlvmOpt::kFast) {  // too late: the default
+    d.mode.llvm = LlvmOpt::kFull;
+    d.reason += "; LLVM's level stays full (--opt fast sets it)";
+  }
+  return d;
+}
+
+Result<RenderStats> run_decided(Session& session, Scene& scene, const RenderJob& job,
+                                const CompileDecision& decision, const ProgressFn& progress,
+                                Image* image, double load_ms) {
+  scene.no_unroll = decision.mode.no_unroll;
+  auto stats = run_render_job(session, scene, job, progress, image);
+  if (!stats) return stats;
+  stats->load_ms = load_ms;
+  stats->compile_mode = to_string(decision.mode);
+  stats->compile_reason = decision.reason;
+  return stats;
+}
+
+}  // namespace
+
 Result<RenderStats> render_once(const RenderJob& job, const ProgressFn& progress) {
   const auto t_start = Clock::now();
   const RenderSpec& spec = job.spec;
@@ -299,16 +339,11 @@ Result<RenderStats> render_once(const RenderJob& job, const ProgressFn& progress
   auto scene = load_scene(spec.shader, spec.scene);
   if (!scene) return std::move(scene).error();
   const double load_ms = ms_since(t0);
-  Workload workload;
-  workload.command = Command::kRender;
-  workload.frames = (spec.frames ? spec.frames->count() : 1) + std::max(0, first_frame(spec));
-  workload.pixels = static_cast<double>(spec.target.width) * spec.target.height;
-  const char* user_perf_env = std::getenv("GALLIVM_PERF");
-  const std::string user_perf = user_perf_env ? user_perf_env : "";
+  const Workload workload = render_workload(spec);
   CompileDecision decision;
   // --opt fast is applied before the context: llvmpipe reads GALLIVM_PERF once, when the first
-  // context is made. auto only chooses between full and nounroll (a per-shader source rewrite),
-  // so its estimate runs on the idle core while the other creates the context.
+  // context is made. auto only chooses between full and nounroll, so its estimate runs on the
+  // idle core while the other creates the context.
   if (job.opt == OptRequest::kFast || job.opt == OptRequest::kNoUnroll) {
     decision = plan_compile(job.opt, workload, {});
   }
@@ -325,20 +360,28 @@ Result<RenderStats> render_once(const RenderJob& job, const ProgressFn& progress
     if (job.opt == OptRequest::kAuto) weight = scene_compile_weight(*scene);
   });
   if (!session) return std::move(session).error();
-  if (job.opt == OptRequest::kAuto) {
-    decision = decide_compile_policy(job.opt, workload, weight, user_perf);
-    if (decision.mode.llvm == LlvmOpt::kFast) {  // too late for this process: keep the default
-      decision.mode.llvm = LlvmOpt::kFull;
-      decision.reason += "; LLVM's level stays full (--opt fast sets it)";
-    }
-  }
-  scene->no_unroll = decision.mode.no_unroll;
-  auto stats = run_render_job(*session, *scene, job, progress, &image);
+  if (job.opt == OptRequest::kAuto) decision = decide_after_context(job, workload, weight);
+  auto stats = run_decided(*session, *scene, job, decision, progress, &image, load_ms);
   if (!stats) return stats;
-  stats->load_ms = load_ms;
-  stats->compile_mode = to_string(decision.mode);
-  stats->compile_reason = decision.reason;
   stats->context_ms = session->open_ms();
+  stats->total_ms = ms_since(t_start);
+  return stats;
+}
+
+Result<RenderStats> render_in_session(Session& session, const RenderJob& job,
+                                      const ProgressFn& progress, Image* image) {
+  const auto t_start = Clock::now();
+  const RenderSpec& spec = job.spec;
+  auto t0 = Clock::now();
+  auto scene = load_scene(spec.shader, spec.scene);
+  if (!scene) return std::move(scene).error();
+  const double load_ms = ms_since(t0);
+  std::optional<CompileWeight> weight;
+  if (job.opt == OptRequest::kAuto) weight = scene_compile_weight(*scene);
+  // kFast and kNoUnroll: the caller set GALLIVM_PERF before the session opened (plan_compile).
+  CompileDecision decision = decide_after_context(job, render_workload(spec), weight);
+  auto stats = run_decided(session, *scene, job, decision, progress, image, load_ms);
+  if (!stats) return stats;
   stats->total_ms = ms_since(t_start);
   return stats;
 }
