@@ -1,6 +1,8 @@
 // toyrun stress: numerical stability battery; exit code 1 when a check failed.
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -12,12 +14,12 @@ namespace toyrun::cli {
 namespace {
 
 struct StressFlags {
-  std::string shader, out, times;
+  std::string shader, out, times, perturbations;
   std::vector<std::string> sweeps;
   SceneFlags scene;
   double time = 0, timeout = kDefaultTimeoutSeconds;
   StressOptions o;
-  bool json = false, no_knobs = false;
+  bool json = false, no_knobs = false, no_chaos = false;
 };
 
 Result<StressOptions> make_options(StressFlags& f) {
@@ -33,6 +35,21 @@ Result<StressOptions> make_options(StressFlags& f) {
     o.sweeps.push_back(*axis);
   }
   o.auto_knobs = !f.no_knobs;
+  o.chaos = !f.no_chaos;
+  if (!f.perturbations.empty()) {
+    o.perturbations.clear();
+    for (const std::string& t : split_top_level(f.perturbations)) {
+      char* end = nullptr;
+      double v = std::strtod(t.c_str(), &end);
+      if (t.empty() || *end != '\0' || !(std::fabs(v) > 0 && std::fabs(v) < 1)) {
+        return make_error(ErrorKind::kUsage, "--perturbations " + f.perturbations +
+                                                 ": expected values with 0 < |e| < 1");
+      }
+      o.perturbations.push_back(v);
+    }
+    std::sort(o.perturbations.begin(), o.perturbations.end(),
+              [](double a, double b) { return std::fabs(a) < std::fabs(b); });
+  }
   if (!f.times.empty()) {
     o.times.clear();
     for (const std::string& t : split_top_level(f.times)) {
@@ -49,6 +66,9 @@ Result<StressOptions> make_options(StressFlags& f) {
     return make_error(ErrorKind::kUsage,
                       "--jitter-offset and --jump must be > 0, --max-pixels >= 1, "
                       "--large-factor >= 2");
+  }
+  if (!(t.chaos_threshold >= 0) || !(t.chaos_probe > 0)) {
+    return make_error(ErrorKind::kUsage, "--chaos-threshold must be >= 0, --chaos-probe > 0");
   }
   return o;
 }
@@ -114,13 +134,29 @@ void register_stress(CLI::App& app, int& exit_code) {
   f->scene.size = "400x225";
   StressThresholds& t = f->o.thresholds;
   CLI::App* cmd = app.add_subcommand(
-      "stress", "Stress-test numerical stability: NaN/Inf, large iTime, jitter, knobs, sizes");
+      "stress",
+      "Stress-test numerical stability: NaN/Inf, large iTime, jitter, chaos, knobs, sizes");
   cmd->add_option("shader", f->shader, "Shadertoy-style shader (mainImage)")->required();
   add_scene_flags(*cmd, f->scene);
   cmd->add_option("--sweep", f->sweeps,
                   "NAME=V1,V2,... coarse to fine (repeatable); default: the shader's #ifndef "
                   "step and epsilon knobs");
   cmd->add_flag("--no-knobs", f->no_knobs, "Do not sweep the shader's knobs");
+  cmd->add_flag("--no-chaos", f->no_chaos, "Do not run the chaos (perturbed builtins) check");
+  cmd->add_option("--perturbations", f->perturbations,
+                  "Chaos: the e of sin, cos, pow... scaled by 1+e (default 1e-7,1e-6,1e-5,1e-4)");
+  cmd->add_option("--chaos-threshold", t.chaos_threshold,
+                  "Chaos: a pixel moves when a channel changes by more (the golden threshold)")
+      ->capture_default_str();
+  cmd->add_option("--chaos-probe", t.chaos_probe,
+                  "Chaos: the largest e at which moving pixels make the shader chaotic")
+      ->capture_default_str();
+  cmd->add_option("--chaotic-fraction", t.chaotic_fraction,
+                  "Chaos: chaotic (warn) when more than this share of pixels moves at the probe")
+      ->capture_default_str();
+  cmd->add_option("--sensitive-fraction", t.sensitive_fraction,
+                  "Chaos: sensitive when more than this share moves at any e")
+      ->capture_default_str();
   cmd->add_option("--time", f->time, "iTime of the checks other than `time`")
       ->capture_default_str();
   cmd->add_option("--times", f->times,

@@ -17,7 +17,8 @@ struct TestFlags {
   std::vector<std::string> filters, cases;
   std::optional<double> timeout;
   std::string shard, artifacts = "artifacts/golden", json, junit, require_renderer;
-  bool update = false, list = false, quiet = false;
+  bool update = false, list = false, quiet = false, chaos_check = false;
+  double chaos_perturb = 1e-6;
 };
 
 struct PartialRun {
@@ -43,9 +44,10 @@ int write_reports(const SuiteReport& run, const TestFlags& f) {
 }
 
 void print_case(const CaseReport& c, bool quiet) {
-  if (c.result == CaseResult::kPass && quiet) return;
+  if (c.result == CaseResult::kPass && quiet && c.warnings.empty()) return;
   std::fprintf(stderr, "%-7s %s (%.0f ms)\n", to_string(c.result), c.name.c_str(), c.time_ms);
   for (const std::string& m : c.messages) std::fprintf(stderr, "        %s\n", m.c_str());
+  for (const std::string& w : c.warnings) std::fprintf(stderr, "        warning: %s\n", w.c_str());
   if (!c.artifacts.empty()) {
     std::fprintf(stderr, "        artifacts: %s\n",
                  std::filesystem::path(c.artifacts.front()).parent_path().c_str());
@@ -92,6 +94,7 @@ int run(const TestFlags& f) {
   options.artifacts_dir = f.artifacts;
   options.require_renderer = f.require_renderer;
   options.version = TOYRUN_VERSION_STRING;
+  options.chaos_perturb = f.chaos_check && !f.update ? f.chaos_perturb : 0;
   const bool quiet = f.quiet;
   // A case that hangs ends the process (a GPU frame cannot be interrupted), but only after the
   // reports hold every finished case and the hung one as an error.
@@ -157,6 +160,12 @@ void register_test(CLI::App& app, int& exit_code) {
                   "Seconds each case's frame may take, instead of the manifests' (0: no limit)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("-q,--quiet", flags->quiet, "Print only cases that did not pass");
+  cmd->add_flag("--chaos-check", flags->chaos_check,
+                "Render each case again with sin, cos, pow... scaled by 1+E; warn when that "
+                "fails the case's checks (its golden cannot hold across GPUs)");
+  cmd->add_option("--chaos-perturb", flags->chaos_perturb, "E of --chaos-check")
+      ->capture_default_str()
+      ->check(CLI::Range(1e-9, 0.5));
   cmd->callback([flags, &exit_code] { exit_code = run(*flags); });
 }
 

@@ -61,6 +61,7 @@ if(TOYRUN_BUILD_TESTS)
     src/knobs_test.cpp
     src/metrics_test.cpp
     src/mipmap_test.cpp
+    src/perturb_test.cpp
     src/prelude_test.cpp
     src/result_test.cpp
     src/source_test.cpp

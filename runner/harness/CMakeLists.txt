@@ -4,12 +4,14 @@
 add_library(toyrun_harness STATIC
   src/bench.cpp
   src/bench_report.cpp
+  src/golden_chaos.cpp
   src/golden_check.cpp
   src/golden_manifest.cpp
   src/golden_report.cpp
   src/golden_runner.cpp
   src/plot_svg.cpp
   src/stress.cpp
+  src/stress_chaos.cpp
   src/stress_report.cpp
   src/stress_sweeps.cpp
   src/sweep.cpp

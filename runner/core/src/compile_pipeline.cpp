@@ -38,6 +38,15 @@ std::string apply_no_unroll(const std::string& wrapped_text, int* loops) {
          d.code;
 }
 
+std::string apply_perturbation(const std::string& wrapped_text, double perturb) {
+  static constexpr std::string_view kUserStart = "\n#line 1\n";
+  const size_t at = wrapped_text.find(kUserStart);
+  if (perturb == 0 || at == std::string::npos) return wrapped_text;
+  const size_t user = at + kUserStart.size();
+  return wrapped_text.substr(0, at + 1) + perturbation_macros(perturb, wrapped_text.substr(user)) +
+         wrapped_text.substr(at + 1);
+}
+
 PassValidation validate_pass(const Scene& scene, const PassDesc& pass) {
   const WrappedPass w = wrap_pass(scene, pass);
   const FrontEnd front = rewrite_and_validate(w.wrapped.text, scene.webgl, {});

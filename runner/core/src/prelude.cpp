@@ -1,6 +1,7 @@
 #include "toyrun/prelude.hpp"
 
 #include <cctype>
+#include <cstdio>
 
 namespace toyrun {
 
@@ -48,7 +49,61 @@ int count_lines(const std::string& s) {
   return n;
 }
 
+// Whether `code` has a `#define NAME` or `#undef NAME` line (spaces allowed around the '#').
+bool defines_macro(const std::string& code, const std::string& name) {
+  size_t pos = 0;
+  while (pos < code.size()) {
+    size_t end = code.find('\n', pos);
+    if (end == std::string::npos) end = code.size();
+    size_t i = code.find_first_not_of(" \t", pos);
+    if (i < end && code[i] == '#') {
+      i = code.find_first_not_of(" \t", i + 1);
+      for (const char* word : {"define", "undef"}) {
+        const std::string w = word;
+        if (i < end && code.compare(i, w.size(), w) == 0) {
+          size_t n = code.find_first_not_of(" \t", i + w.size());
+          size_t after = n + name.size();
+          if (n < end && n > i + w.size() && code.compare(n, name.size(), name) == 0 &&
+              (after >= code.size() ||
+               !(std::isalnum(static_cast<unsigned char>(code[after])) || code[after] == '_'))) {
+            return true;
+          }
+        }
+      }
+    }
+    pos = end + 1;
+  }
+  return false;
+}
+
 }  // namespace
+
+const std::array<PerturbedBuiltin, 10> kPerturbedBuiltins = {{{"sin", 1},
+                                                              {"cos", 1},
+                                                              {"tan", 1},
+                                                              {"exp", 1},
+                                                              {"log", 1},
+                                                              {"exp2", 1},
+                                                              {"log2", 1},
+                                                              {"pow", 2},
+                                                              {"sqrt", 1},
+                                                              {"inversesqrt", 1}}};
+
+std::string perturbation_macros(double perturb, const std::string& user_code) {
+  if (perturb == 0) return {};
+  char scale[64];
+  std::snprintf(scale, sizeof scale, "%.9g", 1.0 + perturb);
+  std::string literal = scale;
+  if (literal.find_first_of(".e") == std::string::npos) literal += ".0";
+  std::string t = "#define TOYRUN_PERTURB_SCALE " + literal + "\n";
+  for (const PerturbedBuiltin& b : kPerturbedBuiltins) {
+    if (defines_macro(user_code, b.name)) continue;
+    const std::string params = b.args == 2 ? "(x, y)" : "(x)";
+    t += "#define " + std::string(b.name) + params + " (" + b.name + params +
+         " * TOYRUN_PERTURB_SCALE)\n";
+  }
+  return t;
+}
 
 WrappedSource wrap_source(const LoadedSource& code, const LoadedSource* common,
                           const PreludeOptions& options) {

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
 #include <future>
 #include <optional>
@@ -148,6 +149,11 @@ Result<std::shared_ptr<Program>> Renderer::Impl::compile(const PassDesc& pass, c
   key += '\0';
   key += scene.webgl.key();
   if (scene.no_unroll) key += "|nounroll";
+  if (scene.perturb != 0) {
+    char perturb[40];
+    std::snprintf(perturb, sizeof perturb, "|perturb%.17g", scene.perturb);
+    key += perturb;
+  }
   if (auto it = programs.find(key); it != programs.end()) {
     it->second.last_use = ++program_clock;
     return it->second.program;
@@ -163,15 +169,15 @@ Result<std::shared_ptr<Program>> Renderer::Impl::compile(const PassDesc& pass, c
       });
   const Rewrite rewrite = rewrite_ready.get();
 
-  BuiltProgram built =
-      build_program(scene.no_unroll ? apply_no_unroll(rewrite.text) : rewrite.text);
+  BuiltProgram built = build_program(apply_perturbation(
+      scene.no_unroll ? apply_no_unroll(rewrite.text) : rewrite.text, scene.perturb));
   std::vector<RawDiagnostic> raw_driver = parse_driver_log(device.vendor, built.log);
   bool rewritten_text = rewrite.changed();
   std::optional<RawDiagnostic> rewrite_rejected;
   if (!built.ok() && rewrite.changed()) {
     // A rewrite must never turn a good shader into an error: the original decides, and when it
     // fails too, its messages (the user's own lines and columns) are what the user sees.
-    BuiltProgram original = build_program(wrapped.text);
+    BuiltProgram original = build_program(apply_perturbation(wrapped.text, scene.perturb));
     if (original.ok()) {
       rewrite_rejected = RawDiagnostic{Severity::kWarning, 0, 0, 0, "the driver said nothing"};
       for (const RawDiagnostic& d : raw_driver) {

@@ -113,6 +113,7 @@ Result<Scene> scene_from_loaded(Result<LoadedSource> loaded, const SceneOptions&
   scene.defines = options.defines;
   scene.webgl = options.webgl;
   scene.no_unroll = options.no_unroll;
+  scene.perturb = options.perturb;
   return scene;
 }
 

@@ -131,6 +131,7 @@ class JsonLoader {
     scene.defines = options_.defines;
     scene.webgl = options_.webgl;
     scene.no_unroll = options_.no_unroll;
+    scene.perturb = options_.perturb;
     return scene;
   }
 

@@ -48,6 +48,7 @@ std::string summary_table(const SuiteReport& report) {
                   c.name.c_str(), to_string(c.result), c.time_ms, worst_text(c).c_str(),
                   c.reused ? " (render reused)" : "");
     out += buf;
+    for (const std::string& w : c.warnings) out += "  warning: " + w + "\n";
   }
   std::snprintf(buf, sizeof buf,
                 "%zu cases: %d passed, %d failed, %d errors, %d goldens written; %.2f s\n",
@@ -76,6 +77,7 @@ std::string report_json(const SuiteReport& report) {
               {"golden", c.golden},   {"backend", c.backend},          {"renderer", c.renderer},
               {"time_ms", c.time_ms}, {"reused_render", c.reused},     {"messages", c.messages},
               {"checks", checks},     {"artifacts", c.artifacts}};
+    if (!c.warnings.empty()) j["warnings"] = c.warnings;
     if (c.comparison) {
       const Comparison& m = *c.comparison;
       j["metrics"] = {{"max_abs", number(m.max_abs)},
@@ -137,6 +139,7 @@ std::string junit_xml(const SuiteReport& report) {
            xml_escape(c.name) + "\" time=\"" + buf + "\"";
     std::string body;
     for (const std::string& m : c.messages) body += m + "\n";
+    for (const std::string& w : c.warnings) body += "warning: " + w + "\n";
     if (c.result == CaseResult::kFail || c.result == CaseResult::kError) {
       const char* tag = c.result == CaseResult::kFail ? "failure" : "error";
       const std::string first = c.messages.empty() ? to_string(c.result) : c.messages.front();

@@ -70,5 +70,24 @@ TEST(GoldenReport, SummaryListsEveryCase) {
   EXPECT_NE(table.find("3 cases: 1 passed, 1 failed, 1 errors"), std::string::npos) << table;
 }
 
+TEST(GoldenReport, WarningsAreInEveryReportAndFailNothing) {
+  SuiteReport r;
+  CaseReport c;
+  c.name = "hash/8x8/t0/egl";
+  c.result = CaseResult::kPass;
+  c.warnings = {"chaotic at its tolerance: <x>"};
+  r.cases = {c, sample().cases[0]};
+  EXPECT_EQ(r.exit_code(), 0);
+  auto j = nlohmann::json::parse(report_json(r));
+  EXPECT_EQ(j["cases"][0]["warnings"][0], "chaotic at its tolerance: <x>");
+  EXPECT_FALSE(j["cases"][1].contains("warnings"));
+  EXPECT_NE(junit_xml(r).find("<system-out>warning: chaotic at its tolerance: &lt;x&gt;\n"),
+            std::string::npos)
+      << junit_xml(r);
+  EXPECT_NE(summary_table(r).find("\n  warning: chaotic at its tolerance: <x>\n"),
+            std::string::npos)
+      << summary_table(r);
+}
+
 }  // namespace
 }  // namespace toyrun

@@ -185,6 +185,13 @@ class SuiteRunner {
     r.messages.push_back(message);
   }
 
+  void probe_chaos(const GoldenCase& c, CaseReport& r, const Image& actual) {
+    auto session = sessions_.get(c.spec.context.backend);
+    if (!session) return;  // render() got it: it cannot fail here
+    auto w = chaos_warning((*session)->renderer(), c, actual, options_.chaos_perturb);
+    if (w) r.warnings.push_back(*w);
+  }
+
   void run_case(const GoldenCase& c, CaseReport& r, SuiteReport& suite) {
     if (!c.error.empty()) return error(r, c.error);
     std::error_code ec;
@@ -249,6 +256,7 @@ class SuiteRunner {
     for (const CheckOutcome& o : r.checks) {
       if (!o.ok) fail(r, o.message());
     }
+    if (options_.chaos_perturb != 0) probe_chaos(c, r, *actual);
     if (r.result == CaseResult::kFail) {
       write_artifact(c, r, "actual" + ext, *actual);
       write_artifact(c, r, "golden" + ext, *expected);

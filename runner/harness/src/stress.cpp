@@ -267,6 +267,13 @@ Result<StressReport> run_stress(Session& session, const Scene& scene, const Stre
   if (!jitter) return std::move(jitter).error();
   report.checks.push_back(std::move(jitter).value());
 
+  if (o.chaos) {
+    step("chaos");
+    auto chaos = check_chaos(ctx);
+    if (!chaos) return std::move(chaos).error();
+    report.checks.push_back(std::move(chaos).value());
+  }
+
   std::vector<Knob> knobs = find_knobs(scene.passes.back().source);
   std::vector<std::pair<SweepAxis, std::string>> axes;  // with the knob's default
   auto default_of = [&](const std::string& name) {

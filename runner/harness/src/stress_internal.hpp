@@ -1,4 +1,4 @@
-// Shared between the stress checks (stress.cpp, stress_sweeps.cpp).
+// Shared between the stress checks (stress.cpp, stress_sweeps.cpp, stress_chaos.cpp).
 #pragma once
 
 #include "toyrun/harness/stress.hpp"
@@ -9,7 +9,7 @@ namespace toyrun::stress_detail {
 struct Ctx {
   const StressOptions& options;
   Renderer& renderer;
-  Scene scene;       // defines replaced by the knob sweeps
+  Scene scene;       // defines replaced by the knob sweeps, perturb by the chaos check
   FrameInput input;  // the base frame (options.time)
   Image base;        // RGBA32F at the base size and input
 };
@@ -27,5 +27,6 @@ std::string fmt(const char* format, double v);
 
 Result<StressCheck> check_knob(Ctx& ctx, const SweepAxis& axis, const std::string& default_value);
 Result<StressCheck> check_resolution(Ctx& ctx);
+Result<StressCheck> check_chaos(Ctx& ctx);  // stress_chaos.cpp
 
 }  // namespace toyrun::stress_detail

@@ -51,6 +51,7 @@ std::string stress_json(const StressReport& r, const std::string& heatmap_dir) {
                         {"summary", c.summary},
                         {"figures", figures_json(c.figures)},
                         {"rows", rows}};
+    if (!c.classification.empty()) j["class"] = c.classification;
     if (!c.heatmap.empty() && !heatmap_dir.empty()) {
       j["heatmap"] = (std::filesystem::path(heatmap_dir) / heatmap_file_name(c.name)).string();
     }

@@ -41,5 +41,22 @@ TEST(StressReport, OverallIsTheWorstVerdictAndFileNamesAreSafe) {
   EXPECT_STREQ(to_string(Verdict::kWarn), "warn");
 }
 
+TEST(ChaosClass, ChaoticWhenPixelsMoveAtTheProbeSensitiveWhenOnlyLater) {
+  StressThresholds t;  // probe 1e-6, chaotic above 1%, sensitive above 0.1%
+  auto steps = [](double a, double b, double c, double d) {
+    return std::vector<ChaosStep>{{1e-7, a}, {1e-6, b}, {1e-5, c}, {1e-4, d}};
+  };
+  EXPECT_STREQ(classify_chaos(steps(0, 0, 0, 0), t), "stable");
+  EXPECT_STREQ(classify_chaos(steps(0, 0, 0, 0.001), t), "stable");  // at the bound: not above
+  EXPECT_STREQ(classify_chaos(steps(0, 0, 0, 0.5), t), "sensitive");
+  EXPECT_STREQ(classify_chaos(steps(0, 0.005, 0.5, 0.9), t), "sensitive");  // under 1% at 1e-6
+  EXPECT_STREQ(classify_chaos(steps(0, 0.02, 0.5, 0.9), t), "chaotic");
+  EXPECT_STREQ(classify_chaos(steps(0.9, 0.9, 0.9, 0.9), t), "chaotic");
+  EXPECT_STREQ(classify_chaos({{-1e-6, 0.5}}, t), "chaotic");  // |e| decides, not its sign
+  EXPECT_STREQ(classify_chaos({}, t), "stable");
+  t.chaos_probe = 1e-5;
+  EXPECT_STREQ(classify_chaos(steps(0, 0.005, 0.5, 0.9), t), "chaotic");
+}
+
 }  // namespace
 }  // namespace toyrun

@@ -2,7 +2,8 @@
 // context) and the renderer (which adds the driver):
 //   wrap      the site's prelude around Common + the pass's code (prelude.hpp)
 //   front end one glslang parse: the WebGL2 rewrite, validation, reflection (webgl_semantics.hpp)
-//   compile   the GL driver on the rewritten text (Renderer, renderer_compile.cpp)
+//   compile   the GL driver on the rewritten text (Renderer, renderer_compile.cpp), with
+//             Scene::no_unroll's and Scene::perturb's changes
 //   diagnose  raw messages of either mapped back to the user's file:line:col
 #pragma once
 
@@ -34,6 +35,12 @@ std::vector<Diagnostic> user_diagnostics(const std::vector<RawDiagnostic>& raw,
 // unrolls, and the uniform they read declared in the prelude; the user's lines keep their
 // numbers. `loops`, when given, receives how many loops were rewritten.
 std::string apply_no_unroll(const std::string& wrapped_text, int* loops = nullptr);
+
+// Stage 3's input with Scene::perturb: the macros scaling the transcendental builtins
+// (perturbation_macros) inserted before the prelude's `#line 1` of a wrapped (and rewritten)
+// text; the user's lines keep their numbers. Applied after the WebGL2 rewrite, which would leave
+// alone what it finds inside the macros' arguments. `wrapped_text` as it is when perturb is 0.
+std::string apply_perturbation(const std::string& wrapped_text, double perturb);
 
 struct PassValidation {
   bool ok = false;

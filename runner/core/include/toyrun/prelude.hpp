@@ -39,6 +39,24 @@ struct WrappedSource {
 WrappedSource wrap_source(const LoadedSource& code, const LoadedSource* common,
                           const PreludeOptions& options);
 
+// The builtins a perturbation scales (`toyrun stress`'s chaos check): the transcendental ones
+// whose results differ between GPUs, each with its argument count.
+struct PerturbedBuiltin {
+  const char* name;
+  int args;
+};
+extern const std::array<PerturbedBuiltin, 10> kPerturbedBuiltins;
+
+// Function-like macros `#define sin(x) (sin(x) * TOYRUN_PERTURB_SCALE)` (a function-like macro is
+// not expanded again inside its own replacement, so the builtin is still called, for its scalar
+// and vector forms alike) with `#define TOYRUN_PERTURB_SCALE 1.0000001` (1 + perturb as a float
+// literal, so that constant expressions stay constant). A name the user's code #defines or
+// #undefs itself is left out (a second #define would be an error). Empty when perturb is 0.
+// They go into the prelude right before `#line 1`, after the WebGL2 rewrite
+// (compile_pipeline.hpp, apply_perturbation): the rewrite leaves what it finds inside a macro's
+// arguments alone, and a perturbed shader must differ from its base in nothing but the scale.
+std::string perturbation_macros(double perturb, const std::string& user_code);
+
 // The vertex shader that draws the full-screen triangle (no attributes, gl_VertexID).
 const char* fullscreen_vertex_shader();
 

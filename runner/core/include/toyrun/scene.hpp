@@ -29,6 +29,10 @@ struct Scene {
   // Loops rewritten so the compiler unrolls none (compile_policy.hpp, defeat_unrolling): bounds
   // llvmpipe's compile of shaders whose unrolled code blows LLVM up, at a per-frame cost.
   bool no_unroll = false;
+  // Transcendental builtins (sin, cos, tan, exp, log, exp2, log2, pow, sqrt, inversesqrt) scaled
+  // by (1 + perturb) in every pass (prelude.hpp, perturbation_macros): `toyrun stress`'s chaos
+  // check. 0 = off.
+  double perturb = 0;
   std::vector<Diagnostic> warnings;  // from loading (unknown directive options...)
 
   // Every file the scene was read from (shaders and includes), for live reload.
@@ -43,6 +47,7 @@ struct SceneOptions {
   std::vector<Define> defines;
   WebglOptions webgl;      // copied into Scene::webgl
   bool no_unroll = false;  // copied into Scene::no_unroll
+  double perturb = 0;      // copied into Scene::perturb
   // --channelN flags; they replace the file's own directive for that channel.
   std::array<std::optional<ChannelSpec>, kChannelCount> channel_overrides;
 };

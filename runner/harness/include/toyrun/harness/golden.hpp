@@ -29,6 +29,8 @@ struct CaseReport {
   std::vector<CheckOutcome> checks;
   std::optional<Comparison> comparison;  // when the golden was compared
   std::vector<std::string> artifacts;    // files written for a failure
+  // Not failures: e.g. the chaos probe's "chaotic at its tolerance" (SuiteOptions::chaos_perturb).
+  std::vector<std::string> warnings;
   bool reused = false;  // the image of an earlier case was reused (the shader is not animated)
   double time_ms = 0;
 
@@ -43,6 +45,10 @@ struct SuiteOptions {
   // calibration runs, e.g. "softpipe" under GALLIUM_DRIVER=softpipe).
   std::string require_renderer;
   std::string version = "";  // toyrun version for records; empty: the core's
+  // --chaos-check: each compared case is rendered again with sin, cos, pow... scaled by
+  // (1 + this) (Scene::perturb) and warns when that render fails the case's own checks against
+  // the unperturbed one: its golden cannot hold across GPUs. 0 = off.
+  double chaos_perturb = 0;
   std::function<void(const GoldenCase&)> on_case_start;  // called before each case
   std::function<void(const CaseReport&)> on_case;        // called after each case
 };
@@ -61,6 +67,14 @@ struct SuiteReport {
 // Renders every case through the caller's sessions (one per backend, opened on first use).
 SuiteReport run_golden_suite(SessionPool& sessions, const std::vector<GoldenCase>& cases,
                              const SuiteOptions& options);
+
+// The chaos probe of one case (golden_chaos.cpp): `c` rendered with Scene::perturb = `perturb`
+// through `renderer`, checked against `actual` (the case's unperturbed render) with the case's
+// checks. A warning line naming the case, the failed check and the share of pixels that moved,
+// with a coarser metric to use; nullopt when every check holds. A perturbed render that cannot
+// be made is a warning too.
+std::optional<std::string> chaos_warning(Renderer& renderer, const GoldenCase& c,
+                                         const Image& actual, double perturb);
 
 // Reports (golden_report.cpp).
 std::string summary_table(const SuiteReport& report);

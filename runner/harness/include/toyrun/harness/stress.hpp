@@ -4,6 +4,9 @@
 //   time        iTime at 0 .. 2^24: a static shader must not change; an animated one must keep
 //               its frame-to-frame change (a 1/60 s step swallowed by float precision freezes it)
 //   jitter      fragCoord moved by a tiny offset: pixels whose value jumps (acne, marching misses)
+//   chaos       sin, cos, tan, exp, log, pow, sqrt... scaled by (1 + e), e = 1e-7 .. 1e-4
+//               (Scene::perturb): the share of pixels that move by more than the golden
+//               threshold; stable / sensitive / chaotic (a golden cannot hold across GPUs)
 //   knob:NAME   -D sweeps of step counts and epsilons: where the image converges or stops doing so
 //   resolution  1x1, 3x2, very wide, very tall, the driver's largest width and height, and a
 //               large render with the base aspect: no error, no NaN, the expected mean
@@ -45,6 +48,11 @@ struct StressThresholds {
   double mean_fail = 0.05;                //   fail above
   int64_t max_pixels = int64_t{1} << 24;  // cap on one render's pixel count
   int large_factor = 4;                   // the large same-aspect render is base x this (capped)
+  double chaos_threshold = 1.0 / 255;     // chaos: a pixel moves when a channel changes by more
+                                          //   (the golden's default fraction_over threshold)
+  double chaos_probe = 1e-6;              // chaotic: at a perturbation <= this, more than
+  double chaotic_fraction = 0.01;         //   this fraction of pixels moves (8-bit): warn
+  double sensitive_fraction = 0.001;      // sensitive: more than this moves at any perturbation
 };
 
 struct StressOptions {
@@ -55,6 +63,8 @@ struct StressOptions {
   std::vector<SweepAxis> sweeps;  // user sweeps, coarse to fine; empty: found from the knobs
   bool auto_knobs = true;
   std::vector<double> times{0, 1e2, 1e4, 1e5, 1e6, 16777216.0};
+  bool chaos = true;                                          // run the chaos check
+  std::vector<double> perturbations{1e-7, 1e-6, 1e-5, 1e-4};  // its e, small to large
 
   static RenderSpec default_spec() {
     RenderSpec s;
@@ -72,12 +82,13 @@ struct StressRow {
 };
 
 struct StressCheck {
-  std::string name;  // "non_finite", "time", "jitter", "knob:MAX_STEPS", "resolution"
+  std::string name;  // "non_finite", "time", "jitter", "chaos", "knob:MAX_STEPS", "resolution"
   Verdict verdict = Verdict::kPass;
   std::string summary;  // one line
   Figures figures;
   std::vector<StressRow> rows;
-  Image heatmap;  // RGBA8; empty when there is nothing to show
+  Image heatmap;               // RGBA8; empty when there is nothing to show
+  std::string classification;  // chaos: "stable", "sensitive" or "chaotic"; empty for the others
 };
 
 struct StressReport {
@@ -99,6 +110,15 @@ Result<StressReport> run_stress(Session& session, const Scene& scene, const Stre
 // The sweep values tried for a knob without --sweep, coarse to fine: step counts (integers)
 // v/4 .. 4v, epsilons (names with EPS, TOL or PREC) 10v .. v/1000. Other knobs: none.
 std::vector<std::string> auto_sweep_values(const Knob& knob);
+
+// The chaos check's class from the share of pixels (8-bit, over chaos_threshold) that moved at
+// each perturbation: "chaotic" when more than chaotic_fraction moved at some e <= chaos_probe,
+// "sensitive" when more than sensitive_fraction moved at some e, else "stable".
+struct ChaosStep {
+  double perturb = 0;
+  double moved = 0;
+};
+const char* classify_chaos(const std::vector<ChaosStep>& steps, const StressThresholds& t);
 
 // Heatmap file of a check: "knob:MAX_STEPS" -> "knob_MAX_STEPS.png".
 std::string heatmap_file_name(const std::string& check);
