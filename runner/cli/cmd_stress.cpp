@@ -67,8 +67,12 @@ Result<StressOptions> make_options(StressFlags& f) {
                       "--jitter-offset and --jump must be > 0, --max-pixels >= 1, "
                       "--large-factor >= 2");
   }
-  if (!(t.chaos_threshold >= 0) || !(t.chaos_probe > 0)) {
-    return make_error(ErrorKind::kUsage, "--chaos-threshold must be >= 0, --chaos-probe > 0");
+  if (!(t.chaos_threshold >= 0) || !(t.chaos_probe > 0) ||
+      !(t.chaotic_fraction >= 0 && t.chaotic_fraction <= 1) ||
+      !(t.sensitive_fraction >= 0 && t.sensitive_fraction <= 1)) {
+    return make_error(ErrorKind::kUsage,
+                      "--chaos-threshold must be >= 0, --chaos-probe > 0, --chaotic-fraction and "
+                      "--sensitive-fraction in [0, 1]");
   }
   return o;
 }
@@ -155,7 +159,7 @@ void register_stress(CLI::App& app, int& exit_code) {
                   "Chaos: chaotic (warn) when more than this share of pixels moves at the probe")
       ->capture_default_str();
   cmd->add_option("--sensitive-fraction", t.sensitive_fraction,
-                  "Chaos: sensitive when more than this share moves at any e")
+                  "Chaos: sensitive when more than this share moves at any e (0: any pixel)")
       ->capture_default_str();
   cmd->add_option("--time", f->time, "iTime of the checks other than `time`")
       ->capture_default_str();

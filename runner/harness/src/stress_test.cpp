@@ -42,12 +42,13 @@ TEST(StressReport, OverallIsTheWorstVerdictAndFileNamesAreSafe) {
 }
 
 TEST(ChaosClass, ChaoticWhenPixelsMoveAtTheProbeSensitiveWhenOnlyLater) {
-  StressThresholds t;  // probe 1e-6, chaotic above 1%, sensitive above 0.1%
+  StressThresholds t;  // probe 1e-6, chaotic above 1%, sensitive when any pixel moves
   auto steps = [](double a, double b, double c, double d) {
     return std::vector<ChaosStep>{{1e-7, a}, {1e-6, b}, {1e-5, c}, {1e-4, d}};
   };
   EXPECT_STREQ(classify_chaos(steps(0, 0, 0, 0), t), "stable");
-  EXPECT_STREQ(classify_chaos(steps(0, 0, 0, 0.001), t), "stable");  // at the bound: not above
+  EXPECT_STREQ(classify_chaos(steps(0, 0, 0, 0.0003), t), "sensitive");
+  EXPECT_STREQ(classify_chaos(steps(0, 0.01, 0.01, 0.01), t), "sensitive");  // 1%: not above
   EXPECT_STREQ(classify_chaos(steps(0, 0, 0, 0.5), t), "sensitive");
   EXPECT_STREQ(classify_chaos(steps(0, 0.005, 0.5, 0.9), t), "sensitive");  // under 1% at 1e-6
   EXPECT_STREQ(classify_chaos(steps(0, 0.02, 0.5, 0.9), t), "chaotic");
@@ -56,6 +57,8 @@ TEST(ChaosClass, ChaoticWhenPixelsMoveAtTheProbeSensitiveWhenOnlyLater) {
   EXPECT_STREQ(classify_chaos({}, t), "stable");
   t.chaos_probe = 1e-5;
   EXPECT_STREQ(classify_chaos(steps(0, 0.005, 0.5, 0.9), t), "chaotic");
+  t.sensitive_fraction = 0.001;
+  EXPECT_STREQ(classify_chaos(steps(0, 0, 0, 0.001), t), "stable");  // at the bound: not above
 }
 
 }  // namespace

@@ -52,7 +52,7 @@ struct StressThresholds {
                                           //   (the golden's default fraction_over threshold)
   double chaos_probe = 1e-6;              // chaotic: at a perturbation <= this, more than
   double chaotic_fraction = 0.01;         //   this fraction of pixels moves (8-bit): warn
-  double sensitive_fraction = 0.001;      // sensitive: more than this moves at any perturbation
+  double sensitive_fraction = 0;          // sensitive: more than this moves at any perturbation
 };
 
 struct StressOptions {
