@@ -1,7 +1,9 @@
 // `toyrun test --chaos-check`: a case whose shader fails its own checks when sin, pow... change
 // by a few ulps is warned about (text, JSON and JUnit), without failing; a smooth case is not.
+// And `toyrun stress`'s chaos check through the binary: its class, rows, heatmap and flags.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "test_support.hpp"
@@ -70,6 +72,48 @@ TEST(GoldenChaos, ChaoticCaseWarnsAndSuggestsACoarserMetric) {
       << cases["smooth/32x16/t0/egl"].dump(2);
   const std::string junit = read_file(tmp.file("junit.xml"));
   EXPECT_NE(junit.find("warning: chaotic at its tolerance"), std::string::npos) << junit;
+}
+
+const json* check_named(const json& report, const std::string& name) {
+  for (const json& c : report["checks"]) {
+    if (c["name"] == name) return &c;
+  }
+  return nullptr;
+}
+
+TEST(StressChaosCli, HashIsChaoticSmoothIsStableAndTheFlagsWork) {
+  TempDir tmp;
+  tmp.write("hash.glsl", kHash);
+  tmp.write("smooth.glsl", kSmooth);
+  CommandResult r = run_toyrun(
+      "stress hash.glsl --size 32x16 --no-knobs --json --out out --perturbations 1e-4,1e-6",
+      tmp.path());
+  EXPECT_EQ(r.exit_code, 0) << r.err;  // chaotic warns, it does not fail
+  json j = json::parse(r.out, nullptr, false);
+  ASSERT_FALSE(j.is_discarded()) << r.out;
+  const json* chaos = check_named(j, "chaos");
+  ASSERT_NE(chaos, nullptr) << r.out;
+  EXPECT_EQ((*chaos)["class"], "chaotic");
+  EXPECT_EQ((*chaos)["verdict"], "warn");
+  ASSERT_EQ((*chaos)["rows"].size(), 2u);
+  EXPECT_EQ((*chaos)["rows"][0]["figures"]["perturb"], 1e-6);  // sorted small to large
+  EXPECT_TRUE(std::filesystem::exists(tmp.file("out/chaos.png")));
+
+  CommandResult smooth =
+      run_toyrun("stress smooth.glsl --size 32x16 --no-knobs --json", tmp.path());
+  EXPECT_EQ(smooth.exit_code, 0) << smooth.err;
+  const json js = json::parse(smooth.out, nullptr, false);
+  ASSERT_NE(check_named(js, "chaos"), nullptr) << smooth.out;
+  EXPECT_EQ((*check_named(js, "chaos"))["class"], "stable");
+
+  CommandResult skipped =
+      run_toyrun("stress hash.glsl --size 32x16 --no-knobs --no-chaos --json", tmp.path());
+  EXPECT_EQ(skipped.exit_code, 0) << skipped.err;
+  EXPECT_EQ(check_named(json::parse(skipped.out), "chaos"), nullptr);
+
+  CommandResult bad = run_toyrun("stress hash.glsl --perturbations 0,1e-6", tmp.path());
+  EXPECT_EQ(bad.exit_code, 2) << bad.err;
+  EXPECT_NE(bad.err.find("--perturbations"), std::string::npos) << bad.err;
 }
 
 }  // namespace
