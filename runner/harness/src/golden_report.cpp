@@ -49,6 +49,7 @@ std::string summary_table(const SuiteReport& report) {
                   c.compile_ms, c.draw_ms, worst_text(c).c_str(),
                   c.reused ? " (render reused)" : "");
     out += buf;
+    for (const std::string& w : c.warnings) out += "  warning: " + w + "\n";
   }
   std::snprintf(buf, sizeof buf,
                 "%zu cases: %d passed, %d failed, %d errors, %d goldens written; %.2f s\n",
@@ -88,6 +89,7 @@ std::string report_json(const SuiteReport& report) {
               {"draw_ms", c.draw_ms},
               {"simulate_ms", c.simulate_ms},
               {"frames_simulated", c.frames_simulated}};
+    if (!c.warnings.empty()) j["warnings"] = c.warnings;
     if (c.comparison) {
       const Comparison& m = *c.comparison;
       j["metrics"] = {{"max_abs", number(m.max_abs)},
@@ -149,6 +151,7 @@ std::string junit_xml(const SuiteReport& report) {
            xml_escape(c.name) + "\" time=\"" + buf + "\"";
     std::string body;
     for (const std::string& m : c.messages) body += m + "\n";
+    for (const std::string& w : c.warnings) body += "warning: " + w + "\n";
     if (c.result == CaseResult::kFail || c.result == CaseResult::kError) {
       const char* tag = c.result == CaseResult::kFail ? "failure" : "error";
       const std::string first = c.messages.empty() ? to_string(c.result) : c.messages.front();
