@@ -7,6 +7,7 @@
 #include <iostream>
 #include <mutex>
 
+#include "toyrun/harness/diagnostics_json.hpp"
 #include "toyrun/strict_number.hpp"
 #include "toyrun/watchdog.hpp"
 #include "toyrun/webgl_semantics.hpp"
@@ -169,20 +170,9 @@ Result<SceneOptions> resolve_scene_options(const SceneFlags& flags) {
   return options;
 }
 
-nlohmann::json to_json(const Diagnostic& d) {
-  return {{"severity", to_string(d.severity)},
-          {"file", d.file},
-          {"line", d.line},
-          {"column", d.column},
-          {"message", d.message},
-          {"origin", d.origin}};
-}
+nlohmann::json to_json(const Diagnostic& d) { return diagnostic_json(d); }
 
-nlohmann::json to_json(const std::vector<Diagnostic>& ds) {
-  nlohmann::json out = nlohmann::json::array();
-  for (const Diagnostic& d : ds) out.push_back(to_json(d));
-  return out;
-}
+nlohmann::json to_json(const std::vector<Diagnostic>& ds) { return diagnostics_json(ds); }
 
 nlohmann::json to_json(const ShaderUsage& u) {
   nlohmann::json channels = nlohmann::json::array();

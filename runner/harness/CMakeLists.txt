@@ -3,6 +3,7 @@
 # context itself.
 add_library(toyrun_harness STATIC
   src/batch.cpp
+  src/diagnostics_json.cpp
   src/bench.cpp
   src/bench_report.cpp
   src/golden_chaos.cpp

@@ -1,4 +1,5 @@
 #include "toyrun/harness/batch.hpp"
+#include "toyrun/harness/diagnostics_json.hpp"
 
 #include <fcntl.h>
 #include <poll.h>
@@ -33,20 +34,6 @@ std::string trim(const std::string& s) {
   return s.substr(a, b - a + 1);
 }
 
-nlohmann::json diag_json(const Diagnostic& d) {
-  return {{"severity", to_string(d.severity)},
-          {"file", d.file},
-          {"line", d.line},
-          {"column", d.column},
-          {"message", d.message},
-          {"origin", d.origin}};
-}
-
-nlohmann::json diags_json(const std::vector<Diagnostic>& ds) {
-  nlohmann::json out = nlohmann::json::array();
-  for (const Diagnostic& d : ds) out.push_back(diag_json(d));
-  return out;
-}
 
 Severity severity_from(const std::string& s) {
   if (s == "warning") return Severity::kWarning;
@@ -77,10 +64,10 @@ nlohmann::json result_json(const BatchResult& r) {
   if (r.status != BatchStatus::kRendered) {
     j["kind"] = r.kind;
     j["error"] = r.message;
-    j["diagnostics"] = diags_json(r.diagnostics);
+    j["diagnostics"] = diagnostics_json(r.diagnostics);
   }
   if (r.status == BatchStatus::kTimedOut) j["stage"] = r.stage;
-  j["warnings"] = diags_json(r.warnings);
+  j["warnings"] = diagnostics_json(r.warnings);
   j["times_ms"] = {{"context", r.context_ms},       {"load", r.load_ms}, {"compile", r.compile_ms},
                    {"first_draw", r.first_draw_ms}, {"draw", r.draw_ms}, {"encode", r.encode_ms},
                    {"total", r.total_ms},           {"wall", r.wall_ms}};
