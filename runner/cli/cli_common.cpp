@@ -189,8 +189,23 @@ nlohmann::json to_json(const DeviceInfo& d) {
           {"glsl_version", d.glsl_version}, {"max_size", {d.max_width, d.max_height}}};
 }
 
+std::string terminal_safe(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (unsigned char c : text) {
+    if ((c < 0x20 && c != '\n' && c != '\t') || c == 0x7f) {
+      char esc[8];
+      std::snprintf(esc, sizeof esc, "\\x%02x", c);
+      out += esc;
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  return out;
+}
+
 void print_warnings(const std::vector<Diagnostic>& warnings) {
-  for (const Diagnostic& d : warnings) std::cerr << d.format() << "\n";
+  for (const Diagnostic& d : warnings) std::cerr << terminal_safe(d.format()) << "\n";
 }
 
 int report_error(const Error& error, bool json) {
@@ -204,8 +219,8 @@ int report_error(const Error& error, bool json) {
     std::cout << j.dump(2) << "\n";
   }
   // Diagnostics first, in the compiler's `file:line:col: error:` form, then the summary.
-  for (const Diagnostic& d : error.diagnostics) std::cerr << d.format() << "\n";
-  if (!error.message.empty()) std::cerr << "toyrun: " << error.message << "\n";
+  for (const Diagnostic& d : error.diagnostics) std::cerr << terminal_safe(d.format()) << "\n";
+  if (!error.message.empty()) std::cerr << "toyrun: " << terminal_safe(error.message) << "\n";
   return code;
 }
 

@@ -68,6 +68,10 @@ nlohmann::json to_json(const std::vector<Diagnostic>& ds);
 nlohmann::json to_json(const ShaderUsage& u);
 nlohmann::json to_json(const DeviceInfo& d);
 
+// `text` with control bytes (an escape sequence a shader or a file name carries) written as
+// \xNN, so that printing a message cannot drive the terminal; newlines and tabs stay.
+std::string terminal_safe(const std::string& text);
+
 // Prints warnings (stderr) and returns the error's exit code after printing it; with `json`, the
 // error goes to stdout as {"ok": false, ...}.
 int report_error(const Error& error, bool json);

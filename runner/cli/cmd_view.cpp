@@ -27,6 +27,16 @@ int run(ViewFlags& f) {
   if (!backend) return report_error(backend.error(), false);
   auto size = from_flag(parse_size(f.scene.size), "--size");
   if (!size) return report_error(size.error(), false);
+  // X11 window sizes are 16-bit: past this the X server drops the connection mid-start.
+  constexpr int kMaxWindowSide = 16384;
+  if (size->first > kMaxWindowSide || size->second > kMaxWindowSide) {
+    return report_error(make_error(ErrorKind::kUsage,
+                                   "--size " + f.scene.size + ": a window is at most " +
+                                       std::to_string(kMaxWindowSide) + "x" +
+                                       std::to_string(kMaxWindowSide) +
+                                       " (render it offscreen with toyrun render)"),
+                        false);
+  }
   if (!(f.options.scale > 0)) {
     return report_error(make_error(ErrorKind::kUsage, "--scale must be positive"), false);
   }
@@ -89,7 +99,7 @@ void register_view(CLI::App& app, int& exit_code) {
   cmd->add_flag("--no-vsync", flags->no_vsync, "Do not wait for the display's refresh");
   cmd->add_option("--exit-after", o.exit_after_s, "Quit after S seconds (for scripts and tests)")
       ->check(real_in(0, kMaxTimeoutSeconds));
-  cmd->add_option("--max-frames", o.max_frames, "Quit after drawing N frames")
+  cmd->add_option("--max-frames", o.max_frames, "Quit after drawing N frames (a static shader, drawn once: after that frame)")
       ->check(integer_in(0, kMaxFrameIndex));
   cmd->callback([flags, &exit_code] { exit_code = run(*flags); });
 #else

@@ -424,6 +424,9 @@ int Viewer::run() {
     if (need_present_) present();
     update_title(false);
     if (options_.max_frames > 0 && frames_drawn_ >= options_.max_frames) break;
+    // A static shader is drawn once and then only on a reload: no more frames would come, so
+    // --max-frames ends the run instead of waiting for ever.
+    if (options_.max_frames > 0 && frames_drawn_ > 0 && !wants_frame() && !need_present_) break;
   }
   log_.write("exit", {{"code", exit_code_}, {"frames", frames_drawn_}});
   return exit_code_;

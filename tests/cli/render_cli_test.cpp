@@ -192,3 +192,24 @@ TEST(RenderCli, FrameOfAStatefulSceneEqualsTheSequencesFrame) {
 
 }  // namespace
 }  // namespace toyrun::testing
+
+namespace toyrun::testing {
+namespace {
+
+// A file name reaches the terminal in every diagnostic: its control bytes (an escape sequence
+// that would retitle or clear the terminal) are printed as \xNN.
+TEST(RenderCli, ControlBytesInDiagnosticsAreEscaped) {
+  TempDir tmp;
+  tmp.write("e\x1b]0;owned\x07\x1b[2J.glsl",
+            "void mainImage(out vec4 c, in vec2 f) { c = vec4(undefined_name); }\n");
+  // Single quotes pass the bytes to the shell as they are.
+  CommandResult r =
+      run_toyrun("render 'e\x1b]0;owned\x07\x1b[2J.glsl' -o x.png --size 8x8", tmp.path());
+  EXPECT_EQ(r.exit_code, 4) << r.err;
+  EXPECT_EQ(r.err.find('\x1b'), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find('\x07'), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("e\\x1b]0;owned\\x07\\x1b[2J.glsl:1:"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace toyrun::testing

@@ -144,6 +144,22 @@ TEST(ViewerLiveReload, StaticShaderIsDrawnOnceAnimatedOneKeepsDrawing) {
   EXPECT_GT(frames_of("void mainImage(out vec4 c, in vec2 f) { c = vec4(fract(iTime)); }\n"), 2);
 }
 
+// --max-frames counts drawn frames; a static shader is drawn once and then waits for a reload,
+// so the run ends after that frame instead of never.
+TEST(ViewerLiveReload, MaxFramesEndsAStaticShadersRunAfterItsOneFrame) {
+  TempDir tmp;
+  std::string shader = tmp.write("s.glsl", solid("0.2, 0.4, 0.6"));
+  Xvfb xvfb;
+  ASSERT_TRUE(xvfb.ok()) << xvfb.error();
+  ChildProcess p({TOYRUN_BINARY, "view", shader, "--size", "32x24", "--event-log",
+                  tmp.file("ev.jsonl"), "--no-vsync", "--max-frames", "5"},
+                 tmp.path(), xvfb.display(), tmp.file("out.txt"), tmp.file("err.txt"));
+  EXPECT_EQ(p.wait(std::chrono::seconds(30)), 0) << read_file(tmp.file("err.txt"));
+  int frames = 0;
+  for (const json& ev : read_events(tmp.file("ev.jsonl"))) frames += ev["event"] == "frame";
+  EXPECT_EQ(frames, 1);
+}
+
 TEST(ViewerLiveReload, ScreenshotHasTheSamePixelsAsRenderAtThatTime) {
   TempDir tmp;
   std::string shader = tmp.write("anim.glsl",

@@ -18,6 +18,7 @@
 #include <cstring>
 #include <memory>
 #include <mutex>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -451,11 +452,20 @@ Status write_image(const std::string& path, const Image& image) {
     if (image.format == PixelFormat::kRGBA8) return write_png(path, image);
     return write_png(path, image.to_rgba8());
   }
+  if (Status s = check_output_path(path); !s) return s;
+  return write_with_plugin(path, image);
+}
+
+Status check_output_path(const std::string& path) {
   if (lower_extension(path).empty()) {
     return input_error("cannot write " + quoted(path) +
                        ": no file extension to choose an image format");
   }
-  return write_with_plugin(path, image);
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    return input_error("cannot write " + quoted(path) + ": it is a folder");
+  }
+  return {};
 }
 
 bool is_direct_format(const std::string& path) { return lower_extension(path) == "png"; }

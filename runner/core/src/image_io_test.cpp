@@ -90,6 +90,23 @@ Image pattern_rgba8(int w, int h) {
   return image;
 }
 
+// Paths no image can be written to are refused before a render spends time on them.
+TEST_F(ImageIoTest, OutputPathsWithoutAFormatOrThatAreFoldersAreRefusedUpFront) {
+  EXPECT_TRUE(check_output_path(path("ok.png")).ok());
+  EXPECT_TRUE(check_output_path(path("ok.exr")).ok());
+  Status none = check_output_path(path("noext"));
+  ASSERT_FALSE(none.ok());
+  EXPECT_EQ(none.error().kind, ErrorKind::kInput);
+  EXPECT_NE(none.error().message.find("no file extension to choose an image format"),
+            std::string::npos)
+      << none.error().message;
+  fs::create_directories(path("folder.png"));
+  Status folder = check_output_path(path("folder.png"));
+  ASSERT_FALSE(folder.ok());
+  EXPECT_NE(folder.error().message.find("folder.png': it is a folder"), std::string::npos)
+      << folder.error().message;
+}
+
 TEST_F(ImageIoTest, PngRoundTripKeepsExactBytes) {
   Image image = pattern_rgba8(37, 23);
   ASSERT_TRUE(write_image(path("a.png"), image).ok());

@@ -187,6 +187,8 @@ Result<RenderStats> run_render_job(Session& session, const Scene& scene, const R
                                              ": a sequence needs a frame pattern such as "
                                              "frames/f%04d.png");
   }
+  // A path no image can be written to is found before the render, not after it.
+  if (Status s = check_output_path(job.output); !s) return std::move(s).error();
   const PixelFormat format = spec.target.float_target ? PixelFormat::kRGBA32F : PixelFormat::kRGBA8;
   Image local;
   Image& image = image_storage ? *image_storage : local;

@@ -29,6 +29,9 @@ Result<Image> read_image(const std::string& path, ReadAs as = ReadAs::kNative);
 // floats kept). Atomic: written to a temporary file in the same folder, then renamed, so a
 // reader never sees a half-written file and a failure leaves the old file in place.
 Status write_image(const std::string& path, const Image& image);
+// What write_image would refuse for the path alone, checked before anything is rendered: no
+// file extension to choose a format, or a folder in the file's place (ErrorKind::kInput).
+Status check_output_path(const std::string& path);
 
 // True when the extension is handled without OpenImageIO.
 bool is_direct_format(const std::string& path);
