@@ -19,7 +19,7 @@ struct TestFlags {
   std::optional<double> timeout;
   std::string shard, artifacts = "artifacts/golden", json, junit, require_renderer;
   std::string opt = "auto";
-  bool update = false, list = false, quiet = false, chaos_check = false;
+  bool update = false, list = false, quiet = false, chaos_check = false, no_isolate = false;
   double chaos_perturb = 1e-6;
 };
 
@@ -69,6 +69,14 @@ int write_reports(const SuiteReport& run, const TestFlags& f) {
     }
   }
   return code;
+}
+
+// The summary table and the reports; the suite's exit code unless a report cannot be written.
+int finish_run(SuiteReport& run, const SuiteReport& loaded, const TestFlags& f) {
+  run.manifest_errors = loaded.manifest_errors;
+  std::cerr << "\n" << summary_table(run);
+  const int code = write_reports(run, f);
+  return code == 0 ? run.exit_code() : code;
 }
 
 void print_case(const CaseReport& c, bool quiet) {
@@ -125,8 +133,15 @@ int run(const TestFlags& f) {
   options.version = TOYRUN_VERSION_STRING;
   options.chaos_perturb = f.chaos_check && !f.update ? f.chaos_perturb : 0;
   const bool quiet = f.quiet;
-  // A case that hangs ends the process (a GPU frame cannot be interrupted), but only after the
-  // reports hold every finished case and the hung one as an error.
+  if (!f.no_isolate) {
+    // The cases run in a worker process: a hung or crashed case is an error of its own and the
+    // run goes on (run_golden_suite_isolated). No GL context exists in this process.
+    options.on_case = [quiet](const CaseReport& c) { print_case(c, quiet); };
+    SuiteReport run = run_golden_suite_isolated(cases, options);
+    return finish_run(run, suite, f);
+  }
+  // --no-isolate: a case that hangs ends the process (a GPU frame cannot be interrupted), but
+  // only after the reports hold every finished case and the hung one as an error.
   PartialRun partial;
   partial.report.manifest_errors = suite.manifest_errors;
   options.on_case_start = [&partial](const GoldenCase& c) {
@@ -156,10 +171,7 @@ int run(const TestFlags& f) {
   SessionPool sessions;
   SuiteReport run = run_golden_suite(sessions, cases, options);
   set_before_timeout_exit({});
-  run.manifest_errors = suite.manifest_errors;
-  std::cerr << "\n" << summary_table(run);
-  const int code = write_reports(run, f);
-  return code == 0 ? run.exit_code() : code;
+  return finish_run(run, suite, f);
 }
 
 }  // namespace
@@ -191,6 +203,9 @@ void register_test(CLI::App& app, int& exit_code) {
   add_opt_flag(*cmd, flags->opt,
                "a heavy shader in the selection makes the process use LLVM's fast mode, whose "
                "pixels are Mesa's default's");
+  cmd->add_flag("--no-isolate", flags->no_isolate,
+                "Run the cases in this process instead of a worker process: a hung case then "
+                "ends the run (exit 6, after writing the reports of the cases before it)");
   cmd->add_flag("-q,--quiet", flags->quiet, "Print only cases that did not pass");
   cmd->add_flag("--chaos-check", flags->chaos_check,
                 "Render each case again with sin, cos, pow... scaled by 1+E; warn when that "

@@ -9,6 +9,7 @@ add_library(toyrun_harness STATIC
   src/golden_check.cpp
   src/golden_manifest.cpp
   src/golden_report.cpp
+  src/golden_isolated.cpp
   src/golden_runner.cpp
   src/plot_svg.cpp
   src/stress.cpp
@@ -16,6 +17,7 @@ add_library(toyrun_harness STATIC
   src/stress_report.cpp
   src/stress_sweeps.cpp
   src/sweep.cpp
+  src/worker.cpp
   src/xml.cpp)
 target_include_directories(toyrun_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
@@ -30,7 +32,8 @@ if(TOYRUN_BUILD_TESTS)
     src/golden_manifest_test.cpp
     src/golden_report_test.cpp
     src/stress_test.cpp
-    src/sweep_test.cpp)
+    src/sweep_test.cpp
+    src/worker_test.cpp)
   target_include_directories(harness_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_link_libraries(harness_tests PRIVATE toyrun_harness GTest::gtest GTest::gtest_main
                                               nlohmann_json::nlohmann_json)

@@ -19,6 +19,7 @@
 #include <optional>
 
 #include "toyrun/clock.hpp"
+#include "toyrun/harness/worker.hpp"
 #include "toyrun/session.hpp"
 #include "toyrun/watchdog.hpp"
 
@@ -318,16 +319,6 @@ std::atomic<int> g_worker_job{-1};
 int g_worker_out = -1;
 const std::vector<RenderJob>* g_worker_jobs = nullptr;
 
-void write_all(int fd, const std::string& data) {
-  size_t done = 0;
-  while (done < data.size()) {
-    ssize_t n = ::write(fd, data.data() + done, data.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return;
-    done += static_cast<size_t>(n);
-  }
-}
-
 BatchResult result_base(const RenderJob& job) {
   BatchResult r;
   r.shader = job.spec.shader;
@@ -345,41 +336,6 @@ BatchResult failed_result(const RenderJob& job, const Error& e) {
   if (r.status == BatchStatus::kTimedOut) r.stage = stage_of(e.message);
   return r;
 }
-
-// Reads '\n'-terminated lines from a descriptor; false at end of file or on an error.
-class LineReader {
- public:
-  explicit LineReader(int fd) : fd_(fd) {}
-  // One complete line if buffered, without reading.
-  std::optional<std::string> take() {
-    size_t nl = buf_.find('\n');
-    if (nl == std::string::npos) return std::nullopt;
-    std::string line = buf_.substr(0, nl);
-    buf_.erase(0, nl + 1);
-    return line;
-  }
-  // Reads what is there (one read() call); false at end of file.
-  bool fill() {
-    char chunk[65536];
-    for (;;) {
-      ssize_t n = ::read(fd_, chunk, sizeof chunk);
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) return false;
-      buf_.append(chunk, static_cast<size_t>(n));
-      return true;
-    }
-  }
-  std::optional<std::string> next_blocking() {
-    for (;;) {
-      if (auto line = take()) return line;
-      if (!fill()) return std::nullopt;
-    }
-  }
-
- private:
-  int fd_;
-  std::string buf_;
-};
 
 [[noreturn]] void worker_main(const std::vector<RenderJob>& jobs, int in_fd, int out_fd) {
   g_worker_out = out_fd;

@@ -31,6 +31,8 @@ std::string quote(const std::string& s) {
   return s.find_first_of(" '\"*?[]$") == std::string::npos ? s : "'" + s + "'";
 }
 
+}  // namespace
+
 class SuiteRunner {
  public:
   SuiteRunner(SessionPool& sessions, const SuiteOptions& options)
@@ -287,7 +289,12 @@ class SuiteRunner {
   std::set<std::string> written_;  // goldens written by this run (--update)
 };
 
-}  // namespace
+GoldenCaseRunner::GoldenCaseRunner(SessionPool& sessions, const SuiteOptions& options)
+    : impl_(std::make_unique<SuiteRunner>(sessions, options)) {}
+GoldenCaseRunner::~GoldenCaseRunner() = default;
+CaseReport GoldenCaseRunner::run(const GoldenCase& c, SuiteReport& suite) {
+  return impl_->run(c, suite);
+}
 
 const char* to_string(CaseResult result) {
   switch (result) {
@@ -332,7 +339,7 @@ SuiteReport run_golden_suite(SessionPool& sessions, const std::vector<GoldenCase
   const auto t0 = Clock::now();
   SuiteReport suite;
   // Images are cached per render key and not needed after the run; the runner lives only here.
-  SuiteRunner runner(sessions, options);
+  GoldenCaseRunner runner(sessions, options);
   for (const GoldenCase& c : cases) {
     if (options.on_case_start) options.on_case_start(c);
     suite.cases.push_back(runner.run(c, suite));

@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -72,6 +73,37 @@ struct SuiteReport {
 // Renders every case through the caller's sessions (one per backend, opened on first use).
 SuiteReport run_golden_suite(SessionPool& sessions, const std::vector<GoldenCase>& cases,
                              const SuiteOptions& options);
+
+// One case at a time, keeping what run_golden_suite keeps between cases (the render cache of
+// identical renders, the goldens written by --update). `suite.devices` is filled as contexts open.
+class SuiteRunner;
+class GoldenCaseRunner {
+ public:
+  GoldenCaseRunner(SessionPool& sessions, const SuiteOptions& options);
+  ~GoldenCaseRunner();
+  CaseReport run(const GoldenCase& c, SuiteReport& suite);
+
+ private:
+  std::unique_ptr<SuiteRunner> impl_;
+};
+
+// run_golden_suite in a worker process (golden_isolated.cpp; the machinery of worker.hpp): the
+// calling process never creates a GL context (call it before any exists) and keeps the report.
+// The cases go, in order, to one long-lived worker, so its render and program caches still help.
+// A case whose frame passes its time limit ("timeout: <the watchdog's message>"), whose worker
+// says nothing for timeout_s x (frames simulated + 2) x (2 with the chaos check) + 10 s
+// ("timeout: no answer within N s; the worker was stopped") or whose worker dies ("crash:
+// signal 11 (SIGSEGV, ...) while running the case; stderr tail: ...") is an error; a fresh
+// worker takes the next case and the suite goes on. on_case_start / on_case run in the caller.
+SuiteReport run_golden_suite_isolated(const std::vector<GoldenCase>& cases,
+                                      const SuiteOptions& options);
+
+// The worker's answer for one case on its pipe (one JSON line) and back; non-finite numbers
+// survive. decode gives nullopt for a line that is not an encoded case.
+std::string encode_case_answer(const CaseReport& report,
+                               const std::map<std::string, DeviceInfo>& devices);
+std::optional<CaseReport> decode_case_answer(const std::string& line,
+                                             std::map<std::string, DeviceInfo>* devices);
 
 // The chaos probe of one case (golden_chaos.cpp): `c` rendered with Scene::perturb = `perturb`
 // through `renderer`, checked against `actual` (the case's unperturbed render) with the case's

@@ -1,0 +1,271 @@
+// `toyrun test` with its cases in a worker process (golden.hpp, run_golden_suite_isolated): the
+// parent keeps the report; a hung or crashed case is recorded and a fresh worker goes on.
+#include <signal.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <limits>
+#include <nlohmann/json.hpp>
+
+#include "toyrun/clock.hpp"
+#include "toyrun/harness/golden.hpp"
+#include "toyrun/harness/worker.hpp"
+#include "toyrun/render_spec.hpp"
+#include "toyrun/watchdog.hpp"
+
+namespace toyrun {
+namespace {
+
+using nlohmann::json;
+
+// JSON has no Inf/NaN: they travel as strings.
+json num(double v) {
+  if (std::isfinite(v)) return v;
+  if (std::isnan(v)) return "nan";
+  return v > 0 ? "inf" : "-inf";
+}
+
+double num_from(const json& j) {
+  if (j.is_number()) return j.get<double>();
+  if (j.is_string()) {
+    const std::string s = j.get<std::string>();
+    if (s == "inf") return std::numeric_limits<double>::infinity();
+    if (s == "-inf") return -std::numeric_limits<double>::infinity();
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+json comparison_json(const Comparison& m) {
+  return {
+      num(m.max_abs),
+      num(m.rmse),
+      num(m.psnr),
+      num(m.ssim),
+      num(m.fraction_over),
+      {num(m.mean_diff[0]), num(m.mean_diff[1]), num(m.mean_diff[2]), num(m.mean_diff[3])},
+      {num(m.stddev_diff[0]), num(m.stddev_diff[1]), num(m.stddev_diff[2]), num(m.stddev_diff[3])},
+      m.worst_x,
+      m.worst_y};
+}
+
+Comparison comparison_from(const json& j) {
+  Comparison m;
+  m.max_abs = num_from(j.at(0));
+  m.rmse = num_from(j.at(1));
+  m.psnr = num_from(j.at(2));
+  m.ssim = num_from(j.at(3));
+  m.fraction_over = num_from(j.at(4));
+  for (size_t i = 0; i < 4; ++i) {
+    m.mean_diff[i] = num_from(j.at(5).at(i));
+    m.stddev_diff[i] = num_from(j.at(6).at(i));
+  }
+  m.worst_x = j.at(7).get<int>();
+  m.worst_y = j.at(8).get<int>();
+  return m;
+}
+
+// The worker's state its timeout handler reads: which case runs, where to answer.
+std::atomic<int> g_case{-1};
+int g_out = -1;
+const std::vector<GoldenCase>* g_cases = nullptr;
+
+CaseReport error_report(const GoldenCase& c, const std::string& message) {
+  CaseReport r;
+  r.name = c.name;
+  r.manifest = c.manifest;
+  r.golden = c.error.empty() ? c.golden_path() : "";
+  r.backend = to_string(c.spec.context.backend);
+  r.result = CaseResult::kError;
+  r.messages.push_back(message);
+  return r;
+}
+
+[[noreturn]] void serve_cases(const std::vector<GoldenCase>& cases, const SuiteOptions& options,
+                              int in_fd, int out_fd) {
+  g_out = out_fd;
+  g_cases = &cases;
+  // A frame past its limit cannot be interrupted: answer for the case, then end the process.
+  set_timeout_handler([](const TimeoutEvent& e) {
+    const int index = g_case.load();
+    if (index >= 0 && g_cases) {
+      CaseReport r = error_report((*g_cases)[static_cast<size_t>(index)], "timeout: " + e.message);
+      json j = json::parse(encode_case_answer(r, {}));
+      j["worker_ends"] = true;
+      harness::write_all(g_out, j.dump() + "\n");
+    }
+    _exit(static_cast<int>(ExitCode::kTimeout));
+  });
+  SuiteOptions worker_options = options;  // the callbacks belong to the parent
+  worker_options.on_case_start = nullptr;
+  worker_options.on_case = nullptr;
+  SessionPool sessions;
+  GoldenCaseRunner runner(sessions, worker_options);
+  SuiteReport suite;
+  harness::LineReader in(in_fd);
+  while (auto line = in.next_blocking()) {
+    const int index = std::atoi(line->c_str());
+    if (index < 0 || static_cast<size_t>(index) >= cases.size()) break;
+    g_case.store(index);
+    CaseReport r = runner.run(cases[static_cast<size_t>(index)], suite);
+    g_case.store(-1);
+    harness::write_all(out_fd, encode_case_answer(r, suite.devices) + "\n");
+  }
+  _exit(0);  // as main() does: no library teardown
+}
+
+// The parent's limit for one case, beyond the worker's own watchdog: 0 = none.
+double parent_limit_s(const GoldenCase& c, const SuiteOptions& options) {
+  const double t = c.spec.timeout_s;
+  if (!(t > 0)) return 0;
+  const double renders = options.chaos_perturb != 0 ? 2 : 1;
+  return t * (std::max(0, first_frame(c.spec)) + 2) * renders + 10.0;
+}
+
+}  // namespace
+
+std::string encode_case_answer(const CaseReport& r,
+                               const std::map<std::string, DeviceInfo>& devices) {
+  json checks = json::array();
+  for (const CheckOutcome& o : r.checks) {
+    checks.push_back({static_cast<int>(o.check.metric), static_cast<int>(o.check.channel),
+                      num(o.check.bound), num(o.check.threshold), num(o.value), o.ok});
+  }
+  json devs = json::object();
+  for (const auto& [name, d] : devices) {
+    devs[name] = {d.backend,      d.vendor,    d.renderer,  d.version,
+                  d.glsl_version, d.max_width, d.max_height};
+  }
+  json j = {{"name", r.name},
+            {"manifest", r.manifest},
+            {"golden", r.golden},
+            {"backend", r.backend},
+            {"renderer", r.renderer},
+            {"result", static_cast<int>(r.result)},
+            {"messages", r.messages},
+            {"checks", checks},
+            {"artifacts", r.artifacts},
+            {"warnings", r.warnings},
+            {"reused", r.reused},
+            {"times", {r.time_ms, r.compile_ms, r.simulate_ms, r.draw_ms}},
+            {"frames_simulated", r.frames_simulated},
+            {"devices", devs}};
+  if (r.comparison) j["comparison"] = comparison_json(*r.comparison);
+  // A message may hold any byte a shader's name or the driver gave: never fail the answer.
+  return j.dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
+std::optional<CaseReport> decode_case_answer(const std::string& line,
+                                             std::map<std::string, DeviceInfo>* devices) {
+  json j = json::parse(line, nullptr, false);
+  if (j.is_discarded() || !j.is_object() || !j.contains("name")) return std::nullopt;
+  try {
+    CaseReport r;
+    r.name = j.at("name").get<std::string>();
+    r.manifest = j.at("manifest").get<std::string>();
+    r.golden = j.at("golden").get<std::string>();
+    r.backend = j.at("backend").get<std::string>();
+    r.renderer = j.at("renderer").get<std::string>();
+    const int result = j.at("result").get<int>();
+    if (result < 0 || result > static_cast<int>(CaseResult::kUpdated)) return std::nullopt;
+    r.result = static_cast<CaseResult>(result);
+    r.messages = j.at("messages").get<std::vector<std::string>>();
+    for (const json& o : j.at("checks")) {
+      CheckOutcome c;
+      c.check.metric = static_cast<Metric>(o.at(0).get<int>());
+      c.check.channel = static_cast<CheckChannel>(o.at(1).get<int>());
+      c.check.bound = num_from(o.at(2));
+      c.check.threshold = num_from(o.at(3));
+      c.value = num_from(o.at(4));
+      c.ok = o.at(5).get<bool>();
+      r.checks.push_back(c);
+    }
+    r.artifacts = j.at("artifacts").get<std::vector<std::string>>();
+    r.warnings = j.at("warnings").get<std::vector<std::string>>();
+    r.reused = j.at("reused").get<bool>();
+    const json& t = j.at("times");
+    r.time_ms = num_from(t.at(0));
+    r.compile_ms = num_from(t.at(1));
+    r.simulate_ms = num_from(t.at(2));
+    r.draw_ms = num_from(t.at(3));
+    r.frames_simulated = j.at("frames_simulated").get<int>();
+    if (j.contains("comparison")) r.comparison = comparison_from(j.at("comparison"));
+    if (devices) {
+      for (const auto& [name, d] : j.at("devices").items()) {
+        DeviceInfo info;
+        info.backend = d.at(0).get<std::string>();
+        info.vendor = d.at(1).get<std::string>();
+        info.renderer = d.at(2).get<std::string>();
+        info.version = d.at(3).get<std::string>();
+        info.glsl_version = d.at(4).get<std::string>();
+        info.max_width = d.at(5).get<int>();
+        info.max_height = d.at(6).get<int>();
+        (*devices)[name] = info;
+      }
+    }
+    return r;
+  } catch (const json::exception&) {
+    return std::nullopt;
+  }
+}
+
+SuiteReport run_golden_suite_isolated(const std::vector<GoldenCase>& cases,
+                                      const SuiteOptions& options) {
+  const auto t0 = Clock::now();
+  SuiteReport suite;
+  // A write to a worker that just died must not end the parent.
+  struct sigaction ignore {
+  }, old{};
+  ignore.sa_handler = SIG_IGN;
+  sigaction(SIGPIPE, &ignore, &old);
+
+  harness::WorkerProcess worker(
+      [&cases, &options](int in_fd, int out_fd) { serve_cases(cases, options, in_fd, out_fd); });
+  for (size_t i = 0; i < cases.size(); ++i) {
+    const GoldenCase& c = cases[i];
+    if (options.on_case_start) options.on_case_start(c);
+    const auto started = Clock::now();
+    CaseReport r;
+    if (!worker.alive() && !worker.start()) {
+      r = error_report(
+          c, std::string("crash: no worker process could be started: ") + std::strerror(errno));
+    } else {
+      worker.send(std::to_string(i));
+      const double limit_s = parent_limit_s(c, options);
+      std::string line;
+      const auto wait = worker.wait_line(line, limit_s > 0 ? limit_s * 1000.0 : -1.0);
+      std::optional<CaseReport> answer;
+      if (wait == harness::WorkerProcess::Wait::kLine) {
+        answer = decode_case_answer(line, &suite.devices);
+      }
+      if (answer) {
+        r = std::move(*answer);
+        if (json::parse(line, nullptr, false).value("worker_ends", false)) worker.stop(true);
+      } else if (wait == harness::WorkerProcess::Wait::kDeadline) {
+        worker.stop(true);
+        char why[160];
+        std::snprintf(why, sizeof why, "timeout: no answer within %.3g s; the worker was stopped",
+                      limit_s);
+        r = error_report(c, why);
+      } else {
+        const int status = worker.stop(true);
+        std::string why = harness::crash_message(status, worker.stderr_tail());
+        if (wait == harness::WorkerProcess::Wait::kLine) why += " (its answer was unreadable)";
+        r = error_report(c, why);
+      }
+    }
+    if (r.time_ms == 0) r.time_ms = ms_since(started);
+    suite.cases.push_back(std::move(r));
+    if (options.on_case) options.on_case(suite.cases.back());
+  }
+  worker.stop(false);
+  sigaction(SIGPIPE, &old, nullptr);
+  suite.wall_ms = ms_since(t0);
+  return suite;
+}
+
+}  // namespace toyrun
