@@ -23,6 +23,9 @@ void add_scene_flags(CLI::App& app, SceneFlags& flags, bool with_size) {
                        "vflip=true|false]; PATH may be builtin://sky|faces|noise|checker, a cube "
                        "pattern with {} or a folder of six faces");
   }
+  app.add_option("--media-dir", flags.media_dirs,
+                 "A folder besides the shader's own that its #include, #iChannel files and an "
+                 "export's media may come from (repeatable)");
   app.add_option("--backend", flags.backend,
                  "GL backend: egl (OpenGL ES 3, default) or osmesa (desktop GL 3.3); in `view`, "
                  "the window's ES or desktop context")
@@ -166,6 +169,7 @@ Result<SceneOptions> resolve_scene_options(const SceneFlags& flags) {
     if (!spec) return std::move(spec).error();
     options.channel_overrides[i] = *spec;
   }
+  options.media_dirs = flags.media_dirs;
   return options;
 }
 

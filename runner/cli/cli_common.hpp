@@ -17,6 +17,7 @@ namespace toyrun::cli {
 struct SceneFlags {
   std::vector<std::string> defines;
   std::array<std::string, kChannelCount> channels;
+  std::vector<std::string> media_dirs;  // --media-dir
   std::string backend = "egl";
   std::string size = "800x450";
   std::string precision = "webgl";

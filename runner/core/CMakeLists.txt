@@ -25,6 +25,7 @@ add_library(toyrun_core STATIC
   src/renderer_compile.cpp
   src/renderer_textures.cpp
   src/result.cpp
+  src/confine.cpp
   src/scene.cpp
   src/scene_json.cpp
   src/session.cpp
@@ -69,6 +70,7 @@ if(TOYRUN_BUILD_TESTS)
     src/render_job_test.cpp
     src/result_test.cpp
     src/scene_json_test.cpp
+    src/confine_test.cpp
     src/source_test.cpp
     src/strict_number_test.cpp
     src/uniforms_test.cpp

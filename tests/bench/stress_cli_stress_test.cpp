@@ -10,8 +10,11 @@
 namespace toyrun::testing {
 namespace {
 
+// The bench shaders include the course library from shaders/lib, outside their folder: that
+// folder is allowed with --media-dir (confinement, docs/reliability.md).
 std::string bench_shader(const std::string& name) {
-  return std::string("'") + TOYRUN_BENCH_SHADERS + "/" + name + "'";
+  return std::string("'") + TOYRUN_BENCH_SHADERS + "/" + name + "' --media-dir '" +
+         TOYRUN_BENCH_SHADERS + "/../../../shaders/lib'";
 }
 
 nlohmann::json parse_json(const CommandResult& r) {

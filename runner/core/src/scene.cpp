@@ -46,7 +46,8 @@ inline constexpr int kMaxBuffers = 4;
 // "self"); each file becomes one buffer pass, in the order first met (Shadertoy's A, B, C, D).
 class PassCollector {
  public:
-  explicit PassCollector(Scene& scene) : scene_(scene) {}
+  PassCollector(Scene& scene, std::vector<std::string> media_dirs)
+      : scene_(scene), options_media_dirs_(std::move(media_dirs)) {}
 
   Status visit_channels(PassDesc& pass) {
     for (ChannelSpec& spec : pass.channels) {
@@ -78,7 +79,9 @@ class PassCollector {
       return make_error(ErrorKind::kInput,
                         spec.origin + ": more than four buffer passes (Shadertoy has A-D)");
     }
-    auto loaded = load_source(spec.source);
+    LoadOptions load_options;
+    load_options.media_dirs = options_media_dirs_;
+    auto loaded = load_source(spec.source, load_options);
     if (!loaded) return std::move(loaded).error();
     PassDesc pass;
     pass.kind = PassKind::kBuffer;
@@ -91,6 +94,7 @@ class PassCollector {
   }
 
   Scene& scene_;
+  std::vector<std::string> options_media_dirs_;  // a buffer file's own reads (confine.hpp)
 };
 
 Result<Scene> scene_from_loaded(Result<LoadedSource> loaded, const SceneOptions& options) {
@@ -105,7 +109,7 @@ Result<Scene> scene_from_loaded(Result<LoadedSource> loaded, const SceneOptions&
     if (options.channel_overrides[i]) image.channels[i] = *options.channel_overrides[i];
   }
   scene.warnings = image.source.warnings;
-  PassCollector collector(scene);
+  PassCollector collector(scene, options.media_dirs);
   if (Status s = collector.visit_channels(image); !s) return std::move(s).error();
   scene.passes.assign(std::make_move_iterator(collector.buffers.begin()),
                       std::make_move_iterator(collector.buffers.end()));
@@ -122,12 +126,16 @@ Result<Scene> scene_from_loaded(Result<LoadedSource> loaded, const SceneOptions&
 Result<Scene> load_scene(const std::string& path, const SceneOptions& options) {
   std::string ext = std::filesystem::path(path).extension().string();
   if (ext == ".json") return load_shadertoy_json(path, options);
-  return scene_from_loaded(load_source(path), options);
+  LoadOptions load_options;
+  load_options.media_dirs = options.media_dirs;
+  return scene_from_loaded(load_source(path, load_options), options);
 }
 
 Result<Scene> scene_from_string(const std::string& text, const std::string& virtual_path,
                                 const SceneOptions& options) {
-  return scene_from_loaded(load_source_from_string(text, virtual_path), options);
+  LoadOptions load_options;
+  load_options.media_dirs = options.media_dirs;
+  return scene_from_loaded(load_source_from_string(text, virtual_path, load_options), options);
 }
 
 }  // namespace toyrun

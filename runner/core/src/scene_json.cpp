@@ -11,6 +11,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "toyrun/confine.hpp"
 #include "toyrun/input_file.hpp"
 #include "toyrun/scene.hpp"
 
@@ -401,6 +402,12 @@ class JsonLoader {
       std::error_code ec;
       if (!fs::is_regular_file(candidate, ec)) continue;
       std::string found = candidate.string();
+      // "/media/a/../../x.png" must not read outside the export's folder (confine.hpp).
+      if (Status s = check_confined(found, dir_.string(), options_.media_dirs,
+                                    "media input '" + src + "':");
+          !s) {
+        return fail(s.error().message);
+      }
       if (type == ChannelType::kCubeMap) {
         fs::path p(found);
         return (p.parent_path() / (p.stem().string() + "{}" + p.extension().string())).string();

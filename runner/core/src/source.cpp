@@ -11,6 +11,7 @@
 #include <system_error>
 
 #include "toyrun/builtin_names.hpp"
+#include "toyrun/confine.hpp"
 #include "toyrun/input_file.hpp"
 
 namespace toyrun {
@@ -128,6 +129,9 @@ class Loader {
   Status load_text(std::string_view text, const std::string& file, int depth);
   Result<LoadedSource> finish(const std::string& main_file);
   LoadedSource& out() { return out_; }
+  void set_root(const std::string& main_file) {
+    root_ = fs::path(main_file).parent_path().generic_string();
+  }
 
  private:
   Status include(std::string_view line, size_t name_pos, const std::string& file, int line_no,
@@ -144,7 +148,13 @@ class Loader {
   bool in_skipped_branch() const;
   void track_conditional(std::string_view word, std::string_view rest);
 
+  Status confined(const std::string& path, const std::string& what) const {
+    if (!options_.confine) return Status::success();
+    return check_confined(path, root_, options_.media_dirs, what);
+  }
+
   LoadOptions options_;
+  std::string root_;  // the top-level file's folder: what its files may read without a flag
   LoadedSource out_;
   uint64_t bytes_read_ = 0;  // every file so far, against kMaxSourceTotalBytes
   struct Conditional {
@@ -290,6 +300,9 @@ Status Loader::include(std::string_view line, size_t after_word, const std::stri
                          "unexpected text after the #include path");
   }
   const std::string path = join_relative(file, name);
+  if (Status s = confined(path, "#include \"" + name + "\":"); !s) {
+    return located_error(s.error().message, file, line_no, column, s.error().message);
+  }
   const std::string key = file_key(path);
   const auto seen = std::find(stack_keys_.begin(), stack_keys_.end(), key);
   if (seen != stack_keys_.end()) {
@@ -413,6 +426,12 @@ Status Loader::apply_source(const Directive& d, const Place& place) {
     if (v.compare(0, 7, "file://") == 0) path.erase(0, 7);
     if (path.empty()) return bad("empty path", "\"file://texture.png\"");
     p.source = join_relative(place.file, path);
+    if (Status s =
+            confined(p.source, "iChannel" + std::to_string(d.channel) + " \"" + d.value + "\":");
+        !s) {
+      return located_error(s.error().message, place.file, place.line, place.column,
+                           s.error().message);
+    }
     std::error_code ec;
     const bool cube = p.source.find("{}") != std::string::npos || fs::is_directory(p.source, ec);
     const std::string ext = lower(fs::path(p.source).extension().string());
@@ -533,6 +552,7 @@ Result<LoadedSource> load(const std::string* text, const std::string& path,
                           const LoadOptions& options) {
   try {
     Loader loader(options);
+    loader.set_root(path);
     std::string read;
     if (text == nullptr) {
       Result<std::string> r = read_text_file(path);

@@ -11,6 +11,7 @@
 #include <set>
 
 #include "toyrun/clock.hpp"
+#include "toyrun/confine.hpp"
 #include "toyrun/harness/golden.hpp"
 #include "toyrun/image_io.hpp"
 #include "toyrun/render_spec.hpp"
@@ -74,6 +75,12 @@ class SuiteRunner {
   }
 
   Status write_golden(const GoldenCase& c, const Image& image, const DeviceInfo& device) {
+    // Case names have no ".." parts (the manifest refuses them); a symbolic link inside the
+    // golden folder must not lead the write elsewhere either.
+    if (!path_is_inside(c.golden_path(), c.golden_dir)) {
+      return make_error(ErrorKind::kInput, "--update: " + c.golden_path() + " is outside " +
+                                               c.golden_dir + " (the manifest's golden folder)");
+    }
     std::error_code ec;
     fs::create_directories(fs::path(c.golden_path()).parent_path(), ec);
     if (Status s = write_image(c.golden_path(), image); !s) return s;

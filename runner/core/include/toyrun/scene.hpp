@@ -50,6 +50,9 @@ struct SceneOptions {
   double perturb = 0;      // copied into Scene::perturb
   // --channelN flags; they replace the file's own directive for that channel.
   std::array<std::optional<ChannelSpec>, kChannelCount> channel_overrides;
+  // --media-dir: folders besides the shader's (or export's) own that its #include, #iChannel
+  // files and media may come from (confine.hpp).
+  std::vector<std::string> media_dirs;
 };
 
 // A shader file: the Image pass, whose channels come from its directives. A channel naming

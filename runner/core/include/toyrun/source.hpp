@@ -42,6 +42,11 @@ struct LoadedSource {
 
 struct LoadOptions {
   int max_include_depth = 32;
+  // Confinement (confine.hpp): #include and #iChannel "file://..." paths must resolve inside the
+  // top-level file's folder or one of these folders (--media-dir); else ErrorKind::kInput naming
+  // the path and the flag.
+  std::vector<std::string> media_dirs;
+  bool confine = true;
 };
 
 // Reads `path` and everything it includes. Errors (missing file, include cycle, bad directive)

@@ -1,0 +1,86 @@
+// Confinement rules without GL: what lies inside a folder (.. and symbolic links resolved), and
+// the loader's #include / #iChannel checks with and without --media-dir.
+#include "toyrun/confine.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "toyrun/source.hpp"
+
+namespace toyrun {
+namespace {
+
+namespace fs = std::filesystem;
+
+class Confine : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = fs::temp_directory_path() /
+            ("toyrun_confine_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+             "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(root_);
+    fs::create_directories(root_ / "shader" / "lib");
+    fs::create_directories(root_ / "other");
+  }
+  void TearDown() override { fs::remove_all(root_); }
+  std::string at(const std::string& rel) const { return (root_ / rel).string(); }
+  void write(const std::string& rel, const std::string& text) const {
+    std::ofstream(root_ / rel) << text;
+  }
+  fs::path root_;
+};
+
+TEST_F(Confine, InsideFollowsDotDotAndLinks) {
+  EXPECT_TRUE(path_is_inside(at("shader/lib/a.glsl"), at("shader")));
+  EXPECT_TRUE(path_is_inside(at("shader/lib/../a.glsl"), at("shader")));
+  EXPECT_TRUE(path_is_inside(at("shader"), at("shader/")));
+  EXPECT_FALSE(path_is_inside(at("shader/../other/a.glsl"), at("shader")));
+  EXPECT_FALSE(path_is_inside(at("shaderX/a.glsl"), at("shader")));  // a prefix is not a folder
+  fs::create_directory_symlink(root_ / "other", root_ / "shader" / "link");
+  EXPECT_FALSE(path_is_inside(at("shader/link/a.glsl"), at("shader")));  // leads outside
+}
+
+TEST_F(Confine, MessageNamesThePathAndTheFlag) {
+  Status s = check_confined(at("shader/../other/x.png"), at("shader"), {}, "iChannel0 \"x\":");
+  ASSERT_FALSE(s);
+  EXPECT_EQ(s.error().kind, ErrorKind::kInput);
+  const std::string& m = s.error().message;
+  EXPECT_EQ(m, "iChannel0 \"x\": " + at("shader/../other/x.png") + " is outside " + at("shader") +
+                   " (the shader's folder, symbolic links followed); allow its folder with "
+                   "--media-dir DIR");
+  EXPECT_TRUE(check_confined(at("shader/../other/x.png"), at("shader"), {at("other")}, "x"));
+}
+
+TEST_F(Confine, LoaderRefusesIncludesAndChannelsOutsideUnlessAllowed) {
+  const std::string main = "void mainImage(out vec4 c, in vec2 f) { c = vec4(1); }\n";
+  write("other/common.glsl", "float k() { return 1.0; }\n");
+  write("shader/lib/inner.glsl", "float j() { return 1.0; }\n");
+  write("shader/ok.glsl", "#include \"lib/inner.glsl\"\n" + main);
+  write("shader/inc.glsl", "#include \"../other/common.glsl\"\n" + main);
+  write("shader/chan.glsl", "#iChannel0 \"file://../other/tex.png\"\n" + main);
+  EXPECT_TRUE(load_source(at("shader/ok.glsl")));
+
+  auto inc = load_source(at("shader/inc.glsl"));
+  ASSERT_FALSE(inc);
+  EXPECT_EQ(inc.error().kind, ErrorKind::kInput);
+  ASSERT_EQ(inc.error().diagnostics.size(), 1u);
+  EXPECT_EQ(inc.error().diagnostics[0].line, 1);
+  EXPECT_NE(inc.error().diagnostics[0].message.find("#include \"../other/common.glsl\": "),
+            std::string::npos);
+  EXPECT_NE(inc.error().diagnostics[0].message.find("--media-dir"), std::string::npos);
+
+  auto chan = load_source(at("shader/chan.glsl"));
+  ASSERT_FALSE(chan);
+  EXPECT_NE(chan.error().message.find("iChannel0 \"file://../other/tex.png\": "), std::string::npos)
+      << chan.error().message;
+
+  LoadOptions allowed;
+  allowed.media_dirs = {at("other")};
+  EXPECT_TRUE(load_source(at("shader/inc.glsl"), allowed));
+  EXPECT_TRUE(load_source(at("shader/chan.glsl"), allowed));
+}
+
+}  // namespace
+}  // namespace toyrun
