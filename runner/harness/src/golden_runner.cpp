@@ -11,6 +11,7 @@
 #include <set>
 
 #include "toyrun/clock.hpp"
+#include "toyrun/confine.hpp"
 #include "toyrun/harness/golden.hpp"
 #include "toyrun/image_io.hpp"
 #include "toyrun/render_spec.hpp"
@@ -30,6 +31,8 @@ namespace fs = std::filesystem;
 std::string quote(const std::string& s) {
   return s.find_first_of(" '\"*?[]$") == std::string::npos ? s : "'" + s + "'";
 }
+
+}  // namespace
 
 class SuiteRunner {
  public:
@@ -72,6 +75,12 @@ class SuiteRunner {
   }
 
   Status write_golden(const GoldenCase& c, const Image& image, const DeviceInfo& device) {
+    // Case names have no ".." parts (the manifest refuses them); a symbolic link inside the
+    // golden folder must not lead the write elsewhere either.
+    if (!path_is_inside(c.golden_path(), c.golden_dir)) {
+      return make_error(ErrorKind::kInput, "--update: " + c.golden_path() + " is outside " +
+                                               c.golden_dir + " (the manifest's golden folder)");
+    }
     std::error_code ec;
     fs::create_directories(fs::path(c.golden_path()).parent_path(), ec);
     if (Status s = write_image(c.golden_path(), image); !s) return s;
@@ -287,7 +296,12 @@ class SuiteRunner {
   std::set<std::string> written_;  // goldens written by this run (--update)
 };
 
-}  // namespace
+GoldenCaseRunner::GoldenCaseRunner(SessionPool& sessions, const SuiteOptions& options)
+    : impl_(std::make_unique<SuiteRunner>(sessions, options)) {}
+GoldenCaseRunner::~GoldenCaseRunner() = default;
+CaseReport GoldenCaseRunner::run(const GoldenCase& c, SuiteReport& suite) {
+  return impl_->run(c, suite);
+}
 
 const char* to_string(CaseResult result) {
   switch (result) {
@@ -332,7 +346,7 @@ SuiteReport run_golden_suite(SessionPool& sessions, const std::vector<GoldenCase
   const auto t0 = Clock::now();
   SuiteReport suite;
   // Images are cached per render key and not needed after the run; the runner lives only here.
-  SuiteRunner runner(sessions, options);
+  GoldenCaseRunner runner(sessions, options);
   for (const GoldenCase& c : cases) {
     if (options.on_case_start) options.on_case_start(c);
     suite.cases.push_back(runner.run(c, suite));
