@@ -48,7 +48,7 @@ TEST_F(Confine, MessageNamesThePathAndTheFlag) {
   EXPECT_EQ(s.error().kind, ErrorKind::kInput);
   const std::string& m = s.error().message;
   EXPECT_EQ(m, "iChannel0 \"x\": " + at("shader/../other/x.png") + " is outside " + at("shader") +
-                   " (the shader's folder, symbolic links followed); allow its folder with "
+                   " (the shader's or export's folder, symbolic links followed); allow its folder with "
                    "--media-dir DIR");
   EXPECT_TRUE(check_confined(at("shader/../other/x.png"), at("shader"), {at("other")}, "x"));
 }

@@ -28,8 +28,15 @@ void expect_loc(const LoadedSource& s, int line, const std::string& file, int so
   EXPECT_EQ(loc->line, source_line) << "line " << line;
 }
 
-Result<LoadedSource> from_text(const std::string& text) {
-  return load_source_from_string(text, "shaders/toy.glsl");
+Result<LoadedSource> from_text(const std::string& text, const LoadOptions& options = {}) {
+  return load_source_from_string(text, "shaders/toy.glsl", options);
+}
+
+// The directive syntax apart from confinement (confine_test.cpp tests that).
+LoadOptions unconfined() {
+  LoadOptions o;
+  o.confine = false;
+  return o;
 }
 
 const Diagnostic& first_diag(const Result<LoadedSource>& r) {
@@ -200,7 +207,8 @@ TEST(SourceDirective, SourceForms) {
       "#iChannel0 \"file://tex.png\"\n"
       "  #iChannel1 \"../up/t.jpg\"  // comment\n"
       "#iChannel2 \"builtin://sky\"\n"
-      "#iChannel3 \"file:///abs/cube_{}.png\"\n");
+      "#iChannel3 \"file:///abs/cube_{}.png\"\n",
+      unconfined());
   ASSERT_TRUE(r.ok()) << r.error().format();
   EXPECT_EQ(r->code, "\n\n\n\n");
   EXPECT_EQ(r->line_map.size(), 4);
@@ -348,8 +356,10 @@ TEST(SourceDirective, OptionsWithoutSourceWarn) {
 
 // Bounded inputs (issue 14): devices, FIFOs and folders are refused unopened; sizes are capped.
 TEST(SourceBounds, IncludeOfADeviceIsAnInputErrorNotAHang) {
+  LoadOptions dev_allowed;  // past confinement, to the regular-file check
+  dev_allowed.media_dirs = {"/dev"};
   for (const char* dev : {"/dev/zero", "/dev/urandom"}) {
-    auto r = from_text(std::string("#include \"") + dev + "\"\n");
+    auto r = from_text(std::string("#include \"") + dev + "\"\n", dev_allowed);
     ASSERT_FALSE(r.ok()) << dev;
     EXPECT_EQ(r.error().kind, ErrorKind::kInput);
     EXPECT_EQ(first_diag(r).message, std::string("cannot include \"") + dev + "\" (" + dev +

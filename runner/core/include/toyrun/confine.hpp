@@ -16,7 +16,7 @@ namespace toyrun {
 bool path_is_inside(const std::string& path, const std::string& dir);
 
 // Success when `path` lies inside `base_dir` or one of `media_dirs`; else ErrorKind::kInput:
-// "<what> <path> is outside <base_dir> (the shader's folder, symbolic links followed); allow its
+// "<what> <path> is outside <base_dir> (the shader's or export's folder, symbolic links followed); allow its
 // folder with --media-dir DIR". `what` names the reader
 // ("#include", "iChannel0", "media input").
 Status check_confined(const std::string& path, const std::string& base_dir,
