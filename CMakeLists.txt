@@ -46,6 +46,7 @@ if(TOYRUN_WERROR)
   # positive in libstdc++ (GCC bug 105329): it stays a warning.
   add_compile_options(-Werror -Wno-error=restrict)
 endif()
+include(${PROJECT_SOURCE_DIR}/cmake/ToyrunSanitize.cmake)
 
 if(TOYRUN_BUILD_TESTS)
   enable_testing()

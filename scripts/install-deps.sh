@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 / Ubuntu packages toyrun needs to build, test and run.
 # Idempotent: packages already present are left alone. Needs root (or sudo).
+# clang, its runtime libraries (libclang-rt: ASan, UBSan, libFuzzer; only recommended by clang)
+# and llvm-14 (llvm-symbolizer) are for scripts/sanitize.sh and scripts/fuzz-smoke.sh.
 set -euo pipefail
 pkgs=(
   cmake g++ make pkg-config git
@@ -12,6 +14,7 @@ pkgs=(
   libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth xdotool
+  clang libclang-rt-14-dev llvm-14
 )
 missing=()
 for p in "${pkgs[@]}"; do

@@ -445,6 +445,10 @@ Result<Image> read_image(const std::string& path, ReadAs as) {
   return decode_png(path, bytes, as);
 }
 
+Result<Image> decode_png_bytes(const std::string& bytes, const std::string& name, ReadAs as) {
+  return decode_png(name, bytes, as);
+}
+
 Status write_image(const std::string& path, const Image& image) {
   if (Status ok = check_image(path, image); !ok) return ok;
   if (is_direct_format(path)) {

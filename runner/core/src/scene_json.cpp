@@ -89,10 +89,14 @@ class JsonLoader {
   Result<Scene> load() {
     auto text = read_input_file(path_, kMaxManifestBytes);
     if (!text) return fail(text.error().message);
+    return load_text(*text);
+  }
+
+  Result<Scene> load_text(const std::string& text) {
     json doc;
     try {
       // nlohmann throws on a number past double's range (1e999) even without exceptions.
-      doc = json::parse(*text, nullptr, false);
+      doc = json::parse(text, nullptr, false);
     } catch (const json::exception& e) {
       return fail(std::string("not valid JSON (") + e.what() + ")");
     }
@@ -424,6 +428,11 @@ class JsonLoader {
 
 Result<Scene> load_shadertoy_json(const std::string& path, const SceneOptions& options) {
   return JsonLoader(path, options).load();
+}
+
+Result<Scene> shadertoy_json_from_string(const std::string& text, const std::string& virtual_path,
+                                         const SceneOptions& options) {
+  return JsonLoader(virtual_path, options).load_text(text);
 }
 
 }  // namespace toyrun

@@ -24,6 +24,10 @@ enum class ReadAs { kNative, kRGBA8, kRGBA32F };
 // 8-bit files and RGBA32F for anything deeper or floating point. Errors: ErrorKind::kInput
 // naming the path.
 Result<Image> read_image(const std::string& path, ReadAs as = ReadAs::kNative);
+// Decodes a PNG already in memory (what read_image does after reading a PNG file), with the
+// same size limits; `name` is the path errors name.
+Result<Image> decode_png_bytes(const std::string& bytes, const std::string& name,
+                               ReadAs as = ReadAs::kNative);
 
 // Writes by extension (.png: RGBA8, 16-bit never; .exr/.hdr/.tif...: through OpenImageIO,
 // floats kept). Atomic: written to a temporary file in the same folder, then renamed, so a

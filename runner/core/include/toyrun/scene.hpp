@@ -63,6 +63,9 @@ Result<Scene> load_scene(const std::string& path, const SceneOptions& options = 
 // looked up beside the JSON file (as media/a/<hash>.png or <hash>.png); --channelN overrides
 // apply to the Image pass.
 Result<Scene> load_shadertoy_json(const std::string& path, const SceneOptions& options = {});
+// The same from text already in memory; media resolve beside `virtual_path`.
+Result<Scene> shadertoy_json_from_string(const std::string& text, const std::string& virtual_path,
+                                         const SceneOptions& options = {});
 Result<Scene> scene_from_string(const std::string& text, const std::string& virtual_path,
                                 const SceneOptions& options = {});
 

@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# Rebuilds the fuzz targets' seed corpora (tests/fuzz/corpus/<target>/) from the project's own
+# files: shaders and their includes, golden manifests, JSON exports, small PNGs, the check specs
+# the docs use. The result is committed (about 230 KB); run this after adding seeds, then commit.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+out=tests/fuzz/corpus
+rm -rf "$out"
+mkdir -p "$out"/{fuzz_source,fuzz_manifest,fuzz_scene_json,fuzz_check,fuzz_png}
+
+# A seed's name is its path with / as _ (so its origin stays visible).
+seed() {  # seed TARGET FILE...
+  local target=$1
+  shift
+  for f in "$@"; do cp "$f" "$out/$target/$(echo "$f" | tr / _)"; done
+}
+
+seed fuzz_source shaders/*.glsl shaders/lib/*.glsl tests/data/source/*.glsl \
+  tests/webgl/probes/texture_directives.glsl tests/webgl/probes/cube.glsl \
+  tests/errors/cases/*.glsl
+seed fuzz_manifest tests/golden/*.golden.json
+seed fuzz_scene_json tests/webgl/probes/*.json
+seed fuzz_png tests/webgl/probes/media/a/grid8.png tests/webgl/probes/media/a/blocks16.png \
+  tests/webgl/probes/media/a/cube_px.png golden/semantics/texture/128x72/t0.png
+
+# Check specs as the README and docs/golden.md write them.
+i=0
+for spec in 'ssim>=0.99' 'max_abs<=0.02' 'fraction_over@0.05<=0.001' 'mean_diff.r<=0.01' \
+  'rmse<=0.01' 'psnr>=40' 'stddev_diff.a<=0.5' 'max_abs.g<=1e-3'; do
+  printf '%s' "$spec" >"$out/fuzz_check/spec$i"
+  i=$((i + 1))
+done
+
+# PNG variants the project's files lack (16-bit, gray, palette with tRNS), written by
+# Python's zlib so the decoder's other paths have a seed.
+python3 - "$out/fuzz_png" <<'PY'
+import struct, sys, zlib
+def png(name, w, h, depth, ctype, row, extra=b"", interlace=0):
+    def chunk(t, d): return struct.pack(">I", len(d)) + t + d + struct.pack(">I", zlib.crc32(t + d))
+    raw = b"".join(b"\0" + row(y) for y in range(h))
+    data = (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, depth, ctype, 0, 0, interlace))
+            + extra + chunk(b"IDAT", zlib.compress(raw)) + chunk(b"IEND", b""))
+    open(f"{sys.argv[1]}/{name}", "wb").write(data)
+png("gen_rgba16.png", 4, 3, 16, 6, lambda y: bytes((y * 40 + x) % 256 for x in range(4 * 8)))
+png("gen_gray8.png", 5, 2, 8, 0, lambda y: bytes(range(y, y + 5)))
+png("gen_palette_trns.png", 4, 2, 8, 3, lambda y: bytes([0, 1, 2, 1]),
+    extra=b"".join(struct.pack(">I", len(d)) + t + d + struct.pack(">I", zlib.crc32(t + d))
+                   for t, d in [(b"PLTE", bytes([255, 0, 0, 0, 255, 0, 0, 0, 255])), (b"tRNS", bytes([128]))]))
+PY
+du -sh "$out"

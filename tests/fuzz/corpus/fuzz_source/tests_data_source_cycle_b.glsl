@@ -1,0 +1,3 @@
+// b
+float x;
+#include "cycle_a.glsl"

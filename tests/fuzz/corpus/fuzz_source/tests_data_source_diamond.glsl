@@ -1,0 +1,3 @@
+#include "lib/leaf.glsl"
+float mid;
+#include "lib/../lib/leaf.glsl"
