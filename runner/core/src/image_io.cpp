@@ -219,6 +219,18 @@ Error too_large_image(const std::string& path, uint64_t width, uint64_t height) 
                      std::to_string(kMaxImagePixels) + " pixels in all");
 }
 
+inline constexpr uint64_t kMaxDeflateRatio = 1032;
+
+// The bytes of a PNG's filtered rows (what its compressed data inflates to), without interlacing.
+uint64_t png_raw_bytes(const spng_ihdr& ihdr) {
+  int channels = 1;  // gray, palette
+  if (ihdr.color_type == SPNG_COLOR_TYPE_TRUECOLOR) channels = 3;
+  if (ihdr.color_type == SPNG_COLOR_TYPE_GRAYSCALE_ALPHA) channels = 2;
+  if (ihdr.color_type == SPNG_COLOR_TYPE_TRUECOLOR_ALPHA) channels = 4;
+  const uint64_t row_bits = uint64_t{ihdr.width} * channels * ihdr.bit_depth;
+  return uint64_t{ihdr.height} * (1 + (row_bits + 7) / 8);
+}
+
 Result<Image> decode_png(const std::string& path, const std::string& file, ReadAs as) {
   SpngContext ctx(spng_ctx_new(0));
   if (!ctx) return input_error("cannot read " + quoted(path) + ": out of memory");
@@ -233,6 +245,14 @@ Result<Image> decode_png(const std::string& path, const std::string& file, ReadA
   }
   const int width = static_cast<int>(ihdr.width), height = static_cast<int>(ihdr.height);
   const size_t values = static_cast<size_t>(width) * height * 4;
+  // Deflate compresses at most 1032:1, so a file shorter than its rows' data / 1032 cannot hold
+  // them: refused before the pixels are allocated (found by fuzzing: a 29-byte header claiming
+  // 7428x3843 16-bit gray allocated and cleared 228 MB before the decoder found no data).
+  if (uint64_t raw = png_raw_bytes(ihdr); raw / kMaxDeflateRatio > file.size()) {
+    return input_error("unsupported or corrupt PNG " + quoted(path) + ": " +
+                       std::to_string(width) + "x" + std::to_string(height) +
+                       " pixels cannot fit in " + std::to_string(file.size()) + " bytes");
+  }
 
   if (ihdr.bit_depth == 16) {
     std::vector<uint16_t> wide(values);  // host order

@@ -220,6 +220,47 @@ TEST_F(ImageIoTest, PngMissingAndCorruptFilesNameThePath) {
   EXPECT_NE(text.error().message.find(path("text.png")), std::string::npos);
 }
 
+// decode_png_bytes (the fuzz target's entry point) decodes what read_image reads from a file, and
+// names the given name in its errors.
+TEST_F(ImageIoTest, PngFromMemoryDecodesLikeAFile) {
+  std::string png = encode_png(3, 1, SPNG_COLOR_TYPE_GRAYSCALE, 8, {0, 128, 255});
+  Result<Image> image = decode_png_bytes(png, "mem.png");
+  ASSERT_TRUE(image.ok()) << image.error().format();
+  ASSERT_EQ(image->width, 3);
+  ASSERT_EQ(image->height, 1);
+  EXPECT_EQ(image->bytes, (std::vector<uint8_t>{0, 0, 0, 255, 128, 128, 128, 255, 255, 255, 255,
+                                                255}));
+
+  Result<Image> cut = decode_png_bytes(png.substr(0, png.size() / 2), "mem.png");
+  ASSERT_FALSE(cut.ok());
+  EXPECT_EQ(cut.error().kind, ErrorKind::kInput);
+  EXPECT_EQ(cut.error().message.rfind("unsupported or corrupt PNG 'mem.png': ", 0), 0u)
+      << cut.error().message;
+  Result<Image> empty = decode_png_bytes("", "empty.png");
+  ASSERT_FALSE(empty.ok());
+  EXPECT_NE(empty.error().message.find("'empty.png'"), std::string::npos);
+}
+
+// Found by fuzz_png (tests/fuzz/regressions/fuzz_png): a header alone claiming 7428x3843 16-bit
+// pixels made the decoder allocate 228 MB before it found no data. A file smaller than its rows
+// at deflate's best ratio (1032:1) is refused before any pixel is allocated.
+TEST_F(ImageIoTest, PngTooSmallForItsSizeIsRefusedBeforeDecoding) {
+  const std::string header = slurp(std::string(TOYRUN_TEST_DATA_DIR) +
+                                   "/../fuzz/regressions/fuzz_png/header_only_7428x3843_gray16.png");
+  ASSERT_EQ(header.size(), 29u);
+  Result<Image> image = decode_png_bytes(header, "h.png");
+  ASSERT_FALSE(image.ok());
+  EXPECT_EQ(image.error().message,
+            "unsupported or corrupt PNG 'h.png': 7428x3843 pixels cannot fit in 29 bytes");
+  // A real image that compresses well is still read: 2048x2048 of one gray value.
+  std::string flat = encode_png(2048, 2048, SPNG_COLOR_TYPE_GRAYSCALE, 8,
+                                std::vector<uint8_t>(2048 * 2048, 77));
+  ASSERT_LT(flat.size(), 2048u * 2048u / 100u);
+  Result<Image> big = decode_png_bytes(flat, "flat.png");
+  ASSERT_TRUE(big.ok()) << big.error().format();
+  EXPECT_EQ(big->bytes[4 * 2048 * 1000], 77);
+}
+
 TEST_F(ImageIoTest, AtomicWriteReplacesAndLeavesNoTemporaries) {
   ASSERT_TRUE(write_file_atomic(path("out.txt"), "first").ok());
   ASSERT_TRUE(write_file_atomic(path("out.txt"), "second, longer").ok());

@@ -74,6 +74,22 @@ std::string all_warnings(const Scene& s) {
 }
 
 // The site draws buffers in the order the export lists them: D listed first runs first.
+// shadertoy_json_from_string (the fuzz target's entry point) reads text as load_shadertoy_json
+// reads the file, and names the virtual path in its errors.
+TEST_F(SceneJson, FromTextLoadsLikeTheFile) {
+  auto text = shadertoy_json_from_string(
+      R"({"Shader": {"renderpass": [)" + pass("image", "Image", 0) + "]}}",
+                                         (dir_ / "mem.json").string());
+  ASSERT_TRUE(text.ok()) << text.error().message;
+  ASSERT_EQ(text->passes.size(), 1u);
+  EXPECT_EQ(text->passes[0].name, "Image");
+
+  auto bad = shadertoy_json_from_string("{\"Shader\": ", "mem.json");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error().kind, ErrorKind::kInput);
+  EXPECT_EQ(bad.error().message, "mem.json: not valid JSON");
+}
+
 TEST_F(SceneJson, BuffersRunInTheExportsOrder) {
   auto s = load(pass("image", "Image", 0) + "," + pass("buffer", "Buffer D", 260) + "," +
                 pass("buffer", "Buffer A", 257) + "," + pass("buffer", "Buffer B", 258));
