@@ -249,9 +249,9 @@ Result<Image> decode_png(const std::string& path, const std::string& file, ReadA
   // them: refused before the pixels are allocated (found by fuzzing: a 29-byte header claiming
   // 7428x3843 16-bit gray allocated and cleared 228 MB before the decoder found no data).
   if (uint64_t raw = png_raw_bytes(ihdr); raw / kMaxDeflateRatio > file.size()) {
-    return input_error("unsupported or corrupt PNG " + quoted(path) + ": " +
-                       std::to_string(width) + "x" + std::to_string(height) +
-                       " pixels cannot fit in " + std::to_string(file.size()) + " bytes");
+    return input_error("unsupported or corrupt PNG " + quoted(path) + ": " + std::to_string(width) +
+                       "x" + std::to_string(height) + " pixels cannot fit in " +
+                       std::to_string(file.size()) + " bytes");
   }
 
   if (ihdr.bit_depth == 16) {

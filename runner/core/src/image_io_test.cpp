@@ -228,8 +228,8 @@ TEST_F(ImageIoTest, PngFromMemoryDecodesLikeAFile) {
   ASSERT_TRUE(image.ok()) << image.error().format();
   ASSERT_EQ(image->width, 3);
   ASSERT_EQ(image->height, 1);
-  EXPECT_EQ(image->bytes, (std::vector<uint8_t>{0, 0, 0, 255, 128, 128, 128, 255, 255, 255, 255,
-                                                255}));
+  EXPECT_EQ(image->bytes,
+            (std::vector<uint8_t>{0, 0, 0, 255, 128, 128, 128, 255, 255, 255, 255, 255}));
 
   Result<Image> cut = decode_png_bytes(png.substr(0, png.size() / 2), "mem.png");
   ASSERT_FALSE(cut.ok());
@@ -245,16 +245,17 @@ TEST_F(ImageIoTest, PngFromMemoryDecodesLikeAFile) {
 // pixels made the decoder allocate 228 MB before it found no data. A file smaller than its rows
 // at deflate's best ratio (1032:1) is refused before any pixel is allocated.
 TEST_F(ImageIoTest, PngTooSmallForItsSizeIsRefusedBeforeDecoding) {
-  const std::string header = slurp(std::string(TOYRUN_TEST_DATA_DIR) +
-                                   "/../fuzz/regressions/fuzz_png/header_only_7428x3843_gray16.png");
+  const std::string header =
+      slurp(std::string(TOYRUN_TEST_DATA_DIR) +
+            "/../fuzz/regressions/fuzz_png/header_only_7428x3843_gray16.png");
   ASSERT_EQ(header.size(), 29u);
   Result<Image> image = decode_png_bytes(header, "h.png");
   ASSERT_FALSE(image.ok());
   EXPECT_EQ(image.error().message,
             "unsupported or corrupt PNG 'h.png': 7428x3843 pixels cannot fit in 29 bytes");
   // A real image that compresses well is still read: 2048x2048 of one gray value.
-  std::string flat = encode_png(2048, 2048, SPNG_COLOR_TYPE_GRAYSCALE, 8,
-                                std::vector<uint8_t>(2048 * 2048, 77));
+  std::string flat =
+      encode_png(2048, 2048, SPNG_COLOR_TYPE_GRAYSCALE, 8, std::vector<uint8_t>(2048 * 2048, 77));
   ASSERT_LT(flat.size(), 2048u * 2048u / 100u);
   Result<Image> big = decode_png_bytes(flat, "flat.png");
   ASSERT_TRUE(big.ok()) << big.error().format();
@@ -408,7 +409,6 @@ int run_child(const std::string& filter, std::vector<std::string> env) {
   if (!ran) return -2;
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
-
 
 bool is_child() { return std::getenv("TOYRUN_IMAGE_IO_CHILD") != nullptr; }
 

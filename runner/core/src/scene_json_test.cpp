@@ -79,7 +79,7 @@ std::string all_warnings(const Scene& s) {
 TEST_F(SceneJson, FromTextLoadsLikeTheFile) {
   auto text = shadertoy_json_from_string(
       R"({"Shader": {"renderpass": [)" + pass("image", "Image", 0) + "]}}",
-                                         (dir_ / "mem.json").string());
+      (dir_ / "mem.json").string());
   ASSERT_TRUE(text.ok()) << text.error().message;
   ASSERT_EQ(text->passes.size(), 1u);
   EXPECT_EQ(text->passes[0].name, "Image");
