@@ -2,6 +2,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -12,7 +13,8 @@ namespace toyrun::cli {
 namespace {
 
 struct BenchFlags {
-  std::string shader, sizes, supersample = "1", reference, reference_image, metric = "rmse", out;
+  std::string shader, sizes, supersample = "1", reference, reference_image, reference_shader;
+  std::string metric = "rmse", out;
   std::string opt = "auto";
   std::vector<std::string> sweeps;
   SceneFlags scene;
@@ -61,13 +63,24 @@ Result<BenchOptions> make_options(const BenchFlags& f) {
   if (!ref) return std::move(ref).error();
   o.reference_defines = *ref;
   o.reference_image = f.reference_image;
+  o.reference_shader = f.reference_shader;
+  if (!f.reference_shader.empty() && !std::filesystem::is_regular_file(f.reference_shader)) {
+    return make_error(ErrorKind::kInput,
+                      "--reference-shader " + f.reference_shader + ": no such file");
+  }
   if (!f.reference_image.empty() && !f.reference.empty()) {
     return make_error(ErrorKind::kUsage, "--reference and --reference-image exclude each other");
   }
-  if (f.reference_image.empty() && f.reference.empty() && o.reference_supersample == 1) {
+  if (!f.reference_image.empty() && !f.reference_shader.empty()) {
+    return make_error(ErrorKind::kUsage,
+                      "--reference-image and --reference-shader exclude each other");
+  }
+  if (f.reference_image.empty() && f.reference.empty() && f.reference_shader.empty() &&
+      o.reference_supersample == 1) {
     return make_error(ErrorKind::kUsage,
                       "bench needs a reference: --reference NAME=VALUE,..., "
-                      "--reference-supersample N or --reference-image FILE");
+                      "--reference-supersample N, --reference-shader FILE or "
+                      "--reference-image FILE");
   }
   auto metric = parse_error_metric(f.metric);
   if (!metric) return std::move(metric).error();
@@ -157,6 +170,9 @@ void register_bench(CLI::App& app, int& exit_code) {
       ->check(integer_in(1, 16))
       ->capture_default_str();
   cmd->add_option("--reference-image", f->reference_image, "A reference image instead");
+  cmd->add_option("--reference-shader", f->reference_shader,
+                  "The reference rendered from another shader (same sizes and iTime; the base -D "
+                  "defines, then --reference's, apply to it)");
   cmd->add_option("--metric", f->metric,
                   "Error for the Pareto front and plot: rmse, max_abs, ssim (1-SSIM), "
                   "fraction_over")

@@ -102,6 +102,65 @@ TEST(BenchCli, ReferenceImageMustMatchTheSize) {
   EXPECT_EQ(bad.exit_code, 2) << bad.err;
 }
 
+// The reference from another shader: (LEVEL + OFFSET)/255 grey. The base -D (OFFSET=51) and
+// --reference (LEVEL=102) apply to it, the sweep does not: the reference is 153/255 = 0.6.
+TEST(BenchCli, ReferenceFromAnotherShader) {
+  TempDir tmp;
+  tmp.write("grey.glsl",
+            "#ifndef LEVEL\n#define LEVEL 102.0\n#endif\n"
+            "void mainImage(out vec4 c, in vec2 f) { c = vec4(vec3(LEVEL / 255.0), 1); }\n");
+  tmp.write("ref.glsl",
+            "#ifndef LEVEL\n#define LEVEL 0.0\n#endif\n"
+            "#ifndef OFFSET\n#define OFFSET 0.0\n#endif\n"
+            "void mainImage(out vec4 c, in vec2 f) { c = vec4(vec3((LEVEL + OFFSET) / 255.0), 1); "
+            "}\n");
+  CommandResult r = run_toyrun(std::string("bench grey.glsl --size 8x4 -D OFFSET=51.0 "
+                                           "--sweep LEVEL=153.0,102.0,0.0 --reference-shader "
+                                           "ref.glsl --reference LEVEL=102.0 --json") +
+                                   kFast,
+                               tmp.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto j = parse_json(r);
+  EXPECT_EQ(j["reference"], "ref.glsl LEVEL=102.0");
+  const nlohmann::json* same = find_point(j, "LEVEL=153.0");
+  const nlohmann::json* fifth = find_point(j, "LEVEL=102.0");
+  const nlohmann::json* black = find_point(j, "LEVEL=0.0");
+  ASSERT_TRUE(same && fifth && black) << j.dump();
+  EXPECT_EQ((*same)["error"]["max_abs"], 0.0);
+  EXPECT_NEAR((*fifth)["error"]["rmse"].get<double>(), 0.2, 1e-6);  // 51/255 off
+  EXPECT_NEAR((*black)["error"]["rmse"].get<double>(), 0.6, 1e-6);  // 153/255 off
+  EXPECT_GT(j["reference_frame_ms"].get<double>(), 0.0);
+
+  // Without --reference the reference shader keeps its own LEVEL (0): 0 + 51 = 0.2.
+  CommandResult plain =
+      run_toyrun(std::string("bench grey.glsl --size 8x4 -D OFFSET=51.0 --sweep LEVEL=51.0,0.0 "
+                             "--reference-shader ref.glsl --json") +
+                     kFast,
+                 tmp.path());
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  auto pj = parse_json(plain);
+  EXPECT_EQ(pj["reference"], "ref.glsl");
+  ASSERT_TRUE(find_point(pj, "LEVEL=51.0") && find_point(pj, "LEVEL=0.0")) << pj.dump();
+  EXPECT_EQ((*find_point(pj, "LEVEL=51.0"))["error"]["max_abs"], 0.0);
+  EXPECT_NEAR((*find_point(pj, "LEVEL=0.0"))["error"]["max_abs"].get<double>(), 0.2, 1e-6);
+
+  // A missing reference shader is an input error, one that does not compile a compile error;
+  // it excludes --reference-image.
+  EXPECT_EQ(
+      run_toyrun("bench grey.glsl --size 8x4 --reference-shader nope.glsl", tmp.path()).exit_code,
+      3);
+  tmp.write("broken.glsl", "void mainImage(out vec4 c, in vec2 f) { c = vec4(f.hxx, 1); }\n");
+  CommandResult broken =
+      run_toyrun("bench grey.glsl --size 8x4 --reference-shader broken.glsl", tmp.path());
+  EXPECT_EQ(broken.exit_code, 4) << broken.err;
+  EXPECT_NE(broken.err.find("broken.glsl:1:"), std::string::npos) << broken.err;
+  EXPECT_EQ(run_toyrun("bench grey.glsl --size 8x4 --reference-shader ref.glsl "
+                       "--reference-image x.png",
+                       tmp.path())
+                .exit_code,
+            2);
+}
+
 TEST(BenchCli, UsageErrors) {
   TempDir tmp;
   tmp.write("flat.glsl", "void mainImage(out vec4 c, in vec2 f) { c = vec4(0.5); }\n");

@@ -6,6 +6,7 @@
 #include "toyrun/clock.hpp"
 #include "toyrun/image_io.hpp"
 #include "toyrun/render_spec.hpp"
+#include "toyrun/scene.hpp"
 
 namespace toyrun {
 namespace {
@@ -80,6 +81,9 @@ Result<Timed> time_frames(BenchState& s, const BenchConfig& c, const BenchOption
 
 Status check_options(const BenchOptions& o) {
   auto usage = [](const std::string& m) { return Status(make_error(ErrorKind::kUsage, m)); };
+  if (!o.reference_image.empty() && !o.reference_shader.empty()) {
+    return usage("--reference-image and --reference-shader exclude each other");
+  }
   if (o.sizes.empty()) return usage("bench: no --size");
   for (int ss : o.supersample) {
     if (ss < 1 || ss > 16) return usage("--supersample: factors must be 1..16");
@@ -174,6 +178,18 @@ Result<BenchResult> run_bench(Session& session, const Scene& scene, const BenchO
     references[o.sizes.front()] = *img;
     result.reference_label = o.reference_image;
   } else {
+    // The reference's own scene: another shader's, or the benchmarked one.
+    std::optional<BenchState> other;
+    if (!o.reference_shader.empty()) {
+      SceneOptions ref_options;
+      ref_options.webgl = scene.webgl;
+      ref_options.no_unroll = scene.no_unroll;
+      auto ref_scene = load_scene(o.reference_shader, ref_options);
+      if (!ref_scene) return std::move(ref_scene).error();
+      for (const Diagnostic& d : ref_scene->warnings) result.warnings.push_back(d);
+      other.emplace(BenchState{renderer, std::move(ref_scene).value(), s.input, o.spec});
+    }
+    BenchState& rs = other ? *other : s;
     for (const auto& [w, h] : o.sizes) {
       if (references.count({w, h})) continue;
       BenchConfig ref;
@@ -185,14 +201,20 @@ Result<BenchResult> run_bench(Session& session, const Scene& scene, const BenchO
       std::vector<std::string> names;
       for (const Define& d : o.reference_defines) names.push_back(d.name);
       result.reference_label = ref.label(names, false, ref.supersample > 1);
-      auto report = load_config(s, ref);
+      if (other) {  // "FILE.glsl", "FILE.glsl X=1 ss2"
+        bool plain = names.empty() && ref.supersample == 1;
+        result.reference_label =
+            o.reference_shader + (plain ? std::string() : " " + result.reference_label);
+      }
+      auto report = load_config(rs, ref);
       if (!report) return std::move(report).error();
       auto t0 = Clock::now();
-      auto img = render_frame(s, ref, false);
+      auto img = render_frame(rs, ref, false);
       if (!img) return std::move(img).error();
       if (result.reference_frame_ms == 0) result.reference_frame_ms = ms_since(t0);
       references[{w, h}] = std::move(img).value();
     }
+    if (other) s.frames_simulated += other->frames_simulated;
   }
 
   std::vector<BenchConfig> configs =

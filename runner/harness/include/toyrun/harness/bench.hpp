@@ -39,6 +39,10 @@ struct BenchOptions {
   std::vector<Define> reference_defines;
   int reference_supersample = 1;
   std::string reference_image;
+  // Or another shader (a path as load_scene takes it): the base defines, then
+  // reference_defines, at `reference_supersample`, each output size and the same iTime; the
+  // benchmarked scene's WebGL and unrolling options; not its channel overrides.
+  std::string reference_shader;
   int warmup_frames = 2;           // drawn and not timed
   double budget_s = 0.5;           // timed frames per configuration: until this much time...
   int min_repeats = 5;             // ... but at least this many
@@ -63,7 +67,7 @@ struct BenchResult {
   DeviceInfo device;
   std::vector<std::string> axes;  // swept macro names
   std::vector<BenchPoint> points;
-  std::string reference_label;    // "MAX_STEPS=1024 ..." or the image path
+  std::string reference_label;    // "MAX_STEPS=1024 ...", "FILE.glsl X=1 ..." or the image path
   double reference_frame_ms = 0;  // one frame of the reference configuration (0 for an image)
   ErrorMetric metric = ErrorMetric::kRmse;
   double threshold = 1.0 / 255.0;
