@@ -63,3 +63,12 @@ add_executable(golden_tests bad_input_test.cpp chaos_check_test.cpp mutation_tes
 target_link_libraries(golden_tests PRIVATE test_support GTest::gtest_main)
 add_dependencies(golden_tests toyrun)
 toyrun_discover_tests(golden_tests LABELS golden gl TIMEOUT 300)
+
+# The lecture's shadow-map scenes (lecture.golden.json, 320x180) on softpipe, both backends.
+add_test(NAME golden/softpipe_lecture
+         COMMAND toyrun test ${CMAKE_CURRENT_SOURCE_DIR}/lecture.golden.json
+                 --require-renderer softpipe -q --timeout 120
+                 --artifacts ${CMAKE_BINARY_DIR}/artifacts/golden-softpipe
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(golden/softpipe_lecture PROPERTIES LABELS "golden;gl" TIMEOUT 300
+                     ENVIRONMENT "GALLIUM_DRIVER=softpipe")
