@@ -162,8 +162,11 @@ TEST(SourceInclude, MissingMainFileIsAnInputError) {
 
 TEST(SourceInclude, DepthLimit) {
   const std::string text = "#include \"lib/leaf.glsl\"\n";
-  EXPECT_FALSE(load_source_from_string(text, kDir + "/x.glsl", LoadOptions{0}).ok());
-  EXPECT_TRUE(load_source_from_string(text, kDir + "/x.glsl", LoadOptions{1}).ok());
+  LoadOptions depth;
+  depth.max_include_depth = 0;
+  EXPECT_FALSE(load_source_from_string(text, kDir + "/x.glsl", depth).ok());
+  depth.max_include_depth = 1;
+  EXPECT_TRUE(load_source_from_string(text, kDir + "/x.glsl", depth).ok());
 }
 
 TEST(SourceInclude, UnquotedIncludeIsAnError) {
