@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -175,7 +176,8 @@ WorkerProcess::Wait WorkerProcess::wait_line(std::string& line, double limit_ms)
     if (limit_ms >= 0) {
       const double left = limit_ms - ms_since(t0);
       if (left <= 0) return Wait::kDeadline;
-      wait_ms = static_cast<int>(std::ceil(left));
+      // poll takes an int of milliseconds: a deadline past INT_MAX ms (24 days) waits in steps.
+      wait_ms = static_cast<int>(std::min(std::ceil(left), 2147483647.0));
     }
     pollfd fds[2] = {{from_, POLLIN, 0}, {err_, POLLIN, 0}};
     const nfds_t count = err_ >= 0 ? 2 : 1;

@@ -25,6 +25,7 @@ namespace {
     if (n == 7) {
       std::fprintf(stderr, "driver: something went wrong\n");
       std::fflush(stderr);
+      signal(SIGSEGV, SIG_DFL);  // die of the signal, as a driver crash does (not ASan's report)
       raise(SIGSEGV);
     }
     if (n == 9) pause();
