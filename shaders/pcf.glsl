@@ -27,7 +27,7 @@
 #error PCF_TAPS must be 1, 4, 16 or 64
 #endif
 
-float pcf(vec3 p, vec2 texelPos, int size) {
+float mapOcclusion(vec3 p, vec2 texelPos, int size) {
   float lit = 0.0;
   for (int j = 0; j < PCF_GRID; j++) {
     for (int i = 0; i < PCF_GRID; i++) {
@@ -38,27 +38,4 @@ float pcf(vec3 p, vec2 texelPos, int size) {
   return lit / float(PCF_GRID * PCF_GRID);
 }
 
-void mainImage(out vec4 fragColor, in vec2 fragCoord) {
-  vec3 ro;
-  vec3 rd = cameraRay(fragCoord, ro);
-  vec3 col = vec3(0);
-  float d = rayMarch(ro, rd, 0.01, MAX_DIST);
-
-  if (d > MAX_DIST) col = vec3(0.0);
-  else {
-    vec3 p = ro + rd * d;
-    vec3 normal = calcNormal(p);
-    vec3 lightDir = normalize(LIGHT_POS - p);
-    float ambient = 0.2;
-    float scalar = dot(normal, lightDir);
-    float diffuse = clamp(scalar, ambient, 1.);
-    float occ = 1.0;
-    vec2 uv;
-    if (lightProject(p, uv)) {
-      int size = shadowMapSize(iChannelResolution[0].xy);
-      occ = pcf(p, uv * float(size), size);
-    }
-    col = vec3(diffuse * occ);
-  }
-  fragColor = vec4(col, 1.0);
-}
+#include "lib/shadow_map_image.glsl"
