@@ -8,13 +8,26 @@
 #include <mutex>
 
 #include "toyrun/harness/diagnostics_json.hpp"
+#include "toyrun/input_file.hpp"
 #include "toyrun/strict_number.hpp"
 #include "toyrun/watchdog.hpp"
 #include "toyrun/webgl_semantics.hpp"
 
 namespace toyrun::cli {
 
+void add_max_file_flag(CLI::App& app) {
+  app.add_option_function<int64_t>(
+         "--max-file-mb",
+         [](int64_t mib) {
+           set_input_limits(input_limits_of_at_least(static_cast<uint64_t>(mib)));
+         },
+         "Read input files up to this many MiB (default: a shader or include 4, with its includes "
+         "16, a manifest or export 16, an image 512)")
+      ->check(integer_in(1, static_cast<int64_t>(kMaxFileMbFlag)));
+}
+
 void add_scene_flags(CLI::App& app, SceneFlags& flags, bool with_size) {
+  add_max_file_flag(app);
   app.add_option("-D,--define", flags.defines,
                  "Define a macro before the shader's code: -D NAME=VALUE (repeatable)");
   for (int i = 0; i < kChannelCount; ++i) {
@@ -191,21 +204,6 @@ nlohmann::json to_json(const DeviceInfo& d) {
   return {{"backend", d.backend},           {"vendor", d.vendor},
           {"renderer", d.renderer},         {"version", d.version},
           {"glsl_version", d.glsl_version}, {"max_size", {d.max_width, d.max_height}}};
-}
-
-std::string terminal_safe(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (unsigned char c : text) {
-    if ((c < 0x20 && c != '\n' && c != '\t') || c == 0x7f) {
-      char esc[8];
-      std::snprintf(esc, sizeof esc, "\\x%02x", c);
-      out += esc;
-    } else {
-      out += static_cast<char>(c);
-    }
-  }
-  return out;
 }
 
 void print_warnings(const std::vector<Diagnostic>& warnings) {

@@ -10,6 +10,7 @@
 #include "toyrun/render_job.hpp"
 #include "toyrun/result.hpp"
 #include "toyrun/session.hpp"
+#include "toyrun/terminal_text.hpp"
 
 namespace toyrun::cli {
 
@@ -25,6 +26,9 @@ struct SceneFlags {
 };
 
 void add_scene_flags(CLI::App& app, SceneFlags& flags, bool with_size = true);
+// --max-file-mb N: raises the per-file input limits (toyrun/input_file.hpp) to N MiB for this
+// process and its workers. Part of the scene flags; test and compare add it themselves.
+void add_max_file_flag(CLI::App& app);
 Result<SceneOptions> resolve_scene_options(const SceneFlags& flags);
 
 // Strict checks for a flag's value (toyrun/strict_number.hpp): CLI11 alone takes "nan", "inf"
@@ -69,9 +73,7 @@ nlohmann::json to_json(const std::vector<Diagnostic>& ds);
 nlohmann::json to_json(const ShaderUsage& u);
 nlohmann::json to_json(const DeviceInfo& d);
 
-// `text` with control bytes (an escape sequence a shader or a file name carries) written as
-// \xNN, so that printing a message cannot drive the terminal; newlines and tabs stay.
-std::string terminal_safe(const std::string& text);
+using toyrun::terminal_safe;  // toyrun/terminal_text.hpp: every message printed goes through it
 
 // Prints warnings (stderr) and returns the error's exit code after printing it; with `json`, the
 // error goes to stdout as {"ok": false, ...}.

@@ -79,7 +79,7 @@ int run(const CompareFlags& f) {
     if (f.json) {
       std::cout << nlohmann::json({{"ok", false}, {"error", cmp.error().message}}).dump(2) << "\n";
     }
-    std::cerr << "toyrun: " << cmp.error().message << "\n";
+    std::cerr << "toyrun: " << terminal_safe(cmp.error().message) << "\n";
     return static_cast<int>(ExitCode::kTestFailed);
   }
   auto outcomes = evaluate_checks(*a, *b, checks);
@@ -158,6 +158,7 @@ void register_compare(CLI::App& app, int& exit_code) {
                   "Difference shown as white (default: the largest difference)")
       ->check(real_in(0, 1e30));
   cmd->add_flag("--json", flags->json, "Print the result as JSON");
+  add_max_file_flag(*cmd);
   cmd->callback([flags, &exit_code] { exit_code = run(*flags); });
 }
 

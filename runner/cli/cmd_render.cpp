@@ -143,7 +143,7 @@ int run_batch(const RenderFlags& f) {
   auto results = harness::run_batch(jobs, options);
   const harness::BatchSummary summary = harness::summarize(
       results, std::min<int>(f.jobs, static_cast<int>(jobs.size())), ms_since(t0));
-  std::cerr << harness::batch_summary_text(results, summary);
+  std::cerr << terminal_safe(harness::batch_summary_text(results, summary));
   if (f.json) std::cout << harness::batch_report_json(results, summary) << "\n";
   return harness::batch_exit_code(summary);
 }

@@ -74,16 +74,22 @@ int write_reports(const SuiteReport& run, const TestFlags& f) {
 // The summary table and the reports; the suite's exit code unless a report cannot be written.
 int finish_run(SuiteReport& run, const SuiteReport& loaded, const TestFlags& f) {
   run.manifest_errors = loaded.manifest_errors;
-  std::cerr << "\n" << summary_table(run);
+  std::cerr << "\n" << terminal_safe(summary_table(run));
   const int code = write_reports(run, f);
   return code == 0 ? run.exit_code() : code;
 }
 
 void print_case(const CaseReport& c, bool quiet) {
   if (c.result == CaseResult::kPass && quiet && c.warnings.empty()) return;
-  std::fprintf(stderr, "%-7s %s (%.0f ms)\n", to_string(c.result), c.name.c_str(), c.time_ms);
-  for (const std::string& m : c.messages) std::fprintf(stderr, "        %s\n", m.c_str());
-  for (const std::string& w : c.warnings) std::fprintf(stderr, "        warning: %s\n", w.c_str());
+  // Names, driver messages and shader text reach the terminal with control bytes escaped.
+  std::fprintf(stderr, "%-7s %s (%.0f ms)\n", to_string(c.result), terminal_safe(c.name).c_str(),
+               c.time_ms);
+  for (const std::string& m : c.messages) {
+    std::fprintf(stderr, "        %s\n", terminal_safe(m).c_str());
+  }
+  for (const std::string& w : c.warnings) {
+    std::fprintf(stderr, "        warning: %s\n", terminal_safe(w).c_str());
+  }
   if (!c.artifacts.empty()) {
     std::fprintf(stderr, "        artifacts: %s\n",
                  std::filesystem::path(c.artifacts.front()).parent_path().c_str());
@@ -108,7 +114,7 @@ int run(const TestFlags& f) {
   for (const std::string& file : *files) {
     auto manifest = load_manifest(file);
     if (!manifest) {
-      std::cerr << "toyrun: " << manifest.error().message << "\n";
+      std::cerr << "toyrun: " << terminal_safe(manifest.error().message) << "\n";
       suite.manifest_errors.push_back(manifest.error().message);
       continue;
     }
@@ -118,7 +124,7 @@ int run(const TestFlags& f) {
     }
   }
   if (f.list) {
-    for (const GoldenCase& c : cases) std::cout << c.name << "\n";
+    for (const GoldenCase& c : cases) std::cout << terminal_safe(c.name) << "\n";
     return suite.manifest_errors.empty() ? 0 : static_cast<int>(ExitCode::kInput);
   }
   if (cases.empty() && suite.manifest_errors.empty()) {
@@ -197,6 +203,7 @@ void register_test(CLI::App& app, int& exit_code) {
   cmd->add_option("--junit", flags->junit, "Write a JUnit XML report to this file");
   cmd->add_option("--require-renderer", flags->require_renderer,
                   "Fail the cases unless GL_RENDERER contains this (e.g. softpipe)");
+  add_max_file_flag(*cmd);
   cmd->add_option("--timeout", flags->timeout,
                   "Seconds each case's frame may take, instead of the manifests' (0: no limit)")
       ->check(real_in(0, kMaxTimeoutSeconds));

@@ -27,7 +27,7 @@ int run(const ValidateFlags& f) {
     all.insert(all.end(), v.diagnostics.begin(), v.diagnostics.end());
     ok = ok && v.ok;
   }
-  for (const Diagnostic& d : all) std::cerr << d.format() << "\n";
+  for (const Diagnostic& d : all) std::cerr << terminal_safe(d.format()) << "\n";
   if (f.json) {
     nlohmann::json j = {{"ok", ok}, {"diagnostics", to_json(all)}};
     std::cout << j.dump(2) << "\n";

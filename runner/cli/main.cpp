@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <sstream>
 
 #include "cli_common.hpp"
 
@@ -29,10 +30,14 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ValidationError& e) {
     // A flag's value failed its check: the message names the flag and what it accepts.
-    std::cerr << "toyrun: " << e.what() << "\n";
+    std::cerr << "toyrun: " << toyrun::terminal_safe(e.what()) << "\n";
     return static_cast<int>(toyrun::ExitCode::kUsage);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);  // prints the message and usage
+    // The message and usage, which quote the arguments given: their control bytes escaped.
+    std::ostringstream out, err;
+    app.exit(e, out, err);
+    std::cout << toyrun::terminal_safe(out.str());
+    std::cerr << toyrun::terminal_safe(err.str());
     return static_cast<int>(toyrun::ExitCode::kUsage);
   }
   // Every output is written and closed by now. Skip the libraries' exit-time teardown (Mesa's

@@ -10,6 +10,7 @@ add_library(toyrun_core STATIC
   src/context.cpp
   src/diagnostics.cpp
   src/egl_context.cpp
+  src/frame_memory.cpp
   src/gl_api.cpp
   src/glsl_scan.cpp
   src/image.cpp
@@ -32,6 +33,7 @@ add_library(toyrun_core STATIC
   src/shader_info.cpp
   src/source.cpp
   src/strict_number.cpp
+  src/terminal_text.cpp
   src/uniforms.cpp
   src/validate.cpp
   src/watchdog.cpp
@@ -58,6 +60,7 @@ if(TOYRUN_BUILD_TESTS)
     src/channel_test.cpp
     src/compile_policy_test.cpp
     src/diagnostics_test.cpp
+    src/frame_memory_test.cpp
     src/glsl_scan_test.cpp
     src/image_io_test.cpp
     src/image_test.cpp
@@ -73,6 +76,7 @@ if(TOYRUN_BUILD_TESTS)
     src/confine_test.cpp
     src/source_test.cpp
     src/strict_number_test.cpp
+    src/terminal_text_test.cpp
     src/uniforms_test.cpp
     src/validate_test.cpp
     src/webgl_semantics_test.cpp)

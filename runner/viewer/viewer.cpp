@@ -13,6 +13,7 @@
 #include "scene_session.hpp"
 #include "toyrun/clock.hpp"
 #include "toyrun/image_io.hpp"
+#include "toyrun/terminal_text.hpp"
 #include "toyrun_viewer/controls.hpp"
 #include "toyrun_viewer/file_watcher.hpp"
 #include "window.hpp"
@@ -104,14 +105,14 @@ class Viewer {
 void Viewer::reload(const std::vector<std::string>& changed, bool fresh) {
   LoadOutcome out = session_.load(fresh);
   for (const std::string& w : watcher_.watch(session_.watched_paths())) {
-    std::cerr << "toyrun view: warning: " << w << "\n";
+    std::cerr << "toyrun view: warning: " << terminal_safe(w) << "\n";
   }
   nlohmann::json changed_json = changed;
   if (out.ok) {
     error_text_.clear();
-    for (const Diagnostic& d : out.warnings) std::cerr << d.format() << "\n";
-    std::cerr << "toyrun view: loaded " << options_.shader << " (" << format_ms(out.compile_ms)
-              << ")\n";
+    for (const Diagnostic& d : out.warnings) std::cerr << terminal_safe(d.format()) << "\n";
+    std::cerr << "toyrun view: loaded " << terminal_safe(options_.shader) << " ("
+              << format_ms(out.compile_ms) << ")\n";
     log_.write("load", {{"ok", true},
                         {"generation", session_.generation()},
                         {"changed", changed_json},
@@ -123,8 +124,8 @@ void Viewer::reload(const std::vector<std::string>& changed, bool fresh) {
     if (Renderer* r = session_.renderer()) r->set_keyboard(keyboard_.bytes());
   } else {
     const Error& e = out.error;
-    for (const Diagnostic& d : e.diagnostics) std::cerr << d.format() << "\n";
-    std::cerr << "toyrun: " << e.message
+    for (const Diagnostic& d : e.diagnostics) std::cerr << terminal_safe(d.format()) << "\n";
+    std::cerr << "toyrun: " << terminal_safe(e.message)
               << (session_.renderer() ? " (the last good program keeps running)" : "") << "\n";
     error_text_ = e.diagnostics.empty() ? e.message : e.diagnostics.front().format();
     log_.write("load", {{"ok", false},
@@ -206,7 +207,7 @@ void Viewer::present() {
   if (r == nullptr || !drawn_) return;
   auto [fw, fh] = window_.framebuffer_size();
   if (Status s = r->present(fw, fh); !s) {
-    std::cerr << "toyrun view: " << s.error().message << "\n";
+    std::cerr << "toyrun view: " << terminal_safe(s.error().message) << "\n";
   }
   window_.swap_buffers();
   need_present_ = false;
@@ -220,7 +221,7 @@ void Viewer::screenshot(const char* reason) {
   }
   auto img = r->read_pixels(PixelFormat::kRGBA8);
   if (!img) {
-    std::cerr << "toyrun view: screenshot: " << img.error().message << "\n";
+    std::cerr << "toyrun view: screenshot: " << terminal_safe(img.error().message) << "\n";
     return;
   }
   std::string stem = std::filesystem::path(options_.shader).stem().string();
@@ -228,14 +229,14 @@ void Viewer::screenshot(const char* reason) {
   std::snprintf(name, sizeof name, "-%04d.png", ++screenshots_);
   std::string path = (std::filesystem::path(options_.screenshot_dir) / (stem + name)).string();
   if (Status s = write_image(path, *img); !s) {
-    std::cerr << "toyrun view: screenshot: " << s.error().message << "\n";
+    std::cerr << "toyrun view: screenshot: " << terminal_safe(s.error().message) << "\n";
     return;
   }
   const TargetOptions& t = session_.target();
   char time_text[32];
   std::snprintf(time_text, sizeof time_text, "%.9g", static_cast<double>(last_input_.timing.time));
-  std::cerr << "toyrun view: wrote " << path << " (" << t.width << "x" << t.height << ", iTime "
-            << time_text << ", iFrame " << last_input_.timing.frame << ")\n";
+  std::cerr << "toyrun view: wrote " << terminal_safe(path) << " (" << t.width << "x" << t.height
+            << ", iTime " << time_text << ", iFrame " << last_input_.timing.frame << ")\n";
   log_.write("screenshot", {{"path", path},
                             {"reason", reason},
                             {"frame", last_input_.timing.frame},
@@ -386,7 +387,7 @@ int Viewer::run() {
                         {window_.framebuffer_size().first, window_.framebuffer_size().second}}});
   std::cerr << "toyrun view: " << window_.context_description() << "; F1 lists the controls\n";
   if (Status s = update_target(); !s) {
-    std::cerr << "toyrun: " << s.error().message << "\n";
+    std::cerr << "toyrun: " << terminal_safe(s.error().message) << "\n";
     return static_cast<int>(exit_code_for(s.error().kind));
   }
   reload({}, false);
@@ -410,13 +411,13 @@ int Viewer::run() {
     iconified_ = window_.iconified();
     if (iconified_) continue;  // a minimized window does not render
     if (Status s = update_target(); !s) {
-      std::cerr << "toyrun: " << s.error().message << "\n";
+      std::cerr << "toyrun: " << terminal_safe(s.error().message) << "\n";
       scale_ = 1.0;  // e.g. a scale beyond the driver's limit: back to 1
       continue;
     }
     if (session_.renderer() != nullptr && wants_frame()) {
       if (Status s = draw_frame(); !s) {
-        std::cerr << "toyrun: " << s.error().message << "\n";
+        std::cerr << "toyrun: " << terminal_safe(s.error().message) << "\n";
         exit_code_ = static_cast<int>(exit_code_for(s.error().kind));
         break;
       }
@@ -437,17 +438,17 @@ int Viewer::run() {
 int run_viewer(const ViewerOptions& options) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(options.shader, ec)) {
-    std::cerr << "toyrun: " << options.shader << ": no such shader file\n";
+    std::cerr << "toyrun: " << terminal_safe(options.shader) << ": no such shader file\n";
     return static_cast<int>(ExitCode::kInput);
   }
   auto log = EventLog::open(options.event_log);
   if (!log) {
-    std::cerr << "toyrun: " << log.error().message << "\n";
+    std::cerr << "toyrun: " << terminal_safe(log.error().message) << "\n";
     return static_cast<int>(exit_code_for(log.error().kind));
   }
   auto watcher = FileWatcher::create();
   if (!watcher) {
-    std::cerr << "toyrun: " << watcher.error().message << "\n";
+    std::cerr << "toyrun: " << terminal_safe(watcher.error().message) << "\n";
     return static_cast<int>(exit_code_for(watcher.error().kind));
   }
   WindowOptions wo;
@@ -458,7 +459,7 @@ int run_viewer(const ViewerOptions& options) {
   wo.title = "toyrun: " + std::filesystem::path(options.shader).filename().string();
   auto window = create_window(wo);
   if (!window) {
-    std::cerr << "toyrun: " << window.error().message << "\n";
+    std::cerr << "toyrun: " << terminal_safe(window.error().message) << "\n";
     return static_cast<int>(exit_code_for(window.error().kind));
   }
   Viewer viewer(options, **window, **watcher, **log);

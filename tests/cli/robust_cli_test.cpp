@@ -116,5 +116,84 @@ TEST(RobustCli, ASignalDuringASequenceLeavesNoTemporaryFiles) {
   EXPECT_EQ(runs, 6);
 }
 
+// Every report a person reads on the terminal escapes control bytes: a case's messages in
+// `toyrun test` (a shader file name carrying an escape sequence fails to compile), and CLI11's
+// own parse errors, which quote the argument given.
+TEST(RobustCli, ControlBytesInTestReportsAndParseErrorsAreEscaped) {
+  TempDir tmp;
+  const std::string name = "e\x1b[2J\x07.glsl";
+  tmp.write(name, "void mainImage(out vec4 c, in vec2 f) { c = vec4(undefined_name); }\n");
+  const json manifest = {{"golden_dir", "golden"},
+                         {"cases",
+                          {{{"name", "esc"},
+                            {"shader", name},
+                            {"size", "8x8"},
+                            {"backend", "egl"},
+                            {"checks", {{{"metric", "max_abs"}, {"max", 0.0}}}}}}}};
+  tmp.write("m.golden.json", manifest.dump());
+  CommandResult r = run_toyrun("test m.golden.json", tmp.path());
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_EQ(r.err.find('\x1b'), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find('\x07'), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("e\\x1b[2J\\x07.glsl"), std::string::npos) << r.err;
+
+  CommandResult p = run_toyrun("render ok.glsl -o x.png '--\x1b]0;owned\x07'", tmp.path());
+  EXPECT_EQ(p.exit_code, 2) << p.err;
+  EXPECT_EQ(p.err.find('\x1b'), std::string::npos) << p.err;
+  EXPECT_NE(p.err.find("--\\x1b]0;owned\\x07"), std::string::npos) << p.err;
+}
+
+#if defined(__SANITIZE_ADDRESS__)
+#define TOYRUN_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define TOYRUN_ASAN 1
+#endif
+#endif
+
+// A frame larger than the memory the process may take is a usage error before anything of
+// that size is allocated (without the check, the driver's allocation fails or the process is
+// killed). `ulimit -v` gives the process 6 GB of address space; a 16384x16384 RGBA32F frame
+// needs 8 GiB (the target and its read-back, 4 GiB each) on llvmpipe.
+TEST(RobustCli, AFrameLargerThanTheMemoryAvailableIsRefusedBeforeAllocating) {
+#ifdef TOYRUN_ASAN
+  GTEST_SKIP() << "ASan reserves terabytes of address space: ulimit -v cannot be used";
+#else
+  TempDir tmp;
+  tmp.write("ok.glsl", "void mainImage(out vec4 c, in vec2 f) { c = vec4(1); }\n");
+  const std::string cmd = "cd '" + tmp.path() + "' && ulimit -v 6000000 && '" +
+                          std::string(TOYRUN_BINARY) +
+                          "' render ok.glsl -o out.exr --float --size 16384x16384 2>err";
+  const int status = std::system(cmd.c_str());
+  CommandResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.err = read_file(tmp.file("err"));
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("toyrun: target size 16384x16384: the frame needs 8.0 GiB (RGBA32F target "
+                       "and read-back, in the software rasterizer's memory), more than the "),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(tmp.file("out.exr")));
+#endif
+}
+
+// --max-file-mb raises the per-file limit for the one run that needs it.
+TEST(RobustCli, MaxFileMbReadsAShaderPastTheDefaultLimit) {
+  TempDir tmp;
+  std::string text = "void mainImage(out vec4 c, in vec2 f) { c = vec4(1); }\n";
+  text += "// " + std::string(5 * 1024 * 1024, 'x') + "\n";  // 5 MiB of comment
+  tmp.write("big.glsl", text);
+  CommandResult without = run_toyrun("render big.glsl -o a.png --size 8x8", tmp.path());
+  EXPECT_EQ(without.exit_code, 3) << without.err;
+  EXPECT_NE(without.err.find("at most 4194304 (4 MiB) are read"), std::string::npos) << without.err;
+  CommandResult with =
+      run_toyrun("render big.glsl -o a.png --size 8x8 --max-file-mb 8", tmp.path());
+  EXPECT_EQ(with.exit_code, 0) << with.err;
+  EXPECT_TRUE(fs::exists(tmp.file("a.png")));
+  CommandResult bad = run_toyrun("render big.glsl -o a.png --max-file-mb 0", tmp.path());
+  EXPECT_EQ(bad.exit_code, 2) << bad.err;
+  EXPECT_NE(bad.err.find("--max-file-mb"), std::string::npos) << bad.err;
+}
+
 }  // namespace
 }  // namespace toyrun::testing

@@ -107,4 +107,21 @@ Result<ChannelData> load_channel_data(const ChannelSpec& spec) {
   return data;
 }
 
+Status check_channel_size(const ChannelData& data, const ChannelSpec& spec, int max_2d,
+                          int max_cube) {
+  const bool cube = data.type == ChannelType::kCubeMap;
+  const int limit = cube ? max_cube : max_2d;
+  for (const Image& face : data.faces) {
+    if (limit > 0 && (face.width > limit || face.height > limit)) {
+      std::string message = "'" + spec.source + "' is " + std::to_string(face.width) + "x" +
+                            std::to_string(face.height) + " pixels; this driver's " +
+                            (cube ? "cube map faces" : "textures") + " are at most " +
+                            std::to_string(limit) + " a side";
+      if (!spec.origin.empty()) message = spec.origin + ": " + message;
+      return make_error(ErrorKind::kInput, std::move(message));
+    }
+  }
+  return {};
+}
+
 }  // namespace toyrun

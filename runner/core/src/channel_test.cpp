@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "channel_loader.hpp"
 #include "toyrun/builtin_names.hpp"
 
 namespace toyrun {
@@ -178,4 +179,24 @@ TEST(ChannelFlag, Errors) {
 }
 
 }  // namespace
+// A decoded image larger than the driver's texture limit is an input error before upload.
+TEST(ChannelSize, ImagesPastTheDriversLimitAreInputErrors) {
+  ChannelSpec spec;
+  spec.source = "wide.png";
+  spec.origin = "--channel0";
+  ChannelData data{ChannelType::kTexture2D, {}};
+  data.faces.push_back(Image::make(4096, 2, PixelFormat::kRGBA8));
+  EXPECT_TRUE(check_channel_size(data, spec, 4096, 2048));
+  Status s = check_channel_size(data, spec, 2048, 4096);
+  ASSERT_FALSE(s);
+  EXPECT_EQ(s.error().kind, ErrorKind::kInput);
+  EXPECT_EQ(s.error().message,
+            "--channel0: 'wide.png' is 4096x2 pixels; this driver's textures are at most 2048 a "
+            "side");
+  data.type = ChannelType::kCubeMap;  // cube maps have their own limit
+  Status c = check_channel_size(data, spec, 8192, 1024);
+  ASSERT_FALSE(c);
+  EXPECT_NE(c.error().message.find("cube map faces are at most 1024 a side"), std::string::npos);
+}
+
 }  // namespace toyrun

@@ -11,14 +11,15 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cctype>
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <memory>
 #include <mutex>
-#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -129,12 +130,46 @@ void untrack_temp(int slot) {
   if (slot >= 0) g_temp_slots[slot].state.store(0);
 }
 
+// The PID of a `.NAME.tmp.PID.XXXXXXXX` file name, or -1 when the name has another form.
+long temp_file_pid(const std::string& name) {
+  if (name.size() < 16 || name[0] != '.') return -1;
+  const size_t dot = name.size() - 9;  // before the 8 hex digits
+  if (name[dot] != '.') return -1;
+  for (size_t i = dot + 1; i < name.size(); ++i) {
+    if (!std::isxdigit(static_cast<unsigned char>(name[i]))) return -1;
+  }
+  const size_t tmp = name.rfind(".tmp.", dot - 1);
+  if (tmp == std::string::npos || tmp == 0 || tmp + 5 >= dot) return -1;
+  long pid = 0;
+  for (size_t i = tmp + 5; i < dot; ++i) {
+    if (name[i] < '0' || name[i] > '9' || pid > 1000000000) return -1;
+    pid = pid * 10 + (name[i] - '0');
+  }
+  return pid > 0 ? pid : -1;
+}
+
+// Once per folder and process (a sequence of 10000 frames scans its folder once).
+void remove_stale_temps_once(const std::string& dir) {
+  static std::mutex mutex;
+  static std::vector<std::string> done;
+  const std::string key = dir.empty() ? "." : dir;
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    for (const std::string& d : done) {
+      if (d == key) return;
+    }
+    done.push_back(key);
+  }
+  remove_stale_temps(key);
+}
+
 // Creates `.<name>.tmp.<pid>.<random>` beside `path`, exclusively.
 Result<TempFile> create_temp_beside(const std::string& path) {
   size_t slash = path.find_last_of('/');
   std::string dir = slash == std::string::npos ? "" : path.substr(0, slash + 1);
   std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
   if (name.empty()) return input_error("cannot write " + quoted(path) + ": not a file name");
+  remove_stale_temps_once(dir);
   uint64_t seed =
       static_cast<uint64_t>(std::chrono::steady_clock::now().time_since_epoch().count()) ^
       reinterpret_cast<uintptr_t>(&seed);
@@ -176,6 +211,31 @@ Status commit_temp(const TempFile& temp, const std::string& path) {
   untrack_temp(temp.slot);
   return Status::success();
 }
+
+}  // namespace
+
+int remove_stale_temps(const std::string& dir, double min_age_s) {
+  std::error_code ec;
+  std::filesystem::directory_iterator it(dir.empty() ? "." : dir, ec);
+  if (ec) return 0;
+  const auto now = std::filesystem::file_time_type::clock::now();
+  int removed = 0;
+  for (; it != std::filesystem::directory_iterator(); it.increment(ec)) {
+    if (ec) break;
+    const std::filesystem::directory_entry& entry = *it;
+    const std::string name = entry.path().filename().string();
+    const long pid = temp_file_pid(name);
+    if (pid < 0 || !entry.is_regular_file(ec)) continue;
+    if (pid == static_cast<long>(getpid())) continue;
+    if (kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;  // alive, or not ours
+    const auto mtime = std::filesystem::last_write_time(entry.path(), ec);
+    if (ec || std::chrono::duration<double>(now - mtime).count() < min_age_s) continue;
+    if (std::filesystem::remove(entry.path(), ec)) ++removed;
+  }
+  return removed;
+}
+
+namespace {
 
 Status write_bytes_atomic(const std::string& path, const void* data, size_t size) {
   Result<TempFile> temp = create_temp_beside(path);
@@ -429,7 +489,7 @@ Result<Image> read_image(const std::string& path, ReadAs as) {
   // missing file is open's error below.
   struct stat st {};
   if (stat(path.c_str(), &st) == 0) {
-    if (Status s = check_input_file(path, kMaxImageFileBytes); !s) {
+    if (Status s = check_input_file(path, input_limits().image_file); !s) {
       return input_error("cannot read " + quoted(path) + ": " + s.error().message);
     }
   }

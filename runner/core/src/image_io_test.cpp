@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -105,6 +106,52 @@ TEST_F(ImageIoTest, OutputPathsWithoutAFormatOrThatAreFoldersAreRefusedUpFront) 
   ASSERT_FALSE(folder.ok());
   EXPECT_NE(folder.error().message.find("folder.png': it is a folder"), std::string::npos)
       << folder.error().message;
+}
+
+// A PID that was a process a moment ago and is none now.
+pid_t dead_pid() {
+  pid_t pid = fork();
+  if (pid == 0) _exit(0);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return pid;
+}
+
+// What a writer killed with SIGKILL leaves is removed by the next write into the folder; the
+// temporary files of live writers, recent ones (a writer elsewhere sharing the folder) and
+// names of another form stay.
+TEST_F(ImageIoTest, LeftoversOfDeadWritersAreRemovedAndOthersKept) {
+  const std::string dead = std::to_string(dead_pid());
+  const std::string alive = std::to_string(getppid());
+  const std::vector<std::string> names = {
+      ".a.png.tmp." + dead + ".0badf00d",   // dead and old: removed
+      ".a.png.tmp." + alive + ".12345678",  // its writer lives
+      ".b.exr.tmp." + dead + ".cafe0123",   // dead but modified just now
+      "a.png.tmp." + dead + ".0badf00d",    // no leading dot: not a temp name
+      ".a.png.tmp." + dead + ".0badf00",    // 7 hex digits
+      ".a.png.tmp.x" + dead + ".0badf00d"};
+  for (const std::string& n : names) std::ofstream(path(n)) << "partial";
+  const auto old = fs::file_time_type::clock::now() - std::chrono::minutes(5);
+  for (size_t i = 0; i < names.size(); ++i) {
+    if (i != 2) fs::last_write_time(path(names[i]), old);
+  }
+  EXPECT_EQ(remove_stale_temps(dir_), 1);
+  std::vector<std::string> expected(names.begin() + 1, names.end());
+  std::sort(expected.begin(), expected.end());
+  EXPECT_EQ(entries(), expected);
+
+  // The writer does it by itself, once per folder: a second dead leftover appears after the
+  // first write and stays.
+  const std::string sub = path("out");
+  fs::create_directories(sub);
+  std::ofstream(sub + "/.f.png.tmp." + dead + ".0badf00d") << "partial";
+  fs::last_write_time(sub + "/.f.png.tmp." + dead + ".0badf00d", old);
+  ASSERT_TRUE(write_file_atomic(sub + "/report.json", "{}"));
+  EXPECT_EQ(entries("out"), std::vector<std::string>{"report.json"});
+  std::ofstream(sub + "/.g.png.tmp." + dead + ".0badf00d") << "partial";
+  fs::last_write_time(sub + "/.g.png.tmp." + dead + ".0badf00d", old);
+  ASSERT_TRUE(write_file_atomic(sub + "/report.json", "{}"));
+  EXPECT_EQ(entries("out").size(), 2u);
 }
 
 TEST_F(ImageIoTest, PngRoundTripKeepsExactBytes) {

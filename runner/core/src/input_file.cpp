@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 
@@ -89,6 +90,24 @@ Result<std::string> read_input_file(const std::string& path, uint64_t max_bytes)
   close(fd);
   if (!why.empty()) return input_error(why);
   return text;
+}
+
+namespace {
+InputLimits g_input_limits;
+}  // namespace
+
+const InputLimits& input_limits() { return g_input_limits; }
+
+void set_input_limits(const InputLimits& limits) { g_input_limits = limits; }
+
+InputLimits input_limits_of_at_least(uint64_t mib) {
+  const uint64_t bytes = mib * kMiB;
+  InputLimits l;
+  l.source_file = std::max(l.source_file, bytes);
+  l.source_total = std::max(l.source_total, 4 * bytes);
+  l.manifest = std::max(l.manifest, bytes);
+  l.image_file = std::max(l.image_file, bytes);
+  return l;
 }
 
 }  // namespace toyrun

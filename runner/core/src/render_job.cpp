@@ -12,6 +12,7 @@
 
 #include "toyrun/clock.hpp"
 #include "toyrun/compile_pipeline.hpp"
+#include "toyrun/frame_memory.hpp"
 #include "toyrun/image_io.hpp"
 #include "toyrun/strict_number.hpp"
 #include "toyrun/webgl_semantics.hpp"
@@ -333,6 +334,23 @@ Result<RenderStats> run_decided(Session& session, Scene& scene, const RenderJob&
 
 }  // namespace
 
+namespace {
+
+// The frame's memory as llvmpipe would need it, from the scene alone (before any context).
+FrameFootprint software_footprint(const Scene& scene, const TargetOptions& target) {
+  FrameFootprint f;
+  f.width = target.width;
+  f.height = target.height;
+  f.float_target = target.float_target;
+  for (const PassDesc& pass : scene.passes) {
+    if (pass.kind == PassKind::kBuffer) ++f.buffers;
+    if (pass.kind == PassKind::kCubeMap) ++f.cube_buffers;
+  }
+  return f;
+}
+
+}  // namespace
+
 Result<RenderStats> render_once(const RenderJob& job, const ProgressFn& progress) {
   const auto t_start = Clock::now();
   const RenderSpec& spec = job.spec;
@@ -354,9 +372,11 @@ Result<RenderStats> render_once(const RenderJob& job, const ProgressFn& progress
   // first-touching fresh memory is slow here (~2.5 ms per MB), and context creation is serial.
   const PixelFormat format = spec.target.float_target ? PixelFormat::kRGBA32F : PixelFormat::kRGBA8;
   Image image;
-  // Only sizes a driver could draw: a bad size is set_target's error, not a failed allocation.
+  // Only sizes a driver could draw and frames that fit in memory: a bad size or a frame too
+  // large is set_target's error (frame_memory.hpp), not a failed or crippling allocation.
   const bool prefault =
-      spec.target.width <= kMaxPrefaultSide && spec.target.height <= kMaxPrefaultSide;
+      spec.target.width <= kMaxPrefaultSide && spec.target.height <= kMaxPrefaultSide &&
+      check_frame_memory(software_footprint(*scene, spec.target), available_memory_bytes()).ok();
   auto session = Session::open(spec.context, [&] {
     if (prefault) image = Image::make(spec.target.width, spec.target.height, format);
     if (job.opt == OptRequest::kAuto) weight = scene_compile_weight(*scene);

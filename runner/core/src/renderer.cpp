@@ -6,6 +6,7 @@
 
 #include "renderer_impl.hpp"
 #include "toyrun/builtin_assets.hpp"
+#include "toyrun/frame_memory.hpp"
 
 namespace toyrun {
 
@@ -28,6 +29,8 @@ Status Renderer::Impl::init() {
   gl.GetIntegerv(GL_MAX_VIEWPORT_DIMS, vp);
   device.max_width = std::min({tex, rb, vp[0]});
   device.max_height = std::min({tex, rb, vp[1]});
+  max_texture_size = tex;
+  gl.GetIntegerv(GL_MAX_CUBE_MAP_TEXTURE_SIZE, &max_cube_map_size);
 
   if (!gl.is_es) gl.Enable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
   gl.Disable(GL_DITHER);
@@ -242,6 +245,7 @@ Result<CompileReport> Renderer::load(const Scene& scene, double timeout_s) {
   m.passes = std::move(passes);
   m.usage = report.usage;
   if (m.have_target) {
+    if (Status s = m.check_memory(m.target); !s) return std::move(s).error();
     if (Status s = m.allocate_buffers(); !s) return std::move(s).error();
   }
   const PassDesc& image = scene.passes.back();
@@ -264,6 +268,7 @@ Status Renderer::set_target(const TargetOptions& target) {
       target.float_target == m.target.float_target) {
     return {};
   }
+  if (Status s = m.check_memory(target); !s) return s;
   m.color = make_texture(m.gl);
   m.gl.BindTexture(GL_TEXTURE_2D, m.color.get());
   m.gl.TexImage2D(GL_TEXTURE_2D, 0, target.float_target ? GL_RGBA32F : GL_RGBA8, target.width,
@@ -362,6 +367,23 @@ void Renderer::Impl::allocate_zero_buffer() {
   gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, target.width, target.height, 0, GL_RGBA, GL_FLOAT,
                 zeros.data());
   gl.GenerateMipmap(GL_TEXTURE_2D);  // complete for a reader's mipmap filter too
+}
+
+Status Renderer::Impl::check_memory(const TargetOptions& t) const {
+  FrameFootprint f;
+  f.width = t.width;
+  f.height = t.height;
+  f.float_target = t.float_target;
+  for (const Pass& pass : passes) {
+    if (pass.targets) ++(pass.targets->cube ? f.cube_buffers : f.buffers);
+    for (int b : pass.buffer_inputs) f.zero_buffer |= b == kNoPassBuffer;
+  }
+  // Mesa's software rasterizers keep textures in this process; a GPU driver keeps them on the
+  // card, whose memory no portable call tells.
+  const std::string& r = device.renderer;
+  f.software = r.find("llvmpipe") != std::string::npos || r.find("softpipe") != std::string::npos ||
+               r.find("swrast") != std::string::npos;
+  return check_frame_memory(f, available_memory_bytes());
 }
 
 Status Renderer::Impl::allocate_buffers() {

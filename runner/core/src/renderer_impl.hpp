@@ -81,6 +81,7 @@ struct Renderer::Impl {
   GlContext& context;
   GlApi gl;
   DeviceInfo device;
+  int max_texture_size = 0, max_cube_map_size = 0;  // GL_MAX_TEXTURE_SIZE, ..._CUBE_MAP_...
   std::optional<Watchdog> watchdog;  // started on the first draw with a time limit
   bool drawn_since_load = false;     // the next draw is the first of the loaded programs
   Renderer* owner = nullptr;
@@ -111,6 +112,8 @@ struct Renderer::Impl {
 
   Status init();
   Status allocate_buffers();  // (re)creates and clears every buffer pass's targets
+  // check_frame_memory for `t` and the loaded passes, before anything of that size is made.
+  Status check_memory(const TargetOptions& t) const;
   void allocate_zero_buffer();
   void bind_inputs(Pass& pass);
   // The compile pipeline's driver stages (renderer_compile.cpp): compile links the stages;

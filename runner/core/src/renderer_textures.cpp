@@ -67,6 +67,9 @@ Result<std::shared_ptr<Texture>> Renderer::Impl::texture_for(const ChannelSpec& 
   if (auto it = textures.find(key); it != textures.end()) return it->second;
   auto data = load_channel_data(spec);
   if (!data) return std::move(data).error();
+  if (Status s = check_channel_size(*data, spec, max_texture_size, max_cube_map_size); !s) {
+    return std::move(s).error();
+  }
   auto t = upload(*data, spec.sampler());
   textures.emplace(key, t);
   return t;

@@ -88,7 +88,7 @@ class JsonLoader {
       : path_(std::move(path)), dir_(fs::path(path_).parent_path()), options_(options) {}
 
   Result<Scene> load() {
-    auto text = read_input_file(path_, kMaxManifestBytes);
+    auto text = read_input_file(path_, input_limits().manifest);
     if (!text) return fail(text.error().message);
     return load_text(*text);
   }

@@ -80,7 +80,7 @@ std::string file_key(const std::string& path) {
 // Only regular files, at most kMaxSourceFileBytes each (a FIFO or /dev/zero is refused before
 // it is opened).
 Result<std::string> read_text_file(const std::string& path) {
-  return read_input_file(path, kMaxSourceFileBytes);
+  return read_input_file(path, input_limits().source_file);
 }
 
 Error located_error(const std::string& summary, const std::string& file, int line, int column,
@@ -156,7 +156,7 @@ class Loader {
   LoadOptions options_;
   std::string root_;  // the top-level file's folder: what its files may read without a flag
   LoadedSource out_;
-  uint64_t bytes_read_ = 0;  // every file so far, against kMaxSourceTotalBytes
+  uint64_t bytes_read_ = 0;  // every file so far, against input_limits().source_total
   struct Conditional {
     bool literal = false;  // #if 0 or #if 1: its branches are known
     bool skipped = false;  // the current branch is not compiled
@@ -320,12 +320,12 @@ Status Loader::include(std::string_view line, size_t after_word, const std::stri
                              std::to_string(options_.max_include_depth) + " levels");
   }
   Result<std::string> text = read_text_file(path);
-  if (text.ok() && bytes_read_ + text->size() > kMaxSourceTotalBytes) {
+  const uint64_t total_limit = input_limits().source_total;
+  if (text.ok() && bytes_read_ + text->size() > total_limit) {
     text = make_error(ErrorKind::kInput, "the shader and its includes would be " +
                                              std::to_string(bytes_read_ + text->size()) +
-                                             " bytes; at most " +
-                                             std::to_string(kMaxSourceTotalBytes) + " (" +
-                                             describe_bytes(kMaxSourceTotalBytes) + ") are read");
+                                             " bytes; at most " + std::to_string(total_limit) +
+                                             " (" + describe_bytes(total_limit) + ") are read");
   }
   if (!text.ok()) {
     return located_error("cannot include " + path, file, line_no, column,

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "toyrun/input_file.hpp"
+
 namespace toyrun {
 namespace {
 
@@ -421,7 +423,26 @@ TEST(SourceBounds, FilesPastTheSizeLimitAreRefused) {
             "cannot include \"part.glsl\" (" + dir +
                 "/part.glsl): the shader and its includes would be 18350185 bytes; at most "
                 "16777216 (16 MiB) are read");
+  // --max-file-mb 8 (the front end's call): both read; the defaults again refuse them.
+  set_input_limits(input_limits_of_at_least(8));
+  EXPECT_TRUE(load_source(big).ok());
+  EXPECT_TRUE(load_source_from_string(text, dir + "/main.glsl").ok());
+  set_input_limits(InputLimits{});
+  EXPECT_FALSE(load_source(big).ok());
   ASSERT_EQ(system(("rm -rf '" + dir + "'").c_str()), 0);
+}
+
+TEST(SourceBounds, RaisedLimitsNeverFallBelowTheDefaults) {
+  const InputLimits one = input_limits_of_at_least(1);
+  EXPECT_EQ(one.source_file, kMaxSourceFileBytes);
+  EXPECT_EQ(one.source_total, kMaxSourceTotalBytes);
+  EXPECT_EQ(one.manifest, kMaxManifestBytes);
+  EXPECT_EQ(one.image_file, kMaxImageFileBytes);
+  const InputLimits big = input_limits_of_at_least(1024);
+  EXPECT_EQ(big.source_file, 1024 * kMiB);
+  EXPECT_EQ(big.source_total, 4096 * kMiB);
+  EXPECT_EQ(big.manifest, 1024 * kMiB);
+  EXPECT_EQ(big.image_file, 1024 * kMiB);
 }
 
 TEST(SourceBounds, AnIncludeInsideIfZeroIsNotResolved) {

@@ -484,8 +484,8 @@ Result<Manifest> parse_manifest(const std::string& text, const std::string& path
 }
 
 Result<Manifest> load_manifest(const std::string& path) {
-  // A regular file of at most kMaxManifestBytes: a FIFO or a device is refused unopened.
-  auto text = read_input_file(path, kMaxManifestBytes);
+  // A regular file of at most input_limits().manifest: a FIFO or a device is refused unopened.
+  auto text = read_input_file(path, input_limits().manifest);
   if (!text) return file_error(path, "cannot read the manifest: " + text.error().message);
   return parse_manifest(*text, path);
 }

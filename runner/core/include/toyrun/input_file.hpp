@@ -16,6 +16,22 @@ inline constexpr uint64_t kMaxSourceTotalBytes = 16 * kMiB;  // a shader with al
 inline constexpr uint64_t kMaxManifestBytes = 16 * kMiB;     // a golden manifest, a JSON export
 inline constexpr uint64_t kMaxImageFileBytes = 512 * kMiB;   // an image file, before decoding
 
+// The limits in force: the constants above unless the front end raised them (`--max-file-mb`).
+struct InputLimits {
+  uint64_t source_file = kMaxSourceFileBytes;
+  uint64_t source_total = kMaxSourceTotalBytes;
+  uint64_t manifest = kMaxManifestBytes;
+  uint64_t image_file = kMaxImageFileBytes;
+};
+inline constexpr uint64_t kMaxFileMbFlag = 65536;  // --max-file-mb at most 64 GiB
+
+// Process-wide, set once by the front end before anything is loaded (and inherited by the
+// worker processes it forks).
+const InputLimits& input_limits();
+void set_input_limits(const InputLimits& limits);
+// The defaults, each raised to at least `mib` MiB (the shader-with-includes total to 4x that).
+InputLimits input_limits_of_at_least(uint64_t mib);
+
 // Why `path` cannot be read as an input of at most `max_bytes`, or success. The error
 // (ErrorKind::kInput) is the reason alone, for the caller to put after the path: "no such
 // file", "is a folder", "is a FIFO, not a regular file", "is 10485760 bytes; at most 4194304
