@@ -2,7 +2,8 @@
 // [Williams 78]: "the camera at the light, render the scene's depth"). Each texel of the
 // lower-left MAP_SIZE x MAP_SIZE region ray marches the course's scene along the light camera's
 // ray and stores the hit point (xyz, w = 1) or zeros on a miss; the rest of the buffer is zero.
-// Redrawn every frame (the map does not change; drawing it again keeps the pass simple).
+// It reads no time, frame or mouse: toyrun draws it once and keeps it (`toyrun info`: "drawn
+// once"); shadertoy.com redraws it every frame, with the same result.
 #include "lib/course_scene.glsl"
 #include "lib/shadow_map_light.glsl"
 

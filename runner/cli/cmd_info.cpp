@@ -44,6 +44,11 @@ nlohmann::json info_json(const ShaderInfo& info) {
                      {"file", k.where.file},
                      {"line", k.where.line}});
   }
+  nlohmann::json passes = nlohmann::json::array();
+  for (const PassSchedule& p : info.passes) {
+    passes.push_back(
+        {{"name", p.name}, {"drawn", p.once ? "once" : "every frame"}, {"why", p.why}});
+  }
   nlohmann::json reflection = nlohmann::json::array();
   for (const std::string& u : info.reflection) reflection.push_back(u);
   const ShaderUsage& u = info.usage;
@@ -57,6 +62,7 @@ nlohmann::json info_json(const ShaderInfo& info) {
             {"date", u.date},
             {"animated", u.animated()}}},
           {"channels", channels},
+          {"passes", passes},
           {"glslang_reflection", info.reflection_ok ? reflection : nlohmann::json(nullptr)},
           {"knobs", knobs},
           {"compile_ms", info.compile_ms},
@@ -76,6 +82,12 @@ void print_info(const ShaderInfo& info) {
               yes_no(u.time || u.time_delta), yes_no(u.frame || u.frame_rate), yes_no(u.mouse),
               yes_no(u.date),
               u.animated() ? "animated" : "static (a --frames sequence is drawn once)");
+  if (info.passes.size() > 1) {
+    for (const PassSchedule& p : info.passes) {
+      std::printf("  pass %-9s drawn %s: %s\n", p.name.c_str(), p.once ? "once" : "every frame",
+                  p.why.c_str());
+    }
+  }
   for (int i = 0; i < kChannelCount; ++i) {
     const ChannelInfo& c = info.channels[i];
     if (!c.configured && !c.read) continue;

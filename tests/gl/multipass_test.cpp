@@ -22,7 +22,6 @@ class Multipass : public ::testing::Test {
     auto report = gl_.renderer->load(*scene);
     EXPECT_TRUE(report.ok()) << (report.ok() ? "" : report.error().format());
     if (!report.ok()) return {};
-    EXPECT_TRUE(report->usage.animated());  // buffers carry state
     EXPECT_TRUE(gl_.renderer->set_target({2, 2, true}).ok());
     FrameInput in;
     for (int f = 0; f < frames; ++f) {
@@ -268,6 +267,83 @@ TEST_P(SiteMultipassRules, TheLastLoadedReaderSetsTheBuffersWrap) {
 INSTANTIATE_TEST_SUITE_P(Backends, SiteMultipassRules,
                          ::testing::Values(Backend::kEgl, Backend::kOsmesa),
                          [](const auto& info) { return std::string(to_string(info.param)); });
+
+// A buffer that reads nothing that changes between frames is drawn once and kept: its output
+// would be the same; one reading time, itself, the keyboard or an every-frame buffer is drawn
+// every frame. The image is the same as drawing every pass each frame gives (the frame drawn
+// again from reset_buffers, where every pass draws once).
+TEST_F(Multipass, PassesWhoseInputsDoNotChangeAreDrawnOnce) {
+  tmp_.write("a.glsl",  // static: reads only iResolution
+             "void mainImage(out vec4 c, in vec2 f) { c = vec4(f / iResolution.xy, 0.5, 1); }\n");
+  tmp_.write("b.glsl",  // static: reads A, earlier and drawn once
+             "#iChannel0 \"file://a.glsl\"\n"
+             "void mainImage(out vec4 c, in vec2 f) { c = texelFetch(iChannel0, ivec2(f), 0) * "
+             "2.0; }\n");
+  tmp_.write("c.glsl",  // every frame: reads iTime
+             "#iChannel0 \"file://b.glsl\"\n"
+             "void mainImage(out vec4 c, in vec2 f) { c = texelFetch(iChannel0, ivec2(f), 0) + "
+             "iTime; }\n");
+  tmp_.write("d.glsl",  // every frame: reads itself (last frame's output)
+             "#iChannel0 \"self\"\n"
+             "void mainImage(out vec4 c, in vec2 f) { c = texelFetch(iChannel0, ivec2(f), 0) + "
+             "1.0; }\n");
+  tmp_.write("image.glsl",  // passes run in the order first met by channel: A, B, C, D
+             "#iChannel0 \"file://a.glsl\"\n"
+             "#iChannel1 \"file://b.glsl\"\n"
+             "#iChannel2 \"file://c.glsl\"\n"
+             "#iChannel3 \"file://d.glsl\"\n"
+             "void mainImage(out vec4 c, in vec2 f) {\n"
+             "  c = vec4(texelFetch(iChannel1, ivec2(f), 0).r, texelFetch(iChannel2, ivec2(f), "
+             "0).r, texelFetch(iChannel3, ivec2(f), 0).r, 1.0);\n"
+             "}\n");
+  Image img = run(tmp_.file("image.glsl"), 4);
+  ASSERT_EQ(img.width, 2);
+  const std::vector<PassSchedule> s = gl_.renderer->pass_schedule();
+  ASSERT_EQ(s.size(), 5u);
+  // A .glsl scene's passes are named by their files (an export's by "Buffer A" ...).
+  EXPECT_NE(s[0].name.find("a.glsl"), std::string::npos) << s[0].name;
+  EXPECT_TRUE(s[0].once);
+  EXPECT_EQ(s[0].draws, 1);
+  EXPECT_EQ(s[0].why, "reads nothing that changes between frames");
+  EXPECT_TRUE(s[1].once);
+  EXPECT_EQ(s[1].draws, 1);
+  EXPECT_FALSE(s[2].once);
+  EXPECT_EQ(s[2].draws, 4);
+  EXPECT_EQ(s[2].why, "reads iTime");
+  EXPECT_FALSE(s[3].once);
+  EXPECT_EQ(s[3].why, "reads iChannel0 (" + s[3].name + ", last frame's)");
+  EXPECT_NE(s[4].name.find("image.glsl"), std::string::npos) << s[4].name;
+  EXPECT_EQ(s[4].draws, 4);
+  // Pixel (1, 1) of 2x2: fragCoord 1.5 / 2 = 0.75, so A.r = 0.75 and B.r = 1.5; C adds frame
+  // 3's iTime (3/60 s); D counts four frames.
+  EXPECT_EQ(img.at(1, 1, 0), 1.5f);
+  EXPECT_FLOAT_EQ(img.at(1, 1, 1), 1.5f + 3.0f / 60.0f);
+  EXPECT_EQ(img.at(1, 1, 2), 4.0f);
+  // A new size reallocates the buffers: the drawn-once passes draw again.
+  ASSERT_TRUE(gl_.renderer->set_target({4, 4, true}).ok());
+  FrameInput in;
+  in.timing = fixed_timestep(0, std::nullopt, 60.0);
+  ASSERT_TRUE(gl_.renderer->draw(in, 30.0).ok());
+  EXPECT_EQ(gl_.renderer->pass_schedule()[0].draws, 2);
+  auto big = gl_.renderer->read_pixels(PixelFormat::kRGBA32F);
+  ASSERT_TRUE(big.ok());
+  EXPECT_EQ(big->at(3, 3, 0), 2.0f * (3.5f / 4.0f));  // B of the new size
+}
+
+// A scene whose buffers are all drawn once, and whose Image pass reads nothing per frame, is
+// static: a --frames sequence is drawn once.
+TEST_F(Multipass, AllDrawnOnceBuffersAndAStaticImageMakeAStaticScene) {
+  tmp_.write("a.glsl", "void mainImage(out vec4 c, in vec2 f) { c = vec4(0.25); }\n");
+  tmp_.write("image.glsl",
+             "#iChannel0 \"file://a.glsl\"\n"
+             "void mainImage(out vec4 c, in vec2 f) { c = texelFetch(iChannel0, ivec2(f), 0); }\n");
+  auto scene = load_scene(tmp_.file("image.glsl"));
+  ASSERT_TRUE(scene.ok());
+  auto report = gl_.renderer->load(*scene);
+  ASSERT_TRUE(report.ok()) << report.error().format();
+  EXPECT_FALSE(report->usage.stateful);
+  EXPECT_FALSE(report->usage.animated());
+}
 
 }  // namespace
 }  // namespace toyrun::testing

@@ -126,6 +126,48 @@ namespace {
 
 // The Image pass's usage, with what any pass reads that changes between frames, and whether a
 // pass reads itself or a later pass (feedback).
+// Which passes can be drawn once (their output is the same every frame): a buffer or Cube A
+// whose program reads no per-frame uniform (time, delta, frame, frame rate, mouse, date,
+// channel time), no keyboard, and no buffer other than an earlier drawn-once one (itself or a
+// later pass is last frame's output). Textures from files and the zero buffer never change; a
+// new size or reset_buffers reallocates the targets, and the pass is drawn again.
+void schedule_passes(std::vector<Pass>& passes, const Scene& scene) {
+  for (size_t p = 0; p < passes.size(); ++p) {
+    Pass& pass = passes[p];
+    pass.once = false;
+    const ShaderUsage& u = pass.program->usage;
+    if (pass.kind == PassKind::kImage) {
+      pass.why = "the Image pass is drawn for every frame written";
+      continue;
+    }
+    std::vector<std::string> reads;
+    if (u.time || u.time_delta) reads.push_back("iTime");
+    if (u.frame || u.frame_rate) reads.push_back("iFrame");
+    if (u.mouse) reads.push_back("iMouse");
+    if (u.date) reads.push_back("iDate");
+    if (u.channel_time) reads.push_back("iChannelTime");
+    for (int i = 0; i < kChannelCount; ++i) {
+      if (!u.channels[i]) continue;
+      const std::string ch = "iChannel" + std::to_string(i);
+      const int b = pass.buffer_inputs[i];
+      if (scene.passes[p].channels[i].type == ChannelType::kKeyboard) {
+        reads.push_back(ch + " (the keyboard)");
+      } else if (b >= static_cast<int>(p)) {
+        reads.push_back(ch + " (" + passes[b].name + ", last frame's)");
+      } else if (b >= 0 && !passes[b].once) {
+        reads.push_back(ch + " (" + passes[b].name + ", drawn every frame)");
+      }
+    }
+    if (reads.empty()) {
+      pass.once = true;
+      pass.why = "reads nothing that changes between frames";
+      continue;
+    }
+    pass.why = "reads ";
+    for (size_t k = 0; k < reads.size(); ++k) pass.why += (k ? ", " : "") + reads[k];
+  }
+}
+
 ShaderUsage scene_usage(const std::vector<Pass>& passes) {
   ShaderUsage usage = passes.back().program->usage;
   for (size_t p = 0; p < passes.size(); ++p) {
@@ -137,7 +179,7 @@ ShaderUsage scene_usage(const std::vector<Pass>& passes) {
     usage.mouse |= u.mouse;
     usage.date |= u.date;
     usage.channel_time |= u.channel_time;
-    usage.stateful |= passes[p].kind != PassKind::kImage;
+    usage.stateful |= passes[p].kind != PassKind::kImage && !passes[p].once;
     for (int i = 0; i < kChannelCount; ++i) {
       const int read = passes[p].buffer_inputs[i];
       if (read >= static_cast<int>(p) && u.channels[i]) usage.feedback = true;
@@ -195,6 +237,7 @@ Result<CompileReport> Renderer::load(const Scene& scene, double timeout_s) {
     if (!program) return std::move(program).error();
     Pass pass;
     pass.kind = desc.kind;
+    pass.name = desc.name;
     pass.program = *program;
     for (const Diagnostic& w : pass.program->warnings) report.warnings.push_back(w);
     for (const Diagnostic& n : pass.program->webgl_notes) report.webgl_notes.push_back(n);
@@ -236,6 +279,7 @@ Result<CompileReport> Renderer::load(const Scene& scene, double timeout_s) {
     }
   }
   report.upload_ms = ms_since(t1);
+  schedule_passes(passes, scene);
   report.usage = scene_usage(passes);
   for (Pass& pass : passes) {
     if (pass.kind == PassKind::kImage) continue;
@@ -420,9 +464,17 @@ Status Renderer::Impl::allocate_buffers() {
     }
     t.current = 0;
     t.mipmaps_stale = true;
+    t.drawn = false;
   }
   gl.BindFramebuffer(GL_FRAMEBUFFER, fbo.get());
   return {};
+}
+
+std::vector<PassSchedule> Renderer::pass_schedule() const {
+  std::vector<PassSchedule> out;
+  for (const Pass& pass : impl_->passes)
+    out.push_back({pass.name, pass.once, pass.why, pass.draws});
+  return out;
 }
 
 Status Renderer::reset_buffers() {
@@ -462,8 +514,14 @@ Status Renderer::Impl::draw(const FrameInput& input, double timeout_s, bool imag
   m.gl.BindVertexArray(m.vao.get());
   for (Pass& pass : m.passes) {
     if (!image_pass && pass.kind == PassKind::kImage) continue;
+    if (pass.once && pass.targets->drawn && pass.targets->drawn_offset == input.frag_offset) {
+      continue;  // its output is what it would draw again
+    }
+    ++pass.draws;
     if (pass.targets) {
       BufferTargets& t = *pass.targets;
+      t.drawn = true;
+      t.drawn_offset = input.frag_offset;
       m.gl.BindFramebuffer(GL_FRAMEBUFFER, t.framebuffers[1 - t.current].get());
     } else {
       m.gl.BindFramebuffer(GL_FRAMEBUFFER, m.fbo.get());

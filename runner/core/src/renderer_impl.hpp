@@ -49,6 +49,9 @@ struct BufferTargets {
   int current = 0;
   bool mipmaps_stale = true;
   bool cube = false;  // Cube A: two RGBA16F cube maps of kCubePassSize, drawn face by face
+  // Pass::once: drawn since the targets were (re)allocated, and with which fragCoord offset.
+  bool drawn = false;
+  std::array<float, 2> drawn_offset{};
   GLenum target() const { return cube ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_2D; }
 };
 
@@ -72,6 +75,12 @@ struct Pass {
   std::array<GlHandle, kChannelCount> samplers;
   std::array<Filter, kChannelCount> buffer_filters{};
   std::optional<BufferTargets> targets;  // buffer passes only, allocated by set_target
+  std::string name;                      // "Buffer A", ..., "Image"
+  // Reads nothing that changes between frames (pass_schedule.hpp): drawn once after each
+  // (re)allocation of its targets, then kept. `why` says what makes a pass every-frame.
+  bool once = false;
+  std::string why;
+  int draws = 0;  // since load
 };
 
 struct Renderer::Impl {

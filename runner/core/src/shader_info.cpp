@@ -51,7 +51,9 @@ ShaderInfo describe_loaded(const Scene& scene, const CompileReport& report,
 Result<ShaderInfo> inspect_shader(Session& session, const Scene& scene) {
   auto report = session.renderer().load(scene);
   if (!report) return std::move(report).error();
-  return describe_loaded(scene, *report, session.device());
+  ShaderInfo info = describe_loaded(scene, *report, session.device());
+  info.passes = session.renderer().pass_schedule();
+  return info;
 }
 
 }  // namespace toyrun

@@ -68,6 +68,18 @@ struct CompileReport {
   std::vector<Diagnostic> webgl_notes;
 };
 
+// When a loaded pass is drawn. A buffer pass (or Cube A) that reads nothing that changes
+// between frames (no time, frame, mouse, date, channel time, keyboard, and only buffers that
+// are drawn once themselves, earlier in the frame) gives the same output every frame: it is
+// drawn at the first frame after a load, a new target size or reset_buffers, and kept.
+struct PassSchedule {
+  std::string name;   // an export's "Buffer A", ..., "Cube A", "Image"; a .glsl scene's files
+  bool once = false;  // drawn once and kept
+  std::string why;  // "reads nothing that changes between frames", "reads iTime, iChannel0 (Buffer
+                    // A, last frame's)"
+  int draws = 0;    // since the load
+};
+
 class Renderer {
  public:
   // Takes a current context; the context must outlive the renderer.
@@ -114,6 +126,8 @@ class Renderer {
 
   // What the loaded Image pass reads (empty before a successful load).
   const ShaderUsage& usage() const;
+  // The loaded passes in execution order, with when each is drawn.
+  std::vector<PassSchedule> pass_schedule() const;
 
   // The keyboard texture's bytes (one per key code and row), uploaded for shaders that read it.
   void set_keyboard(const std::array<uint8_t, kKeyboardBytes>& state);

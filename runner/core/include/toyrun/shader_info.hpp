@@ -37,6 +37,7 @@ struct ShaderInfo {
   DeviceInfo device;
   std::vector<Diagnostic> warnings;
   double compile_ms = 0;
+  std::vector<PassSchedule> passes;  // when each pass is drawn (draws: 0, nothing drawn yet)
 };
 
 // From a scene the renderer has just loaded (`report` is what load() returned).
