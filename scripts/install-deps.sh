@@ -9,6 +9,7 @@ pkgs=(
   libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri libosmesa6-dev
   glslang-dev glslang-tools
   libopenimageio-dev
+  libavcodec-dev libavformat-dev libswscale-dev
   libglfw3-dev
   libspng-dev
   libcli11-dev nlohmann-json3-dev

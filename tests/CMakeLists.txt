@@ -8,13 +8,15 @@ target_compile_definitions(test_support PUBLIC
   TOYRUN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(gl_tests gl/channels_test.cpp gl/chaos_test.cpp gl/context_test.cpp gl/course_scenes_test.cpp gl/multipass_test.cpp
-                        gl/semantics_test.cpp gl/stateful_frames_test.cpp
+                        gl/semantics_test.cpp gl/sound_test.cpp gl/stateful_frames_test.cpp
                         gl/webgl_semantics_test.cpp)
 target_link_libraries(gl_tests PRIVATE test_support GTest::gtest_main)
 toyrun_discover_tests(gl_tests LABELS gl TIMEOUT 120)
 
 add_executable(cli_tests cli/render_cli_test.cpp cli/compile_timeout_test.cpp
-                         cli/robust_cli_test.cpp cli/batch_cli_test.cpp)
+                         cli/robust_cli_test.cpp cli/batch_cli_test.cpp
+                         cli/sound_cli_test.cpp cli/contact_sheet_cli_test.cpp
+                         cli/input_cli_test.cpp cli/video_cli_test.cpp)
 target_link_libraries(cli_tests PRIVATE test_support GTest::gtest_main)
 add_dependencies(cli_tests toyrun)
 toyrun_discover_tests(cli_tests LABELS cli gl TIMEOUT 120)

@@ -10,14 +10,17 @@
 
 #include "cli_common.hpp"
 #include "toyrun/clock.hpp"
+#include "toyrun/contact_sheet.hpp"
 #include "toyrun/harness/batch.hpp"
+#include "toyrun/sound.hpp"
 
 namespace toyrun::cli {
 namespace {
 
 struct RenderFlags {
   std::vector<std::string> shaders;
-  std::string shader, output, frames, mouse, date, batch;
+  std::string shader, output, frames, mouse, date, batch, sound, contact_sheet, input;
+  std::optional<double> duration;  // --sound's length in seconds
   int jobs = 1;
   SceneFlags scene;
   std::optional<int> frame;
@@ -25,16 +28,26 @@ struct RenderFlags {
   double fps = 60.0;
   double timeout = kDefaultTimeoutSeconds;
   std::string opt = "auto";
+  std::string codec;  // video
+  int crf = -1;
   bool float_target = false, stats = false, json = false;
 };
 
 Result<RenderJob> make_job(const RenderFlags& f) {
   auto spec = resolve_spec(f.shader, f.scene);
   if (!spec) return std::move(spec).error();
-  RenderJob job{std::move(spec).value(), f.output};
+  RenderJob job;
+  job.spec = std::move(spec).value();
+  job.output = f.output;
   auto opt = from_flag(parse_opt_request(f.opt), "--opt");
   if (!opt) return std::move(opt).error();
   job.opt = *opt;
+  job.video.codec = f.codec;
+  job.video.crf = f.crf;
+  if ((!f.codec.empty() || f.crf >= 0) && !is_video_path(f.output)) {
+    return make_error(ErrorKind::kUsage,
+                      "--codec and --crf are for a video output (-o .mp4/.webm)");
+  }
   RenderSpec& s = job.spec;
   s.target.float_target = f.float_target;
   if (!f.frames.empty()) {
@@ -52,6 +65,14 @@ Result<RenderJob> make_job(const RenderFlags& f) {
     auto m = from_flag(parse_mouse(f.mouse), "--mouse");
     if (!m) return std::move(m).error();
     s.mouse = *m;
+  }
+  if (!f.input.empty()) {
+    if (!f.mouse.empty()) {
+      return make_error(ErrorKind::kUsage, "--input gives iMouse per frame: no --mouse with it");
+    }
+    auto t = from_flag(load_input_timeline(f.input), "--input");
+    if (!t) return std::move(t).error();
+    s.input = std::move(t).value();
   }
   if (!f.date.empty()) {
     auto d = from_flag(parse_date(f.date), "--date");
@@ -148,10 +169,131 @@ int run_batch(const RenderFlags& f) {
   return harness::batch_exit_code(summary);
 }
 
+// --sound: the shader's Sound pass (mainSound) into a WAV.
+int run_sound(const RenderFlags& f) {
+  if (!f.duration) {
+    return report_error(make_error(ErrorKind::kUsage, "--sound needs --duration SECONDS"), f.json);
+  }
+  if (!f.frames.empty() || f.frame || f.time) {
+    return report_error(make_error(ErrorKind::kUsage,
+                                   "--sound renders the Sound pass from time 0: --frame, "
+                                   "--frames and --time are for images"),
+                        f.json);
+  }
+  auto spec = resolve_spec(f.shader, f.scene);
+  if (!spec) return report_error(spec.error(), f.json);
+  spec->timeout_s = f.timeout;
+  auto stats = render_sound_once(*spec, *f.duration, f.sound);
+  if (!stats) return report_error(stats.error(), f.json);
+  print_warnings(stats->warnings);
+  if (f.stats) {
+    std::fprintf(stderr,
+                 "sound     %lld samples in %d block%s of 512x512\nload      %8.2f ms\n"
+                 "context   %8.2f ms\ncompile   %8.2f ms\ndraw      %8.2f ms\n"
+                 "readback  %8.2f ms\nencode    %8.2f ms  (WAV)\ntotal     %8.2f ms\n",
+                 static_cast<long long>(stats->samples), stats->blocks,
+                 stats->blocks == 1 ? "" : "s", stats->load_ms, stats->context_ms,
+                 stats->compile_ms, stats->draw_ms, stats->readback_ms, stats->encode_ms,
+                 stats->total_ms);
+  }
+  if (f.json) {
+    nlohmann::json j = {{"ok", true},
+                        {"sound", f.sound},
+                        {"samples", stats->samples},
+                        {"blocks", stats->blocks},
+                        {"warnings", to_json(stats->warnings)},
+                        {"stats",
+                         {{"load_ms", stats->load_ms},
+                          {"context_ms", stats->context_ms},
+                          {"compile_ms", stats->compile_ms},
+                          {"draw_ms", stats->draw_ms},
+                          {"readback_ms", stats->readback_ms},
+                          {"encode_ms", stats->encode_ms},
+                          {"total_ms", stats->total_ms}}}};
+    std::cout << j.dump(2) << "\n";
+  }
+  return 0;
+}
+
+// --contact-sheet: frames FIRST:LAST:STEP as one grid PNG with their time stamps.
+int run_contact_sheet(const RenderFlags& f) {
+  if (f.frames.empty()) {
+    return report_error(
+        make_error(ErrorKind::kUsage, "--contact-sheet needs --frames FIRST:LAST[:STEP]"), f.json);
+  }
+  auto steps = from_flag(parse_frame_steps(f.frames), "--frames");
+  if (!steps) return report_error(steps.error(), f.json);
+  // The other frame inputs as a one-frame job would take them (--fps, --mouse, --date...).
+  RenderFlags one = f;
+  one.frames.clear();
+  auto job = make_job(one);
+  if (!job) return report_error(job.error(), f.json);
+  const std::string& path = f.contact_sheet;
+  if (path.size() < 4 || path.compare(path.size() - 4, 4, ".png") != 0) {
+    return report_error(make_error(ErrorKind::kUsage, "--contact-sheet " + path +
+                                                          ": a contact sheet is written as .png"),
+                        f.json);
+  }
+  auto stats = render_contact_sheet(job->spec, *steps, path);
+  if (!stats) return report_error(stats.error(), f.json);
+  print_warnings(stats->warnings);
+  if (f.stats) {
+    std::fprintf(stderr,
+                 "sheet     %d tiles, %dx%d\ndraw      %8.2f ms  (%d frames, %d simulated)\n"
+                 "encode    %8.2f ms\ntotal     %8.2f ms\n",
+                 stats->tiles, stats->width, stats->height, stats->draw_ms, stats->frames_drawn,
+                 stats->frames_simulated, stats->encode_ms, stats->total_ms);
+  }
+  if (f.json) {
+    nlohmann::json j = {{"ok", true},
+                        {"contact_sheet", f.contact_sheet},
+                        {"tiles", stats->tiles},
+                        {"width", stats->width},
+                        {"height", stats->height},
+                        {"warnings", to_json(stats->warnings)}};
+    std::cout << j.dump(2) << "\n";
+  }
+  return 0;
+}
+
 int run(RenderFlags& f) {
   if (f.shaders.empty() && f.batch.empty()) {
     return report_error(make_error(ErrorKind::kUsage, "render needs a shader (or --batch FILE)"),
                         f.json);
+  }
+  if (!f.sound.empty() && !f.contact_sheet.empty()) {
+    return report_error(
+        make_error(ErrorKind::kUsage, "--sound and --contact-sheet are separate runs"), f.json);
+  }
+  if (!f.contact_sheet.empty()) {
+    if (f.shaders.size() > 1 || !f.batch.empty() || !f.output.empty()) {
+      return report_error(make_error(ErrorKind::kUsage,
+                                     "--contact-sheet takes one shader and writes the sheet "
+                                     "alone (no -o, no batch)"),
+                          f.json);
+    }
+    f.shader = f.shaders.front();
+    return run_contact_sheet(f);
+  }
+  if (!f.sound.empty()) {
+    if (f.shaders.size() > 1 || !f.batch.empty()) {
+      return report_error(make_error(ErrorKind::kUsage, "--sound takes one shader, not a batch"),
+                          f.json);
+    }
+    if (!f.output.empty()) {
+      return report_error(make_error(ErrorKind::kUsage,
+                                     "--sound writes the WAV alone: render the images (-o) in "
+                                     "a run of their own"),
+                          f.json);
+    }
+    f.shader = f.shaders.front();
+    return run_sound(f);
+  }
+  if (f.output.empty()) {
+    return report_error(
+        make_error(ErrorKind::kUsage,
+                   "render needs -o FILE (or --sound FILE.wav, --contact-sheet FILE.png)"),
+        f.json);
   }
   if (f.shaders.size() > 1 || !f.batch.empty()) return run_batch(f);
   f.shader = f.shaders.front();
@@ -192,11 +334,13 @@ void register_render(CLI::App& app, int& exit_code) {
   CLI::App* cmd = app.add_subcommand("render", "Render a shader offscreen to PNG or EXR");
   cmd->add_option("shader", flags->shaders,
                   "Shadertoy-style shader (mainImage); several render as a batch");
-  cmd->add_option("-o,--output", flags->output,
-                  "Output image: .png (RGBA8), .exr/.hdr/.tif (with --float, RGBA32F); a "
-                  "sequence takes a pattern such as f%04d.png; a batch takes %s, the shader's "
-                  "file name without its extension (out/%s.png)")
-      ->required();
+  cmd->add_option(
+      "-o,--output", flags->output,
+      "Output image: .png (RGBA8), .exr/.hdr/.tif (with --float, RGBA32F), or a video of the "
+      "frames: .mp4 (H.264), .webm (VP9); a "
+      "sequence takes a pattern such as f%04d.png; a batch takes %s, the shader's "
+      "file name without its extension (out/%s.png); required unless --sound or "
+      "--contact-sheet");
   cmd->add_option("--batch", flags->batch,
                   "Render the shaders listed in FILE (one per line, # comments; -: standard "
                   "input) as a batch, after any given as arguments");
@@ -207,13 +351,20 @@ void register_render(CLI::App& app, int& exit_code) {
       ->check(real_in(0, kMaxTimeSeconds));
   cmd->add_option("--frame", flags->frame, "iFrame (default 0, or floor(time * fps))")
       ->check(integer_in(0, kMaxFrameIndex));
-  cmd->add_option("--frames", flags->frames, "Render a sequence: FIRST:LAST (inclusive)")
+  cmd->add_option(
+         "--frames", flags->frames,
+         "Render a sequence: FIRST:LAST (inclusive); --contact-sheet takes FIRST:LAST:STEP")
       ->check(not_empty("FIRST:LAST"));
   cmd->add_option("--fps", flags->fps, "Frames per second of the fixed timestep")
       ->check(real_in(kMinFps, kMaxFps))
       ->capture_default_str();
   cmd->add_option("--mouse", flags->mouse, "iMouse as x,y,z,w in pixels, bottom-left origin")
       ->check(not_empty("x,y or x,y,z,w"));
+  cmd->add_option("--input", flags->input,
+                  "Mouse and keyboard events per frame (JSON: {\"events\": [{\"frame\": 0, "
+                  "\"mouse\": \"down\", \"x\": 10, \"y\": 20}, {\"frame\": 2, \"key\": 65, "
+                  "\"down\": true}, ...]}; what view --record writes)")
+      ->check(not_empty("FILE.json"));
   cmd->add_option("--date", flags->date,
                   "iDate as YYYY-MM-DD[THH:MM:SS[.fff]] (default 2025-01-01, advancing with iTime)")
       ->check(not_empty("YYYY-MM-DD[THH:MM:SS[.fff]]"));
@@ -226,6 +377,22 @@ void register_render(CLI::App& app, int& exit_code) {
                   "heavy one, pick LLVM's fast mode or loops that do not unroll, whichever "
                   "makes compile + frames shortest), full, fast (GALLIVM_PERF=nopt), nounroll")
       ->capture_default_str();
+  cmd->add_option("--contact-sheet", flags->contact_sheet,
+                  "Write frames FIRST:LAST:STEP (--frames) as one grid PNG, each tile the "
+                  "frame's pixels with its index and time below it")
+      ->check(not_empty("FILE.png"));
+  cmd->add_option("--sound", flags->sound,
+                  "Render the Sound pass (a .json export's, or a .glsl file's mainSound) to a "
+                  "16-bit stereo 44100 Hz WAV, as the site does (blocks of 512x512 samples)")
+      ->check(not_empty("FILE.wav"));
+  cmd->add_option("--duration", flags->duration, "--sound: seconds of sound")
+      ->check(real_in(1.0 / kSoundSampleRate, kMaxSoundSeconds));
+  cmd->add_option("--codec", flags->codec,
+                  "Video: an FFmpeg encoder (default libx264 for .mp4, libvpx-vp9 for .webm)")
+      ->check(not_empty("an FFmpeg encoder name"));
+  cmd->add_option("--crf", flags->crf,
+                  "Video: constant quality (x264 0-51, VP9 0-63; lower is better)")
+      ->check(integer_in(0, 63));
   cmd->add_flag("--float", flags->float_target, "Render to RGBA32F (no clamping, NaN/Inf kept)");
   cmd->add_flag("--stats", flags->stats, "Print where the time went");
   cmd->add_flag("--json", flags->json, "Print the result (or the diagnostics) as JSON");

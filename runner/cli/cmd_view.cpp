@@ -101,6 +101,10 @@ void register_view(CLI::App& app, int& exit_code) {
       ->check(real_in(0, kMaxTimeoutSeconds));
   cmd->add_option("--max-frames", o.max_frames, "Quit after drawing N frames (a static shader, drawn once: after that frame)")
       ->check(integer_in(0, kMaxFrameIndex));
+  cmd->add_option("--record", o.record,
+                  "On exit, write the mouse and key events the shader got, per iFrame, as an "
+                  "input timeline (render --input FILE replays them)")
+      ->check(not_empty("FILE.json"));
   cmd->callback([flags, &exit_code] { exit_code = run(*flags); });
 #else
   CLI::App* cmd =

@@ -6,6 +6,7 @@ add_library(toyrun_core STATIC
   src/channel.cpp
   src/channel_loader.cpp
   src/compile_pipeline.cpp
+  src/contact_sheet.cpp
   src/compile_policy.cpp
   src/context.cpp
   src/diagnostics.cpp
@@ -15,6 +16,7 @@ add_library(toyrun_core STATIC
   src/image.cpp
   src/image_io.cpp
   src/input_file.cpp
+  src/input_timeline.cpp
   src/knobs.cpp
   src/metrics.cpp
   src/mipmap.cpp
@@ -29,11 +31,13 @@ add_library(toyrun_core STATIC
   src/scene.cpp
   src/scene_json.cpp
   src/session.cpp
+  src/sound.cpp
   src/shader_info.cpp
   src/source.cpp
   src/strict_number.cpp
   src/uniforms.cpp
   src/validate.cpp
+  src/video.cpp
   src/watchdog.cpp
   src/webgl_semantics.cpp)
 target_include_directories(toyrun_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
@@ -53,15 +57,24 @@ target_link_libraries(toyrun_oiio PRIVATE PkgConfig::OIIO)
 set_target_properties(toyrun_oiio PROPERTIES PREFIX "lib" OUTPUT_NAME toyrun_oiio)
 add_dependencies(toyrun_core toyrun_oiio)
 
+# FFmpeg likewise: loaded only when a video is written or read (render -o out.mp4).
+add_library(toyrun_video MODULE video_plugin/video_plugin.cpp)
+target_include_directories(toyrun_video PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(toyrun_video PRIVATE PkgConfig::FFMPEG)
+set_target_properties(toyrun_video PROPERTIES PREFIX "lib" OUTPUT_NAME toyrun_video)
+add_dependencies(toyrun_core toyrun_video)
+
 if(TOYRUN_BUILD_TESTS)
   add_executable(core_tests
     src/channel_test.cpp
     src/compile_policy_test.cpp
+    src/contact_sheet_test.cpp
     src/diagnostics_test.cpp
     src/glsl_scan_test.cpp
     src/image_io_test.cpp
     src/image_test.cpp
     src/input_file_test.cpp
+    src/input_timeline_test.cpp
     src/knobs_test.cpp
     src/metrics_test.cpp
     src/mipmap_test.cpp
@@ -71,6 +84,7 @@ if(TOYRUN_BUILD_TESTS)
     src/result_test.cpp
     src/scene_json_test.cpp
     src/confine_test.cpp
+    src/sound_test.cpp
     src/source_test.cpp
     src/strict_number_test.cpp
     src/uniforms_test.cpp

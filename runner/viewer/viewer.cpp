@@ -13,6 +13,7 @@
 #include "scene_session.hpp"
 #include "toyrun/clock.hpp"
 #include "toyrun/image_io.hpp"
+#include "toyrun/input_timeline.hpp"
 #include "toyrun_viewer/controls.hpp"
 #include "toyrun_viewer/file_watcher.hpp"
 #include "window.hpp"
@@ -99,7 +100,34 @@ class Viewer {
   std::string error_text_;  // the last failed reload's first diagnostic, for the title
   int screenshots_ = 0;
   int exit_code_ = 0;
+  toyrun::InputTimeline recorded_;  // --record: what the shader was given, by iFrame
+  void record(toyrun::InputEvent e);
+  void write_recording();
 };
+
+void Viewer::record(toyrun::InputEvent e) {
+  if (options_.record.empty()) return;
+  e.frame = frame_;  // the events reach the next frame drawn
+  auto& ev = recorded_.events;
+  // Only a frame's last position matters: consecutive moves in one frame are one event.
+  if (e.kind == toyrun::InputEvent::Kind::kMouseMove && !ev.empty() && ev.back().frame == e.frame &&
+      ev.back().kind == toyrun::InputEvent::Kind::kMouseMove) {
+    ev.back() = e;
+    return;
+  }
+  ev.push_back(e);
+}
+
+void Viewer::write_recording() {
+  if (options_.record.empty()) return;
+  if (Status s = write_file_atomic(options_.record, input_timeline_json(recorded_)); !s) {
+    std::cerr << "toyrun view: --record: " << s.error().message << "\n";
+    if (exit_code_ == 0) exit_code_ = static_cast<int>(exit_code_for(s.error().kind));
+    return;
+  }
+  std::cerr << "toyrun view: recorded " << recorded_.events.size() << " input events to "
+            << options_.record << "\n";
+}
 
 void Viewer::reload(const std::vector<std::string>& changed, bool fresh) {
   LoadOutcome out = session_.load(fresh);
@@ -256,6 +284,7 @@ void Viewer::do_action(Action action) {
       if (!paused_) dirty_ = true;  // input that arrived while paused shows now
       break;
     case Action::kRestart:
+      recorded_.events.clear();
       time_ = 0;
       last_frame_time_ = 0;
       frame_ = 0;
@@ -292,7 +321,12 @@ void Viewer::handle_key(const InputEvent& e) {
     }
   }
   if (e.repeat) return;
-  if (keyboard_.key(e.key, e.down) && session_.reads_keyboard() && !paused_) dirty_ = true;
+  if (!keyboard_.key(e.key, e.down)) return;
+  toyrun::InputEvent ev;
+  ev.kind = e.down ? toyrun::InputEvent::Kind::kKeyDown : toyrun::InputEvent::Kind::kKeyUp;
+  ev.key = e.key;
+  record(ev);
+  if (session_.reads_keyboard() && !paused_) dirty_ = true;
 }
 
 void Viewer::handle_events() {
@@ -306,11 +340,15 @@ void Viewer::handle_events() {
         auto [ww, wh] = window_.window_size();
         const TargetOptions& t = session_.target();
         TargetPoint p = cursor_to_target(e.x, e.y, ww, wh, t.width, t.height);
+        toyrun::InputEvent ev;
         if (e.down) {
           mouse_.press(p.x, p.y);
+          ev = {0, toyrun::InputEvent::Kind::kMouseDown, p.x, p.y, 0};
         } else {
           mouse_.release();
+          ev.kind = toyrun::InputEvent::Kind::kMouseUp;
         }
+        record(ev);
         mouse_held_ = e.down;
         if (session_.reads_mouse() && !paused_) dirty_ = true;
         break;
@@ -321,6 +359,7 @@ void Viewer::handle_events() {
         const TargetOptions& t = session_.target();
         TargetPoint p = cursor_to_target(e.x, e.y, ww, wh, t.width, t.height);
         mouse_.move(p.x, p.y);
+        record({0, toyrun::InputEvent::Kind::kMouseMove, p.x, p.y, 0});
         if (session_.reads_mouse() && !paused_) dirty_ = true;
         break;
       }
@@ -428,6 +467,7 @@ int Viewer::run() {
     // --max-frames ends the run instead of waiting for ever.
     if (options_.max_frames > 0 && frames_drawn_ > 0 && !wants_frame() && !need_present_) break;
   }
+  write_recording();
   log_.write("exit", {{"code", exit_code_}, {"frames", frames_drawn_}});
   return exit_code_;
 }

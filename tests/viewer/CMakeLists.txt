@@ -6,7 +6,7 @@ if(TOYRUN_BUILD_VIEWER)
   target_link_libraries(viewer_unit_tests PRIVATE toyrun_viewer test_support GTest::gtest_main)
   toyrun_discover_tests(viewer_unit_tests LABELS viewer unit TIMEOUT 60)
 
-  add_executable(viewer_tests live_reload_test.cpp controls_test.cpp viewer_process.cpp viewer_run.cpp)
+  add_executable(viewer_tests live_reload_test.cpp controls_test.cpp record_test.cpp viewer_process.cpp viewer_run.cpp)
   target_link_libraries(viewer_tests PRIVATE test_support GTest::gtest_main)
   add_dependencies(viewer_tests toyrun)
   toyrun_discover_tests(viewer_tests LABELS viewer gl TIMEOUT 180)

@@ -144,7 +144,7 @@ FrameInput frame_input(const RenderSpec& job, std::optional<int> frame_index) {
   std::optional<int> frame = frame_index ? frame_index : job.frame;
   std::optional<double> time = frame_index ? std::nullopt : job.time;
   in.timing = fixed_timestep(frame, time, job.fps);
-  in.mouse = job.mouse;
+  in.mouse = job.input ? input_at(*job.input, in.timing.frame).mouse : job.mouse;
   in.date = job.date ? *job.date : advance(kDefaultOfflineDate, in.timing.time);
   return in;
 }
@@ -152,6 +152,12 @@ FrameInput frame_input(const RenderSpec& job, std::optional<int> frame_index) {
 namespace {
 constexpr int kMaxPrefaultSide = 16384;  // the largest framebuffer side llvmpipe allows
 }  // namespace
+
+void apply_frame_keyboard(Renderer& renderer, const RenderSpec& spec, int frame) {
+  if (spec.input && spec.input->has_keys()) {
+    renderer.set_keyboard(input_at(*spec.input, frame).keyboard);
+  }
+}
 
 int first_frame(const RenderSpec& spec) {
   return spec.frames ? spec.frames->first : frame_input(spec, std::nullopt).timing.frame;
@@ -168,6 +174,7 @@ Result<int> simulate_frames_before(Renderer& renderer, const RenderSpec& spec) {
                           std::to_string(kMaxSimulatedFrames) + " are");
   }
   for (int f = 0; f < first; ++f) {
+    apply_frame_keyboard(renderer, spec, f);
     if (Status s = renderer.simulate(frame_input(spec, f), spec.timeout_s); !s) {
       return std::move(s).error();
     }
@@ -182,7 +189,11 @@ Result<RenderStats> run_render_job(Session& session, const Scene& scene, const R
   RenderStats stats;
   if (Status s = check_frame_inputs(spec); !s) return std::move(s).error();
   const bool sequence = spec.frames.has_value();
-  if (sequence && spec.frames->count() > 1 && !has_frame_conversion(job.output)) {
+  const bool video = is_video_path(job.output);
+  if (video && spec.target.float_target) {
+    return make_error(ErrorKind::kUsage, "-o " + job.output + ": a video is RGBA8 (no --float)");
+  }
+  if (sequence && spec.frames->count() > 1 && !has_frame_conversion(job.output) && !video) {
     return make_error(ErrorKind::kUsage, "-o " + job.output +
                                              ": a sequence needs a frame pattern such as "
                                              "frames/f%04d.png");
@@ -204,6 +215,17 @@ Result<RenderStats> run_render_job(Session& session, const Scene& scene, const R
   for (const Diagnostic& d : report->warnings) stats.warnings.push_back(d);
   if (Status s = renderer.set_target(spec.target); !s) return std::move(s).error();
 
+  std::unique_ptr<VideoWriter> writer;
+  if (video) {
+    std::filesystem::path parent = std::filesystem::path(job.output).parent_path();
+    std::error_code ec;
+    if (!parent.empty()) std::filesystem::create_directories(parent, ec);
+    auto w =
+        VideoWriter::open(job.output, spec.target.width, spec.target.height, spec.fps, job.video);
+    if (!w) return std::move(w).error();
+    writer = std::move(w).value();
+  }
+
   auto t_sim = Clock::now();
   auto simulated = simulate_frames_before(renderer, spec);
   if (!simulated) return std::move(simulated).error();
@@ -212,13 +234,14 @@ Result<RenderStats> run_render_job(Session& session, const Scene& scene, const R
 
   const FrameRange range = sequence ? *spec.frames : FrameRange{0, 0};
   // A shader that depends on nothing that changes between frames is drawn once.
-  const bool draw_once = !report->usage.animated();
+  const bool draw_once = !report->usage.animated() && !spec.input;
   std::string first_file, encoded;  // a static sequence encodes its one frame once
   bool have_image = false;
   for (int f = range.first; f <= range.last; ++f) {
     if (!have_image || !draw_once) {
       auto t0 = Clock::now();
       const FrameInput input = frame_input(spec, sequence ? std::optional<int>(f) : std::nullopt);
+      apply_frame_keyboard(renderer, spec, input.timing.frame);
       if (Status s = renderer.draw(input, spec.timeout_s); !s) return std::move(s).error();
       const double frame_ms = ms_since(t0);
       if (stats.frames_drawn == 0) stats.first_draw_ms = frame_ms;
@@ -230,6 +253,13 @@ Result<RenderStats> run_render_job(Session& session, const Scene& scene, const R
       stats.readback_ms += ms_since(t0);
     }
     auto t0 = Clock::now();
+    if (writer) {  // every frame is encoded: a video has no frame to copy
+      if (Status s = writer->write(image); !s) return std::move(s).error();
+      stats.encode_ms += ms_since(t0);
+      ++stats.frames_written;
+      if (progress) progress(f - range.first + 1, range.count());
+      continue;
+    }
     auto path = format_frame_path(job.output, f);
     if (!path) return std::move(path).error();
     std::filesystem::path parent = std::filesystem::path(*path).parent_path();
@@ -252,6 +282,11 @@ Result<RenderStats> run_render_job(Session& session, const Scene& scene, const R
     stats.encode_ms += ms_since(t0);
     ++stats.frames_written;
     if (progress) progress(f - range.first + 1, range.count());
+  }
+  if (writer) {
+    auto t0 = Clock::now();
+    if (Status s = writer->finish(); !s) return std::move(s).error();
+    stats.encode_ms += ms_since(t0);
   }
   stats.total_ms = ms_since(t_start);
   return stats;

@@ -219,8 +219,13 @@ class JsonLoader {
         if (!loaded) return std::move(loaded).error();
         scene.common = std::move(loaded).value();
       } else if (p.type == "sound") {
+        auto loaded = load_source_from_string(str(*p.doc, "code"), path_ + "#Sound");
+        if (!loaded) return std::move(loaded).error();
+        scene.sound = std::move(loaded).value();
         scene.warnings.push_back({Severity::kWarning, path_, 0, 0,
-                                  "the Sound pass is not run (toyrun renders images)", "toyrun"});
+                                  "the Sound pass is not run by an image render (render --sound "
+                                  "FILE.wav runs it)",
+                                  "toyrun"});
       }
     }
     // Inputs load in the export's list order, which decides whose wrap a buffer keeps.

@@ -25,28 +25,12 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 // Fields of an entry; all but name and golden may also stand in "defaults".
-const std::set<std::string> kCaseFields = {"name",
-                                           "shader",
-                                           "golden",
-                                           "size",
-                                           "sizes",
-                                           "time",
-                                           "times",
-                                           "frame",
-                                           "frames",
-                                           "fps",
-                                           "mouse",
-                                           "date",
-                                           "channels",
-                                           "defines",
-                                           "backend",
-                                           "backends",
-                                           "float",
-                                           "timeout",
-                                           "allow_non_finite",
-                                           "precision",
-                                           "checks",
-                                           "comment"};
+const std::set<std::string> kCaseFields = {"name",      "shader",   "golden",  "size",
+                                           "sizes",     "time",     "times",   "frame",
+                                           "frames",    "fps",      "mouse",   "input",
+                                           "date",      "channels", "defines", "backend",
+                                           "backends",  "float",    "timeout", "allow_non_finite",
+                                           "precision", "checks",   "comment"};
 const std::set<std::string> kTopFields = {"golden_dir", "defaults", "cases", "comment"};
 const std::set<std::string> kCheckFields = {"metric",    "max",     "min",
                                             "threshold", "channel", "comment"};
@@ -185,6 +169,12 @@ std::optional<FieldError> parse_common(const json& e, const fs::path& dir, Golde
     auto m = parse_mouse(e["mouse"].get<std::string>());
     if (!m) return FieldError{"mouse", m.error().message};
     c.spec.mouse = *m;
+  }
+  if (e.contains("input")) {  // an input timeline (input_timeline.hpp), inline
+    if (!e["input"].is_object()) return FieldError{"input", "expected {\"events\": [...]}"};
+    auto t = parse_input_timeline(e["input"].dump(), "input");
+    if (!t) return FieldError{"input", t.error().message.substr(std::string("input: ").size())};
+    c.spec.input = std::move(t).value();
   }
   if (e.contains("date")) {
     if (!e["date"].is_string()) return FieldError{"date", "expected \"YYYY-MM-DD[THH:MM:SS]\""};

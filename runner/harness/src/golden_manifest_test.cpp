@@ -56,6 +56,29 @@ TEST(GoldenManifest, CaseFieldsReplaceDefaultGroups) {
   ASSERT_EQ(c.checks.size(), 1u);
 }
 
+TEST(GoldenManifest, InputTimelineGivesTheCasesMouseAndKeys) {
+  Manifest m = parse_ok(R"({"cases": [
+      {"name": "drag", "shader": "d.glsl", "frame": 3, "checks": [{"metric": "rmse", "max": 0.1}],
+       "input": {"events": [{"frame": 1, "mouse": "down", "x": 4, "y": 5},
+                            {"frame": 2, "mouse": "move", "x": 6, "y": 7},
+                            {"frame": 3, "key": 32, "down": true}]}},
+      {"name": "bad", "shader": "b.glsl", "checks": [{"metric": "rmse", "max": 0.1}],
+       "input": {"events": [{"frame": 0, "mouse": "down", "x": 1}]}}]})");
+  ASSERT_EQ(m.cases.size(), 2u);
+  const GoldenCase& c = m.cases[0];
+  ASSERT_TRUE(c.error.empty()) << c.error;
+  ASSERT_TRUE(c.spec.input.has_value());
+  const FrameInput in = frame_input(c.spec, std::nullopt);  // frame 3: held, dragged to (6, 7)
+  EXPECT_EQ(in.mouse.x, 6);
+  EXPECT_EQ(in.mouse.y, 7);
+  EXPECT_EQ(in.mouse.z, 4);
+  EXPECT_EQ(in.mouse.w, -5);
+  EXPECT_EQ(input_at(*c.spec.input, 3).keyboard[256 + 32], 255);
+  EXPECT_NE(m.cases[1].error.find("field 'input'"), std::string::npos) << m.cases[1].error;
+  EXPECT_NE(m.cases[1].error.find("events[0].y: expected a number of pixels"), std::string::npos)
+      << m.cases[1].error;
+}
+
 TEST(GoldenManifest, BadEntryBecomesAnErroredCaseNamingFileCaseAndField) {
   Manifest m = parse_ok(R"({"cases": [
       {"name": "good", "shader": "g.glsl", "checks": [{"metric": "rmse", "max": 0.1}]},

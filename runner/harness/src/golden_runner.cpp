@@ -189,6 +189,7 @@ class SuiteRunner {
     r.frames_simulated = *simulated;
     r.simulate_ms = ms_since(t_sim);
     const auto t_draw = Clock::now();
+    apply_frame_keyboard(renderer, c.spec, first_frame(c.spec));  // a case's input timeline
     if (Status s = renderer.draw(frame_input(c.spec, std::nullopt), c.spec.timeout_s); !s) {
       error(r, s.error().format());
       return std::nullopt;

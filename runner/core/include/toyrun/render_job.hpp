@@ -9,6 +9,7 @@
 #include "toyrun/compile_policy.hpp"
 #include "toyrun/render_spec.hpp"
 #include "toyrun/session.hpp"
+#include "toyrun/video.hpp"
 
 namespace toyrun {
 
@@ -24,6 +25,8 @@ struct RenderJob {
   // before the context and, for a heavy shader, picks GALLIVM_PERF=nopt or loops that do not
   // unroll, whichever makes compile + frames shortest. kFull: the driver's default.
   OptRequest opt = OptRequest::kFull;
+  // An output ending in .mp4 or .webm is one video of the frames (video.hpp), encoded with these.
+  VideoOptions video;
 };
 
 // Where the time went, in milliseconds.

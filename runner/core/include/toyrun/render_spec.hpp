@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "toyrun/gl_context.hpp"
+#include "toyrun/input_timeline.hpp"
 #include "toyrun/renderer.hpp"
 #include "toyrun/scene.hpp"
 #include "toyrun/uniforms.hpp"
@@ -53,6 +54,9 @@ struct RenderSpec {
   std::optional<double> time;        // the single frame's iTime (default frame / fps)
   double fps = 60.0;
   Mouse mouse;
+  // Mouse and keyboard events per frame (input_timeline.hpp); when set, iMouse comes from it
+  // (not `mouse`) and the keyboard texture is set before every frame drawn or simulated.
+  std::optional<InputTimeline> input;
   std::optional<Date> date;  // unset: kDefaultOfflineDate advanced by iTime
   double timeout_s = kDefaultTimeoutSeconds;
 };
@@ -63,6 +67,9 @@ Status check_frame_inputs(const RenderSpec& spec);
 
 // The uniforms of frame `frame_index` of a sequence, or of the spec's single frame when unset.
 FrameInput frame_input(const RenderSpec& spec, std::optional<int> frame_index);
+// With an input timeline, sets the renderer's keyboard texture to frame `frame`'s (else
+// nothing): call before drawing or simulating that frame.
+void apply_frame_keyboard(Renderer& renderer, const RenderSpec& spec, int frame);
 
 // The first frame the spec draws: its sequence's first, or its single frame's iFrame.
 int first_frame(const RenderSpec& spec);

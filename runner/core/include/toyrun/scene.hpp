@@ -24,6 +24,8 @@ struct PassDesc {
 struct Scene {
   std::vector<PassDesc> passes;        // in execution order: buffers A-D, Cube A, Image last
   std::optional<LoadedSource> common;  // pasted before every pass's code
+  // A .json export's Sound pass (mainSound); not drawn by the renderer (sound.hpp renders it).
+  std::optional<LoadedSource> sound;
   std::vector<Define> defines;
   WebglOptions webgl;  // WebGL2's defined behaviour (ANGLE), applied to every pass
   // Loops rewritten so the compiler unrolls none (compile_policy.hpp, defeat_unrolling): bounds

@@ -25,6 +25,10 @@ struct ViewerOptions {
   bool start_paused = false;
   double exit_after_s = 0;  // > 0: quit after this many seconds (wall clock)
   int max_frames = 0;       // > 0: quit after drawing this many frames
+  // Non-empty: the mouse and key events given to the shader, per iFrame, are written here on
+  // exit as an input timeline (input_timeline.hpp) that `render --input` replays. A restart
+  // (iFrame back to 0) starts the recording anew.
+  std::string record;
 };
 
 // Runs until the window is closed; returns the process exit code (0, 3 for a missing shader at

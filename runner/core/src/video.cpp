@@ -1,0 +1,213 @@
+#include "toyrun/video.hpp"
+
+#include <dlfcn.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <mutex>
+#include <numeric>
+
+#include "video_plugin_abi.h"
+
+namespace toyrun {
+namespace {
+
+constexpr const char* kVideoPluginFileName = "libtoyrun_video.so";
+
+struct VideoPlugin {
+  std::once_flag once;
+  std::atomic<bool> loaded{false};
+  std::string error;
+  ToyrunVideoOpenFn open = nullptr;
+  ToyrunVideoWriteFn write = nullptr;
+  ToyrunVideoCloseFn close = nullptr;
+  ToyrunVideoDecodeFn decode = nullptr;
+  ToyrunVideoFreeFn free = nullptr;
+};
+
+VideoPlugin& plugin_state() {
+  static VideoPlugin plugin;
+  return plugin;
+}
+
+std::vector<std::string> candidates() {
+  if (const char* env = std::getenv("TOYRUN_VIDEO_PLUGIN"); env != nullptr && *env != '\0') {
+    return {env};
+  }
+  char buffer[4096];
+  ssize_t n = readlink("/proc/self/exe", buffer, sizeof buffer - 1);
+  if (n <= 0) return {};
+  std::string dir =
+      std::filesystem::path(std::string(buffer, static_cast<size_t>(n))).parent_path().string();
+  return {dir + "/" + kVideoPluginFileName, dir + "/../lib/toyrun/" + kVideoPluginFileName};
+}
+
+std::string open_plugin(VideoPlugin& p) {
+  std::string tried;
+  for (const std::string& c : candidates()) {
+    void* h = dlopen(c.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (h == nullptr) {
+      const char* why = dlerror();
+      tried += "\n  " + c + ": " + (why != nullptr ? why : "cannot open");
+      continue;
+    }
+    auto version = reinterpret_cast<ToyrunVideoAbiVersionFn>(dlsym(h, "toyrun_video_abi_version"));
+    p.open = reinterpret_cast<ToyrunVideoOpenFn>(dlsym(h, "toyrun_video_open"));
+    p.write = reinterpret_cast<ToyrunVideoWriteFn>(dlsym(h, "toyrun_video_write"));
+    p.close = reinterpret_cast<ToyrunVideoCloseFn>(dlsym(h, "toyrun_video_close"));
+    p.decode = reinterpret_cast<ToyrunVideoDecodeFn>(dlsym(h, "toyrun_video_decode"));
+    p.free = reinterpret_cast<ToyrunVideoFreeFn>(dlsym(h, "toyrun_video_free"));
+    if (!version || !p.open || !p.write || !p.close || !p.decode || !p.free) {
+      tried += "\n  " + c + ": missing toyrun_video_* symbols";
+    } else if (int v = version(); v != TOYRUN_VIDEO_ABI_VERSION) {
+      tried += "\n  " + c + ": plugin ABI version " + std::to_string(v) + ", expected " +
+               std::to_string(TOYRUN_VIDEO_ABI_VERSION);
+    } else {
+      return "";
+    }
+    dlclose(h);
+  }
+  if (tried.empty()) tried = "\n  (no candidate path: /proc/self/exe is unreadable)";
+  return std::string("the video plugin ") + kVideoPluginFileName +
+         " could not be loaded (set TOYRUN_VIDEO_PLUGIN to its path); tried:" + tried;
+}
+
+Result<const VideoPlugin*> load_plugin() {
+  VideoPlugin& p = plugin_state();
+  std::call_once(p.once, [&p] {
+    p.error = open_plugin(p);
+    p.loaded.store(p.error.empty(), std::memory_order_release);
+  });
+  if (!p.loaded.load(std::memory_order_acquire)) return make_error(ErrorKind::kInput, p.error);
+  return &p;
+}
+
+std::string take_error(const VideoPlugin& p, char* error) {
+  std::string s = error != nullptr ? error : "unknown error";
+  p.free(error);
+  return s;
+}
+
+std::string extension(const std::string& path) {
+  std::string e = std::filesystem::path(path).extension().string();
+  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return e;
+}
+
+}  // namespace
+
+bool is_video_path(const std::string& path) {
+  const std::string e = extension(path);
+  return e == ".mp4" || e == ".webm";
+}
+
+bool video_plugin_loaded() { return plugin_state().loaded.load(std::memory_order_acquire); }
+
+Result<std::unique_ptr<VideoWriter>> VideoWriter::open(const std::string& path, int width,
+                                                       int height, double fps,
+                                                       const VideoOptions& options) {
+  if (width % 2 != 0 || height % 2 != 0) {
+    return make_error(ErrorKind::kUsage, path + ": " + std::to_string(width) + "x" +
+                                             std::to_string(height) +
+                                             ": a video needs an even width and height (YUV "
+                                             "4:2:0)");
+  }
+  auto plugin = load_plugin();
+  if (!plugin) return std::move(plugin).error();
+  const VideoPlugin& p = **plugin;
+  // fps as a fraction with a denominator of 1000 at most (60, 29.97 = 29970/1000...).
+  int num = static_cast<int>(std::llround(fps * 1000.0)), den = 1000;
+  const int g = std::gcd(num, den);
+  num /= g;
+  den /= g;
+  std::unique_ptr<VideoWriter> w(new VideoWriter);
+  w->path_ = path;
+  w->temp_ = path + ".partial-" + std::to_string(getpid());
+  w->width_ = width;
+  w->height_ = height;
+  const std::string container = extension(path).substr(1);
+  ToyrunVideoEncoder* enc = nullptr;
+  char* error = nullptr;
+  if (p.open(w->temp_.c_str(), container.c_str(), options.codec.c_str(), options.crf, width, height,
+             num, den, &enc, &error) != 0) {
+    std::error_code ec;
+    std::filesystem::remove(w->temp_, ec);
+    const std::string why = take_error(p, error);
+    const bool usage =
+        why.find("encoder") != std::string::npos || why.find("crf") != std::string::npos;
+    return make_error(usage ? ErrorKind::kUsage : ErrorKind::kInput, path + ": " + why);
+  }
+  w->encoder_ = enc;
+  return w;
+}
+
+VideoWriter::~VideoWriter() {
+  if (encoder_ == nullptr) return;
+  plugin_state().close(static_cast<ToyrunVideoEncoder*>(encoder_), nullptr);  // abandon
+  std::error_code ec;
+  std::filesystem::remove(temp_, ec);
+}
+
+Status VideoWriter::write(const Image& frame) {
+  if (encoder_ == nullptr) return make_error(ErrorKind::kInput, path_ + ": video already closed");
+  if (frame.format != PixelFormat::kRGBA8 || frame.width != width_ || frame.height != height_) {
+    return make_error(ErrorKind::kInput, path_ + ": a frame that is not RGBA8 " +
+                                             std::to_string(width_) + "x" +
+                                             std::to_string(height_));
+  }
+  const VideoPlugin& p = plugin_state();
+  char* error = nullptr;
+  if (p.write(static_cast<ToyrunVideoEncoder*>(encoder_), frame.bytes.data(), &error) != 0) {
+    return make_error(ErrorKind::kInput, path_ + ": " + take_error(p, error));
+  }
+  ++frames_;
+  return {};
+}
+
+Status VideoWriter::finish() {
+  if (encoder_ == nullptr) return make_error(ErrorKind::kInput, path_ + ": video already closed");
+  const VideoPlugin& p = plugin_state();
+  char* error = nullptr;
+  const int32_t rc = p.close(static_cast<ToyrunVideoEncoder*>(encoder_), &error);
+  encoder_ = nullptr;
+  std::error_code ec;
+  if (rc != 0) {
+    std::filesystem::remove(temp_, ec);
+    return make_error(ErrorKind::kInput, path_ + ": " + take_error(p, error));
+  }
+  std::filesystem::rename(temp_, path_, ec);
+  if (ec) {
+    std::filesystem::remove(temp_, ec);
+    return make_error(ErrorKind::kInput, "cannot write '" + path_ + "': " + ec.message());
+  }
+  return {};
+}
+
+Result<DecodedVideo> decode_video(const std::string& path) {
+  auto plugin = load_plugin();
+  if (!plugin) return std::move(plugin).error();
+  const VideoPlugin& p = **plugin;
+  int32_t w = 0, h = 0, n = 0;
+  uint8_t* data = nullptr;
+  char* error = nullptr;
+  if (p.decode(path.c_str(), &w, &h, &n, &data, &error) != 0) {
+    return make_error(ErrorKind::kInput, path + ": " + take_error(p, error));
+  }
+  DecodedVideo out;
+  out.width = w;
+  out.height = h;
+  const size_t frame_bytes = static_cast<size_t>(w) * h * 4;
+  for (int i = 0; i < n; ++i) {
+    Image img = Image::make(w, h, PixelFormat::kRGBA8);
+    std::copy(data + i * frame_bytes, data + (i + 1) * frame_bytes, img.bytes.begin());
+    out.frames.push_back(std::move(img));
+  }
+  p.free(data);
+  return out;
+}
+
+}  // namespace toyrun
