@@ -25,12 +25,29 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 // Fields of an entry; all but name and golden may also stand in "defaults".
-const std::set<std::string> kCaseFields = {"name",      "shader",   "golden",  "size",
-                                           "sizes",     "time",     "times",   "frame",
-                                           "frames",    "fps",      "mouse",   "input",
-                                           "date",      "channels", "defines", "backend",
-                                           "backends",  "float",    "timeout", "allow_non_finite",
-                                           "precision", "checks",   "comment"};
+const std::set<std::string> kCaseFields = {"name",
+                                           "shader",
+                                           "golden",
+                                           "size",
+                                           "sizes",
+                                           "time",
+                                           "times",
+                                           "frame",
+                                           "frames",
+                                           "fps",
+                                           "mouse",
+                                           "input",
+                                           "date",
+                                           "channels",
+                                           "defines",
+                                           "backend",
+                                           "backends",
+                                           "float",
+                                           "timeout",
+                                           "allow_non_finite",
+                                           "precision",
+                                           "checks",
+                                           "comment"};
 const std::set<std::string> kTopFields = {"golden_dir", "defaults", "cases", "comment"};
 const std::set<std::string> kCheckFields = {"metric",    "max",     "min",
                                             "threshold", "channel", "comment"};
