@@ -36,6 +36,7 @@ const std::set<std::string> kCaseFields = {"name",
                                            "frames",
                                            "fps",
                                            "mouse",
+                                           "input",
                                            "date",
                                            "channels",
                                            "defines",
@@ -185,6 +186,12 @@ std::optional<FieldError> parse_common(const json& e, const fs::path& dir, Golde
     auto m = parse_mouse(e["mouse"].get<std::string>());
     if (!m) return FieldError{"mouse", m.error().message};
     c.spec.mouse = *m;
+  }
+  if (e.contains("input")) {  // an input timeline (input_timeline.hpp), inline
+    if (!e["input"].is_object()) return FieldError{"input", "expected {\"events\": [...]}"};
+    auto t = parse_input_timeline(e["input"].dump(), "input");
+    if (!t) return FieldError{"input", t.error().message.substr(std::string("input: ").size())};
+    c.spec.input = std::move(t).value();
   }
   if (e.contains("date")) {
     if (!e["date"].is_string()) return FieldError{"date", "expected \"YYYY-MM-DD[THH:MM:SS]\""};
