@@ -98,6 +98,11 @@ void print_table(const BenchResult& r) {
       nf = " NaN " + std::to_string(p.non_finite.nan_count) + " Inf " +
            std::to_string(p.non_finite.inf_count);
     }
+    if (p.error.flip) {
+      char buf[32];
+      std::snprintf(buf, sizeof buf, " flip %.5f", *p.error.flip);
+      nf = buf + nf;
+    }
     std::printf("%-36s %7.1fms %7.1fms %7.2fms %7.2fms %7.2fms %9.5f %8.4f %7.4f %4.1f%%  %s%s\n",
                 p.label.c_str(), p.compile_ms, p.first_frame_ms, p.frame_ms.median, p.frame_ms.p10,
                 p.frame_ms.p90, p.error.rmse, p.error.max_abs, p.error.ssim,
@@ -175,8 +180,10 @@ void register_bench(CLI::App& app, int& exit_code) {
                   "defines, then --reference's, apply to it)");
   cmd->add_option("--metric", f->metric,
                   "Error for the Pareto front and plot: rmse, max_abs, ssim (1-SSIM), "
-                  "fraction_over")
+                  "fraction_over, flip (mean FLIP; also measured in every report)")
       ->capture_default_str();
+  cmd->add_flag("--flip", f->o.flip,
+                "Measure the mean FLIP against the reference too (the reports' flip column)");
   cmd->add_option("--threshold", f->o.threshold,
                   "A pixel counts in fraction_over when a channel differs by more")
       ->check(real_in(0, 1e30))

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "cli_common.hpp"
+#include "toyrun/flip.hpp"
 #include "toyrun/harness/golden_check.hpp"
 #include "toyrun/image_io.hpp"
 #include "toyrun/metrics.hpp"
@@ -13,11 +14,12 @@ namespace toyrun::cli {
 namespace {
 
 struct CompareFlags {
-  std::string actual, golden, heatmap;
+  std::string actual, golden, heatmap, heatmap_metric = "diff";
   std::vector<std::string> checks;
   double threshold = kDefaultDiffThreshold;
   double heatmap_scale = 0;
-  bool json = false, alpha = false;
+  double ppd = kFlipDefaultPixelsPerDegree;
+  bool json = false, alpha = false, flip = false;
 };
 
 nlohmann::json number(double v) {
@@ -82,11 +84,25 @@ int run(const CompareFlags& f) {
     std::cerr << "toyrun: " << cmp.error().message << "\n";
     return static_cast<int>(ExitCode::kTestFailed);
   }
-  auto outcomes = evaluate_checks(*a, *b, checks);
+  FlipOptions flip_options;
+  flip_options.pixels_per_degree = f.ppd;
+  FlipResult flip;  // computed only when asked for: a flip check, --flip or a FLIP heatmap
+  auto outcomes = evaluate_checks(*a, *b, checks, nullptr, flip_options, &flip);
   if (!outcomes) return report_error(outcomes.error(), f.json);
+  const bool want_flip = f.flip || (!f.heatmap.empty() && f.heatmap_metric == "flip");
+  if (want_flip && flip.error.empty() && !a->empty()) {
+    auto computed = compute_flip(*a, *b, flip_options);
+    if (!computed) return report_error(computed.error(), f.json);
+    flip = std::move(*computed);
+  }
+  const bool have_flip = !flip.error.empty();
   bool ok = true;
   for (const CheckOutcome& o : *outcomes) ok = ok && o.ok;
-  if (!f.heatmap.empty()) {
+  if (!f.heatmap.empty() && f.heatmap_metric == "flip") {
+    if (Status s = write_image(f.heatmap, flip_heatmap(flip)); !s) {
+      return report_error(s.error(), f.json);
+    }
+  } else if (!f.heatmap.empty()) {
     const double scale =
         f.heatmap_scale > 0 ? f.heatmap_scale : std::max(1.0 / 255.0, cmp->max_abs);
     if (Status s =
@@ -120,6 +136,13 @@ int run(const CompareFlags& f) {
                         {"checks", checks_json},
                         {"actual", stats_json(sa)},
                         {"golden", stats_json(sb)}};
+    if (have_flip) {
+      j["metrics"]["flip"] = {{"mean", flip.mean},
+                              {"p50", flip_percentile(flip, 50)},
+                              {"p95", flip_percentile(flip, 95)},
+                              {"p99", flip_percentile(flip, 99)},
+                              {"pixels_per_degree", f.ppd}};
+    }
     std::cout << j.dump(2) << "\n";
   } else {
     print_stats("actual", f.actual, sa);
@@ -131,6 +154,11 @@ int run(const CompareFlags& f) {
     std::printf("mean_diff      %+.6f %+.6f %+.6f %+.6f\nstddev_diff    %+.6f %+.6f %+.6f %+.6f\n",
                 m.mean_diff[0], m.mean_diff[1], m.mean_diff[2], m.mean_diff[3], m.stddev_diff[0],
                 m.stddev_diff[1], m.stddev_diff[2], m.stddev_diff[3]);
+    if (have_flip) {
+      std::printf("flip           %.6f mean, %.6f p50, %.6f p95, %.6f p99 (%.2f px/degree)\n",
+                  flip.mean, flip_percentile(flip, 50), flip_percentile(flip, 95),
+                  flip_percentile(flip, 99), f.ppd);
+    }
     for (const CheckOutcome& o : *outcomes) {
       std::printf("%s  %s\n", o.ok ? "ok  " : "FAIL", o.message().c_str());
     }
@@ -147,7 +175,8 @@ void register_compare(CLI::App& app, int& exit_code) {
   cmd->add_option("golden", flags->golden, "Reference image of the same size")->required();
   cmd->add_option("--check", flags->checks,
                   "Require a bound: METRIC[.CHANNEL][@THRESHOLD]<=VALUE or >=VALUE, e.g. "
-                  "ssim>=0.99, fraction_over@0.05<=0.001 (repeatable; exit 1 if one fails)");
+                  "ssim>=0.99, fraction_over@0.05<=0.001, flip<=0.05, flip_p95<=0.2 (repeatable; "
+                  "exit 1 if one fails)");
   cmd->add_option("--threshold", flags->threshold,
                   "A pixel differs when a channel differs by more than this (fraction_over)")
       ->check(real_in(0, 1e30))
@@ -157,6 +186,18 @@ void register_compare(CLI::App& app, int& exit_code) {
   cmd->add_option("--heatmap-scale", flags->heatmap_scale,
                   "Difference shown as white (default: the largest difference)")
       ->check(real_in(0, 1e30));
+  cmd->add_option("--heatmap-metric", flags->heatmap_metric,
+                  "What --heatmap shows: diff (|actual - golden|, scaled) or flip (the FLIP error "
+                  "map, 0-1 in a magma colour map)")
+      ->check(CLI::IsMember({"diff", "flip"}))
+      ->capture_default_str();
+  cmd->add_flag("--flip", flags->flip,
+                "Also compute and print FLIP (mean, p50, p95, p99); flip checks imply it");
+  cmd->add_option("--ppd", flags->ppd,
+                  "FLIP's pixels per degree of visual angle (default: 0.7 m from a 0.7 m wide "
+                  "3840 px monitor)")
+      ->check(real_in(0.01, 10000))
+      ->capture_default_str();
   cmd->add_flag("--json", flags->json, "Print the result as JSON");
   cmd->callback([flags, &exit_code] { exit_code = run(*flags); });
 }

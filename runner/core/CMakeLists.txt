@@ -10,6 +10,7 @@ add_library(toyrun_core STATIC
   src/context.cpp
   src/diagnostics.cpp
   src/egl_context.cpp
+  src/flip.cpp
   src/gl_api.cpp
   src/glsl_scan.cpp
   src/image.cpp
@@ -58,6 +59,7 @@ if(TOYRUN_BUILD_TESTS)
     src/channel_test.cpp
     src/compile_policy_test.cpp
     src/diagnostics_test.cpp
+    src/flip_test.cpp
     src/glsl_scan_test.cpp
     src/image_io_test.cpp
     src/image_test.cpp

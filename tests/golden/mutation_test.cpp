@@ -162,8 +162,11 @@ TEST(GoldenMutations, NoticeableChangesFailAndUnchangedCopiesPass) {
     if (!m.defines.empty()) entry["defines"] = m.defines;
     cases.push_back(entry);
   }
-  json manifest = {
-      {"golden_dir", source_path("golden")}, {"defaults", course["defaults"]}, {"cases", cases}};
+  // FLIP is measured for the table of docs/golden-tolerances.md (bounds of 1: never decisive).
+  json defaults = course["defaults"];
+  defaults["checks"].push_back({{"metric", "flip"}, {"max", 1}});
+  defaults["checks"].push_back({{"metric", "flip_p99"}, {"max", 1}});
+  json manifest = {{"golden_dir", source_path("golden")}, {"defaults", defaults}, {"cases", cases}};
   const std::string path = tmp.write("mutations.golden.json", manifest.dump(2));
   const std::string report_path = tmp.file("report.json");
   CommandResult r = run_toyrun("test '" + path + "' -q --json '" + report_path + "' --artifacts '" +

@@ -235,6 +235,7 @@ Result<Comparison> compare_images(const Image& actual, const Image& golden,
   }
   Comparison result;
   result.psnr = kInf;
+  if (options.flip) result.flip = 0.0;
   if (actual.empty()) return result;
 
   const int width = actual.width, height = actual.height;
@@ -291,6 +292,13 @@ Result<Comparison> compare_images(const Image& actual, const Image& golden,
   for (int c = 0; c < 4; ++c) {
     result.mean_diff[c] = sa.channels[c].mean - sg.channels[c].mean;
     result.stddev_diff[c] = sa.channels[c].stddev - sg.channels[c].stddev;
+  }
+  if (options.flip) {
+    FlipOptions fo;
+    fo.pixels_per_degree = options.flip_pixels_per_degree;
+    auto flip = compute_flip(actual, golden, fo);
+    if (!flip) return std::move(flip).error();
+    result.flip = flip->mean;
   }
   return result;
 }

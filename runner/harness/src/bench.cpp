@@ -1,6 +1,7 @@
 #include "toyrun/harness/bench.hpp"
 
 #include <chrono>
+#include <limits>
 #include <map>
 
 #include "toyrun/clock.hpp"
@@ -112,17 +113,19 @@ const char* to_string(ErrorMetric metric) {
       return "ssim";
     case ErrorMetric::kFractionOver:
       return "fraction_over";
+    case ErrorMetric::kFlip:
+      return "flip";
   }
   return "?";
 }
 
 Result<ErrorMetric> parse_error_metric(const std::string& name) {
-  for (ErrorMetric m :
-       {ErrorMetric::kRmse, ErrorMetric::kMaxAbs, ErrorMetric::kSsim, ErrorMetric::kFractionOver}) {
+  for (ErrorMetric m : {ErrorMetric::kRmse, ErrorMetric::kMaxAbs, ErrorMetric::kSsim,
+                        ErrorMetric::kFractionOver, ErrorMetric::kFlip}) {
     if (name == to_string(m)) return m;
   }
   return make_error(ErrorKind::kUsage,
-                    "--metric " + name + ": expected rmse, max_abs, ssim or fraction_over");
+                    "--metric " + name + ": expected rmse, max_abs, ssim, fraction_over or flip");
 }
 
 double error_value(const Comparison& c, ErrorMetric metric) {
@@ -135,6 +138,8 @@ double error_value(const Comparison& c, ErrorMetric metric) {
       return 1.0 - c.ssim;
     case ErrorMetric::kFractionOver:
       return c.fraction_over;
+    case ErrorMetric::kFlip:
+      return c.flip.value_or(std::numeric_limits<double>::quiet_NaN());
   }
   return 0;
 }
@@ -247,6 +252,7 @@ Result<BenchResult> run_bench(Session& session, const Scene& scene, const BenchO
                            : references.begin()->second;
     CompareOptions co;
     co.threshold = o.threshold;
+    co.flip = o.flip || o.metric == ErrorMetric::kFlip;
     auto cmp = compare_images(out, ref, co);
     if (!cmp) return std::move(cmp).error();
     p.error = *cmp;

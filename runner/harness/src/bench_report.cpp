@@ -38,7 +38,7 @@ std::string bench_csv(const BenchResult& r) {
   for (const std::string& a : r.axes) out << "," << csv_field(a);
   out << ",width,height,supersample,compile_ms,first_frame_ms,median_ms,p10_ms,p90_ms,mad_ms,"
          "repeats,rmse,"
-         "max_abs,ssim,fraction_over,nan,inf,pareto\n";
+         "max_abs,ssim,fraction_over,flip,nan,inf,pareto\n";
   for (const BenchPoint& p : r.points) {
     out << csv_field(p.label);
     for (const std::string& a : r.axes) out << "," << csv_field(p.config.value_of(a));
@@ -46,7 +46,8 @@ std::string bench_csv(const BenchResult& r) {
         << num(p.compile_ms) << "," << num(p.first_frame_ms) << "," << num(p.frame_ms.median) << ","
         << num(p.frame_ms.p10) << "," << num(p.frame_ms.p90) << "," << num(p.frame_ms.mad) << ","
         << p.frame_ms.repeats << "," << num(p.error.rmse) << "," << num(p.error.max_abs) << ","
-        << num(p.error.ssim) << "," << num(p.error.fraction_over) << "," << p.non_finite.nan_count
+        << num(p.error.ssim) << "," << num(p.error.fraction_over) << ","
+        << (p.error.flip ? num(*p.error.flip) : std::string()) << "," << p.non_finite.nan_count
         << "," << p.non_finite.inf_count << "," << (p.pareto ? 1 : 0) << "\n";
   }
   return out.str();
@@ -58,6 +59,7 @@ std::string bench_json(const BenchResult& r) {
     nlohmann::json defines = nlohmann::json::object();
     for (const Define& d : p.config.defines) defines[d.name] = d.value;
     const TimingStats& t = p.frame_ms;
+    const nlohmann::json flip = p.error.flip ? nlohmann::json(*p.error.flip) : nullptr;
     points.push_back({{"label", p.label},
                       {"defines", defines},
                       {"width", p.config.width},
@@ -79,7 +81,8 @@ std::string bench_json(const BenchResult& r) {
                         {"max_abs", p.error.max_abs},
                         {"ssim", p.error.ssim},
                         {"fraction_over", p.error.fraction_over},
-                        {"psnr", finite_or_null(p.error.psnr)}}},
+                        {"psnr", finite_or_null(p.error.psnr)},
+                        {"flip", flip}}},
                       {"non_finite",
                        {{"nan", p.non_finite.nan_count},
                         {"inf", p.non_finite.inf_count},

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "toyrun/harness/bench.hpp"
@@ -72,6 +73,29 @@ TEST(BenchReport, CsvHasOneRowPerConfigurationWithTheSweptValue) {
   EXPECT_EQ(lines[3].rfind("STEPS=33,33,8,4,1,", 0), 0u) << lines[3];
   EXPECT_EQ(lines[3].substr(lines[3].size() - 2), ",0");  // not on the front
   EXPECT_EQ(lines[4].substr(lines[4].size() - 2), ",1");
+}
+
+TEST(BenchReport, FlipIsAnErrorMetricAndAColumnWhenMeasured) {
+  ASSERT_TRUE(parse_error_metric("flip").ok());
+  EXPECT_EQ(*parse_error_metric("flip"), ErrorMetric::kFlip);
+  EXPECT_STREQ(to_string(ErrorMetric::kFlip), "flip");
+  Comparison c;
+  EXPECT_TRUE(std::isnan(error_value(c, ErrorMetric::kFlip)));  // not measured
+  c.flip = 0.125;
+  EXPECT_DOUBLE_EQ(error_value(c, ErrorMetric::kFlip), 0.125);
+  BenchResult r = sample_result();
+  r.points[0].error.flip = 0.125;
+  const std::string csv = bench_csv(r);
+  const std::string header = csv.substr(0, csv.find('\n'));
+  EXPECT_NE(header.find(",fraction_over,flip,nan,"), std::string::npos) << header;
+  const size_t row1 = csv.find('\n') + 1;
+  const std::string first = csv.substr(row1, csv.find('\n', row1) - row1);
+  EXPECT_NE(first.find(",0.125,"), std::string::npos) << first;
+  const std::string second = csv.substr(csv.find('\n', row1) + 1);
+  EXPECT_EQ(second.find(",0.125,"), std::string::npos);  // not measured: an empty field
+  auto j = nlohmann::json::parse(bench_json(r));
+  EXPECT_DOUBLE_EQ(j["points"][0]["error"]["flip"].get<double>(), 0.125);
+  EXPECT_TRUE(j["points"][1]["error"]["flip"].is_null());
 }
 
 TEST(BenchReport, JsonCarriesTimesErrorsAndTheFront) {

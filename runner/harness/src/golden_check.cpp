@@ -19,13 +19,18 @@ struct MetricName {
   Metric metric;
   const char* name;
 };
-constexpr std::array<MetricName, 7> kMetricNames = {{{Metric::kMaxAbs, "max_abs"},
+constexpr std::array<MetricName, 9> kMetricNames = {{{Metric::kMaxAbs, "max_abs"},
                                                      {Metric::kRmse, "rmse"},
                                                      {Metric::kPsnr, "psnr"},
                                                      {Metric::kSsim, "ssim"},
                                                      {Metric::kFractionOver, "fraction_over"},
                                                      {Metric::kMeanDiff, "mean_diff"},
-                                                     {Metric::kStddevDiff, "stddev_diff"}}};
+                                                     {Metric::kStddevDiff, "stddev_diff"},
+                                                     {Metric::kFlip, "flip"},
+                                                     {Metric::kFlipPercentile, "flip_p"}}};
+constexpr const char* kMetricList =
+    "max_abs, rmse, psnr, ssim, fraction_over, mean_diff, stddev_diff, flip or flip_pNN "
+    "(NN = 0-100)";
 
 std::string number(double v) {
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
@@ -64,6 +69,9 @@ double pick(const Comparison& cmp, const Check& check) {
       return cmp.ssim;
     case Metric::kFractionOver:
       return cmp.fraction_over;
+    case Metric::kFlip:
+    case Metric::kFlipPercentile:
+      return 0;  // evaluate_checks measures these from the FLIP map
     case Metric::kMeanDiff:
     case Metric::kStddevDiff: {
       const auto& d = check.metric == Metric::kMeanDiff ? cmp.mean_diff : cmp.stddev_diff;
@@ -85,11 +93,39 @@ const char* to_string(Metric metric) {
 
 Result<Metric> parse_metric(const std::string& name) {
   for (const auto& m : kMetricNames) {
-    if (name == m.name) return m.metric;
+    if (name == m.name && m.metric != Metric::kFlipPercentile) return m.metric;
   }
-  return make_error(ErrorKind::kUsage, "unknown metric '" + name +
-                                           "' (expected max_abs, rmse, psnr, ssim, "
-                                           "fraction_over, mean_diff or stddev_diff)");
+  return make_error(ErrorKind::kUsage,
+                    "unknown metric '" + name + "' (expected " + kMetricList + ")");
+}
+
+bool is_flip(Metric metric) { return metric == Metric::kFlip || metric == Metric::kFlipPercentile; }
+
+std::string metric_name(const Check& check) {
+  if (check.metric != Metric::kFlipPercentile) return to_string(check.metric);
+  return "flip_p" + std::to_string(static_cast<int>(check.threshold));
+}
+
+Status parse_check_metric(const std::string& name, Check& check) {
+  const std::string prefix = "flip_p";
+  if (name.size() > prefix.size() && name.compare(0, prefix.size(), prefix) == 0) {
+    const std::string digits = name.substr(prefix.size());
+    const bool all_digits =
+        digits.size() <= 3 &&
+        std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; });
+    if (all_digits && std::stoi(digits) <= 100) {
+      check.metric = Metric::kFlipPercentile;
+      check.threshold = std::stoi(digits);
+      return Status::success();
+    }
+    return make_error(ErrorKind::kUsage, "unknown metric '" + name +
+                                             "': a FLIP percentile is flip_pNN with NN an "
+                                             "integer 0-100, e.g. flip_p95");
+  }
+  auto metric = parse_metric(name);
+  if (!metric) return std::move(metric).error();
+  check.metric = *metric;
+  return Status::success();
 }
 
 bool is_lower_bound(Metric metric) { return metric == Metric::kPsnr || metric == Metric::kSsim; }
@@ -120,7 +156,7 @@ Result<CheckChannel> parse_check_channel(const std::string& name) {
 }
 
 std::string Check::describe() const {
-  std::string s = to_string(metric);
+  std::string s = metric_name(*this);
   if (metric == Metric::kFractionOver) s += "(>" + number(threshold) + ")";
   if (channel != CheckChannel::kAll) s += std::string("[") + to_string(channel) + "]";
   s += is_lower_bound(metric) ? " >= " : " <= ";
@@ -128,7 +164,7 @@ std::string Check::describe() const {
 }
 
 Status check_bound(const Check& c) {
-  const std::string name = to_string(c.metric);
+  const std::string name = metric_name(c);
   const auto bad = [](const std::string& why) {
     return Status(make_error(ErrorKind::kUsage, why));
   };
@@ -174,9 +210,14 @@ Result<Check> parse_check_spec(const std::string& text) {
     check.channel = *channel;
     left.resize(dot);
   }
-  auto metric = parse_metric(left);
-  if (!metric) return bad(metric.error().message);
-  check.metric = *metric;
+  const bool has_threshold = text.find('@') < op;
+  if (Status s = parse_check_metric(left, check); !s) return bad(s.error().message);
+  if (is_flip(check.metric) && has_threshold) {
+    return bad(metric_name(check) + " takes no @THRESHOLD (only fraction_over does)");
+  }
+  if (is_flip(check.metric) && check.channel != CheckChannel::kAll) {
+    return bad(metric_name(check) + " takes no channel: FLIP compares colours");
+  }
   if (lower != is_lower_bound(check.metric)) {
     return bad(std::string(to_string(check.metric)) + " takes " +
                (is_lower_bound(check.metric) ? ">=" : "<="));
@@ -201,7 +242,7 @@ double CheckOutcome::budget_used() const {
 }
 
 std::string CheckOutcome::message() const {
-  std::string s = to_string(check.metric);
+  std::string s = metric_name(check);
   if (check.metric == Metric::kFractionOver) s += "(>" + number(check.threshold) + ")";
   if (check.channel != CheckChannel::kAll) s += std::string("[") + to_string(check.channel) + "]";
   const bool lower = is_lower_bound(check.metric);
@@ -231,18 +272,29 @@ double fraction_over(const Image& actual, const Image& golden, double threshold,
 }
 
 Result<std::vector<CheckOutcome>> evaluate_checks(const Image& actual, const Image& golden,
-                                                  const std::vector<Check>& checks,
-                                                  Comparison* all) {
+                                                  const std::vector<Check>& checks, Comparison* all,
+                                                  const FlipOptions& flip_options,
+                                                  FlipResult* flip) {
   auto overall = compare_images(actual, golden);
   if (!overall) return std::move(overall).error();
   std::array<std::optional<Comparison>, 4> per_channel;
+  std::optional<FlipResult> flip_map;
+  if (flip) *flip = FlipResult{};
   std::vector<CheckOutcome> out;
   for (const Check& check : checks) {
     CheckOutcome o;
     o.check = check;
     const bool channel_metric =
         check.metric == Metric::kMeanDiff || check.metric == Metric::kStddevDiff;
-    if (check.metric == Metric::kFractionOver) {
+    if (is_flip(check.metric)) {
+      if (!flip_map) {
+        auto f = compute_flip(actual, golden, flip_options);
+        if (!f) return std::move(f).error();
+        flip_map = std::move(*f);
+      }
+      o.value = check.metric == Metric::kFlip ? flip_map->mean
+                                              : flip_percentile(*flip_map, check.threshold);
+    } else if (check.metric == Metric::kFractionOver) {
       o.value = fraction_over(actual, golden, check.threshold, check.channel);
     } else if (check.channel == CheckChannel::kAll || channel_metric) {
       o.value = pick(*overall, check);
@@ -260,6 +312,7 @@ Result<std::vector<CheckOutcome>> evaluate_checks(const Image& actual, const Ima
     out.push_back(o);
   }
   if (all) *all = *overall;
+  if (flip && flip_map) *flip = std::move(*flip_map);
   return out;
 }
 

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -65,6 +66,63 @@ TEST(GoldenCheck, MeasuresOneChangedPixel) {
   EXPECT_NEAR((*out)[4].value, -20 * std::log10(rmse), 1e-3);
   EXPECT_NEAR(all.max_abs, 10.0 / 255, 1e-9);
   EXPECT_NE((*out)[0].message().find("> max 0.03"), std::string::npos) << (*out)[0].message();
+}
+
+TEST(GoldenCheck, ParsesFlipAndItsPercentiles) {
+  auto mean = parse_check_spec("flip<=0.05");
+  ASSERT_TRUE(mean.ok()) << mean.error().message;
+  EXPECT_EQ(mean->metric, Metric::kFlip);
+  EXPECT_EQ(mean->describe(), "flip <= 0.05");
+  auto p95 = parse_check_spec("flip_p95<=0.2");
+  ASSERT_TRUE(p95.ok()) << p95.error().message;
+  EXPECT_EQ(p95->metric, Metric::kFlipPercentile);
+  EXPECT_DOUBLE_EQ(p95->threshold, 95);
+  EXPECT_EQ(metric_name(*p95), "flip_p95");
+  EXPECT_EQ(p95->describe(), "flip_p95 <= 0.2");
+  EXPECT_TRUE(parse_check_spec("flip_p0<=1").ok());
+  EXPECT_TRUE(parse_check_spec("flip_p100<=1").ok());
+  for (const char* bad :
+       {"flip>=0.1", "flip_p101<=0.1", "flip_p<=0.1", "flip_p9x<=0.1", "flip_p-5<=0.1",
+        "flip.r<=0.1", "flip@0.1<=0.1", "flip<=-0.1", "flip_p1000<=0.1"}) {
+    auto c = parse_check_spec(bad);
+    ASSERT_FALSE(c.ok()) << bad;
+    EXPECT_EQ(c.error().kind, ErrorKind::kUsage);
+  }
+  EXPECT_EQ(parse_check_spec("flip_p101<=0.1").error().message,
+            "--check flip_p101<=0.1: unknown metric 'flip_p101': a FLIP percentile is flip_pNN "
+            "with NN an integer 0-100, e.g. flip_p95 (expected METRIC[.CHANNEL][@THRESHOLD]<=VALUE "
+            "or >=VALUE, e.g. ssim>=0.99)");
+  // "flip_p" alone is no metric name: to_string's label is internal.
+  EXPECT_FALSE(parse_metric("flip_p").ok());
+}
+
+TEST(GoldenCheck, FlipChecksMeasureTheFlipMapOnlyWhenAsked) {
+  Image golden = flat(100), actual = flat(100);
+  for (size_t i = 0; i < 4; ++i) actual.bytes[i * 4] = 200;  // the top row's red: 4 of 16 pixels
+  FlipResult map;
+  auto none =
+      evaluate_checks(actual, golden, {{Metric::kRmse, CheckChannel::kAll, 1}}, nullptr, {}, &map);
+  ASSERT_TRUE(none.ok());
+  EXPECT_TRUE(map.error.empty());
+  Check mean{Metric::kFlip, CheckChannel::kAll, 0.01};
+  Check p0{Metric::kFlipPercentile, CheckChannel::kAll, 1.0, 0};
+  Check p100{Metric::kFlipPercentile, CheckChannel::kAll, 1.0, 100};
+  auto out = evaluate_checks(actual, golden, {mean, p0, p100}, nullptr, {}, &map);
+  ASSERT_TRUE(out.ok()) << out.error().message;
+  ASSERT_EQ(map.error.size(), 16u);
+  auto direct = compute_flip(actual, golden);
+  ASSERT_TRUE(direct.ok());
+  EXPECT_DOUBLE_EQ((*out)[0].value, direct->mean);
+  EXPECT_GT((*out)[0].value, 0.01);  // a visible red change: the 0.01 bound fails
+  EXPECT_FALSE((*out)[0].ok);
+  EXPECT_DOUBLE_EQ((*out)[1].value, *std::min_element(map.error.begin(), map.error.end()));
+  EXPECT_DOUBLE_EQ((*out)[2].value, *std::max_element(map.error.begin(), map.error.end()));
+  EXPECT_TRUE((*out)[2].ok);
+  EXPECT_EQ((*out)[2].message().substr(0, 10), "flip_p100 ");
+  auto same = evaluate_checks(golden, golden, {mean}, nullptr, {}, &map);
+  ASSERT_TRUE(same.ok());
+  EXPECT_EQ((*same)[0].value, 0.0);
+  EXPECT_TRUE((*same)[0].ok);
 }
 
 TEST(GoldenCheck, SizesMustMatch) {

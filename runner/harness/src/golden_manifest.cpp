@@ -106,15 +106,15 @@ std::optional<FieldError> parse_checks(const json& value, std::vector<Check>& ou
     if (!c.contains("metric") || !c["metric"].is_string()) {
       return FieldError{field + ".metric", "missing or not a string"};
     }
-    auto metric = parse_metric(c["metric"].get<std::string>());
-    if (!metric) return FieldError{field + ".metric", metric.error().message};
     Check check;
-    check.metric = *metric;
+    if (Status s = parse_check_metric(c["metric"].get<std::string>(), check); !s) {
+      return FieldError{field + ".metric", s.error().message};
+    }
     const char* bound = is_lower_bound(check.metric) ? "min" : "max";
     const char* wrong = is_lower_bound(check.metric) ? "max" : "min";
     if (c.contains(wrong)) {
-      return FieldError{field + "." + wrong, std::string(to_string(check.metric)) + " takes '" +
-                                                 bound + "', not '" + wrong + "'"};
+      return FieldError{field + "." + wrong,
+                        metric_name(check) + " takes '" + bound + "', not '" + wrong + "'"};
     }
     if (!c.contains(bound) || !c[bound].is_number()) {
       return FieldError{field + "." + bound, "missing or not a number"};
@@ -135,6 +135,9 @@ std::optional<FieldError> parse_checks(const json& value, std::vector<Check>& ou
       if (!c["channel"].is_string()) return FieldError{field + ".channel", "expected a string"};
       auto ch = parse_check_channel(c["channel"].get<std::string>());
       if (!ch) return FieldError{field + ".channel", ch.error().message};
+      if (is_flip(check.metric) && *ch != CheckChannel::kAll) {
+        return FieldError{field + ".channel", "FLIP compares colours: it takes no channel"};
+      }
       check.channel = *ch;
     }
     out.push_back(check);

@@ -219,6 +219,31 @@ TEST(GoldenManifest, InfiniteNonNumericAndUnsatisfiableBoundsAreEntryErrors) {
   EXPECT_EQ(entry_error(R"("checks": [{"metric": "max_abs", "max": 0}])"), "");  // exact match
 }
 
+TEST(GoldenManifest, FlipChecksAndTheirErrors) {
+  const std::string head = std::string(kPath) + ": case 'e': field ";
+  EXPECT_EQ(entry_error(R"("checks": [{"metric": "flip", "max": 0.05},
+                                      {"metric": "flip_p99", "max": 0.3}])"),
+            "");
+  auto m = parse_ok(R"({"cases": [{"name": "e", "shader": "e.glsl",
+      "checks": [{"metric": "flip_p99", "max": 0.3}]}]})");
+  ASSERT_EQ(m.cases.size(), 1u);
+  ASSERT_EQ(m.cases[0].checks.size(), 1u);
+  EXPECT_EQ(m.cases[0].checks[0].metric, Metric::kFlipPercentile);
+  EXPECT_DOUBLE_EQ(m.cases[0].checks[0].threshold, 99);
+  EXPECT_EQ(entry_error(R"("checks": [{"metric": "flip", "min": 0.05}])"),
+            head + "'checks[0].min': flip takes 'max', not 'min'");
+  EXPECT_EQ(entry_error(R"("checks": [{"metric": "flip_p95", "min": 0.05}])"),
+            head + "'checks[0].min': flip_p95 takes 'max', not 'min'");
+  EXPECT_EQ(entry_error(R"("checks": [{"metric": "flip", "max": 0.1, "channel": "r"}])"),
+            head + "'checks[0].channel': FLIP compares colours: it takes no channel");
+  EXPECT_EQ(entry_error(R"("checks": [{"metric": "flip", "max": 0.1, "threshold": 0.5}])"),
+            head + "'checks[0].threshold': only fraction_over takes a threshold");
+  EXPECT_EQ(entry_error(R"("checks": [{"metric": "flip_p200", "max": 0.1}])"),
+            head +
+                "'checks[0].metric': unknown metric 'flip_p200': a FLIP percentile is flip_pNN "
+                "with NN an integer 0-100, e.g. flip_p95");
+}
+
 TEST(GoldenManifest, DefinesWithABackslashOrCarriageReturnAreRejected) {
   const std::string checks = R"(, "checks": [{"metric": "rmse", "max": 0.1}])";
   const std::string head = std::string(kPath) + ": case 'e': field 'defines': ";

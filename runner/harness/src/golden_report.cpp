@@ -66,7 +66,7 @@ std::string report_json(const SuiteReport& report) {
   for (const CaseReport& c : report.cases) {
     json checks = json::array();
     for (const CheckOutcome& o : c.checks) {
-      checks.push_back({{"metric", to_string(o.check.metric)},
+      checks.push_back({{"metric", metric_name(o.check)},
                         {"channel", to_string(o.check.channel)},
                         {is_lower_bound(o.check.metric) ? "min" : "max", number(o.check.bound)},
                         {"threshold", number(o.check.threshold)},

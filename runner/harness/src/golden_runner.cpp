@@ -273,7 +273,8 @@ class SuiteRunner {
                          "; rewrite it with --update --case " + quote(c.name));
     }
     Comparison all;
-    auto outcomes = evaluate_checks(*actual, *expected, c.checks, &all);
+    FlipResult flip;  // filled only when a check is a flip one
+    auto outcomes = evaluate_checks(*actual, *expected, c.checks, &all, {}, &flip);
     if (!outcomes) return error(r, outcomes.error().message);
     r.comparison = all;
     r.checks = *outcomes;
@@ -287,6 +288,7 @@ class SuiteRunner {
       const double scale = std::max(all.max_abs, 1.0 / 255.0);
       write_artifact(c, r, "diff.png",
                      difference_heatmap(*actual, *expected, std::isfinite(scale) ? scale : 1.0));
+      if (!flip.error.empty()) write_artifact(c, r, "flip.png", flip_heatmap(flip));
     }
   }
 

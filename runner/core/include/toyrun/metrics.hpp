@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "toyrun/flip.hpp"
 #include "toyrun/image.hpp"
 #include "toyrun/result.hpp"
 
@@ -36,6 +37,9 @@ ImageStats compute_stats(const Image& image);
 struct CompareOptions {
   double threshold = 1.0 / 255.0;  // a pixel "differs" when any RGB channel differs by more
   bool include_alpha = false;      // alpha is 1 in Image passes; off by default
+  // Also the mean LDR-FLIP error (flip.hpp): off by default, it costs ~10x the other metrics.
+  bool flip = false;
+  double flip_pixels_per_degree = kFlipDefaultPixelsPerDegree;
 };
 
 struct Comparison {
@@ -47,6 +51,7 @@ struct Comparison {
   std::array<double, 4> mean_diff{};    // actual.mean - golden.mean per channel
   std::array<double, 4> stddev_diff{};  // actual.stddev - golden.stddev per channel
   int worst_x = -1, worst_y = -1;       // pixel of max_abs
+  std::optional<double> flip;           // mean FLIP, only with CompareOptions::flip
 };
 
 // Images must have the same size (ErrorKind::kInput otherwise, naming both sizes).

@@ -21,10 +21,11 @@
 namespace toyrun {
 
 // Which error the Pareto front and the plot use.
-enum class ErrorMetric { kRmse, kMaxAbs, kSsim, kFractionOver };
+enum class ErrorMetric { kRmse, kMaxAbs, kSsim, kFractionOver, kFlip };
 const char* to_string(ErrorMetric metric);
 Result<ErrorMetric> parse_error_metric(const std::string& name);
-// The metric as an error (0 = identical): 1 - SSIM for kSsim.
+// The metric as an error (0 = identical): 1 - SSIM for kSsim; the mean FLIP for kFlip (NaN
+// when the comparison has none).
 double error_value(const Comparison& c, ErrorMetric metric);
 
 struct BenchOptions {
@@ -49,6 +50,7 @@ struct BenchOptions {
   int max_repeats = 200;           // ... and at most this many
   double threshold = 1.0 / 255.0;  // for fraction_over
   ErrorMetric metric = ErrorMetric::kRmse;
+  bool flip = false;  // measure FLIP (Comparison::flip) too; implied by metric kFlip
 };
 
 struct BenchPoint {

@@ -1,20 +1,36 @@
 // The checks of a golden case: a metric of the comparison between a render and its golden,
-// bounded above (max_abs, rmse, fraction_over, mean_diff, stddev_diff) or below (psnr, ssim).
+// bounded above (max_abs, rmse, fraction_over, mean_diff, stddev_diff, flip, flip_pNN) or below
+// (psnr, ssim).
 // A case's checks are combined with AND.
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "toyrun/flip.hpp"
 #include "toyrun/image.hpp"
 #include "toyrun/metrics.hpp"
 #include "toyrun/result.hpp"
 
 namespace toyrun {
 
-enum class Metric { kMaxAbs, kRmse, kPsnr, kSsim, kFractionOver, kMeanDiff, kStddevDiff };
-const char* to_string(Metric metric);
+// kFlip: the mean LDR-FLIP error (flip.hpp); kFlipPercentile ("flip_pNN"): its NN-th
+// percentile, NN an integer 0-100 kept in Check::threshold. Both are computed only when a check
+// asks for them (FLIP costs far more than the other metrics).
+enum class Metric {
+  kMaxAbs,
+  kRmse,
+  kPsnr,
+  kSsim,
+  kFractionOver,
+  kMeanDiff,
+  kStddevDiff,
+  kFlip,
+  kFlipPercentile
+};
+const char* to_string(Metric metric);  // "flip_p" for kFlipPercentile: see metric_name
 Result<Metric> parse_metric(const std::string& name);  // ErrorKind::kUsage, listing the names
+bool is_flip(Metric metric);
 // psnr and ssim must stay at or above their bound; every other metric at or below.
 bool is_lower_bound(Metric metric);
 
@@ -29,11 +45,20 @@ struct Check {
   Metric metric = Metric::kMaxAbs;
   CheckChannel channel = CheckChannel::kAll;
   double bound = 0;                          // max, or min for psnr/ssim
-  double threshold = kDefaultDiffThreshold;  // fraction_over only: "differs by more than"
+  double threshold = kDefaultDiffThreshold;  // fraction_over: "differs by more than";
+                                             // flip_pNN: the percentile NN
 
   // "ssim >= 0.99", "fraction_over(>0.0392) <= 0.001", "mean_diff[r] <= 0.01".
   std::string describe() const;
 };
+
+// The metric's name as checks spell it: "flip_p95" for a 95th-percentile FLIP check, else
+// to_string(check.metric).
+std::string metric_name(const Check& check);
+
+// Sets check.metric (and, for flip_pNN, check.threshold) from a metric name: the names of
+// parse_metric and flip_pNN with NN an integer 0-100. ErrorKind::kUsage listing the names.
+Status parse_check_metric(const std::string& name, Check& check);
 
 // A check's bound (and threshold) must be finite and satisfiable: no metric is below 0, ssim is
 // at most 1 and fraction_over at most 1. The error (ErrorKind::kUsage) names the value and why:
@@ -56,10 +81,14 @@ struct CheckOutcome {
 };
 
 // Measures every check of `checks` between two images of the same size (kInput otherwise).
-// `all` receives the full comparison over RGB (threshold 1/255) for reports.
+// `all` receives the full comparison over RGB (threshold 1/255) for reports. FLIP is computed
+// (once, with `flip_options`) only when a check is a flip one; then `flip`, when given, receives
+// its error map (it is left empty otherwise).
 Result<std::vector<CheckOutcome>> evaluate_checks(const Image& actual, const Image& golden,
                                                   const std::vector<Check>& checks,
-                                                  Comparison* all = nullptr);
+                                                  Comparison* all = nullptr,
+                                                  const FlipOptions& flip_options = {},
+                                                  FlipResult* flip = nullptr);
 
 // The fraction of pixels where any of the selected channels differs by more than `threshold`.
 double fraction_over(const Image& actual, const Image& golden, double threshold,
