@@ -26,7 +26,7 @@ run() {  # LABEL ENV... -- ARGS...
   local envs=()
   while [ "$1" != "--" ]; do envs+=("$1"); shift; done
   shift
-  env "${envs[@]}" "$TOYRUN" test "$tmp/flip.golden.json" -q --timeout 120 --json "$tmp/r.json" \
+  env "${envs[@]}" "$TOYRUN" test "$tmp/flip.golden.json" -q --timeout 600 --json "$tmp/r.json" \
     --artifacts "$tmp/artifacts" "$@" > /dev/null || true
   python3 - "$label" "$tmp/r.json" <<'PY'
 import json, sys

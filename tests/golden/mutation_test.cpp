@@ -205,6 +205,25 @@ TEST(GoldenMutations, NoticeableChangesFailAndUnchangedCopiesPass) {
       }
       std::printf("%s\n", checks.c_str());
     }
+    // FLIP sees every change: 0 where no pixel changes, and at least 0.0025 for every required
+    // mutation (the smallest measured is 0.0031, shadow_steps_16/hard_shadow at 800x450; a
+    // floor, not a tolerance: softpipe's envmap at 160x90 scores 0.0088, see
+    // docs/golden-tolerances.md#flip).
+    bool saw_flip = false;
+    for (const json& k : c.value("checks", json::array())) {
+      if (k["metric"] != "flip") continue;
+      saw_flip = true;
+      ASSERT_TRUE(k["value"].is_number()) << name << ": " << k.dump();
+      const double flip = k["value"].get<double>();
+      if (expect == Mutation::kPass) {
+        EXPECT_EQ(flip, 0.0) << name;
+      } else if (expect == Mutation::kFail) {
+        EXPECT_GE(flip, 0.0025) << name;
+      }
+    }
+    if (result != "error") {
+      EXPECT_TRUE(saw_flip) << name << ": no flip value in the report";
+    }
     // A mutant must fail its checks: an error (say, a compile error) would prove nothing.
     if (expect == Mutation::kMeasured) {
       EXPECT_NE(result, "error") << name << ": " << c["messages"].dump();

@@ -1,7 +1,9 @@
 // What the image metrics cost: compare_images (max_abs, RMSE, PSNR, SSIM, ...) against LDR-FLIP
 // (flip.hpp), at 800x450 and 1920x1080, on a course golden against a perturbed copy of itself
 // (the images' content does not change the work: every filter runs over every pixel).
-// Run: build/bin/metrics_bench (a Release build: cmake -DCMAKE_BUILD_TYPE=Release).
+// Run: build/bin/metrics_bench (a Release build: cmake -DCMAKE_BUILD_TYPE=Release). CPU is
+// the process's CPU time, all threads (compute_flip prepares the two images on two threads):
+// on a shared machine it tells the work apart from the waiting that inflates the wall time.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -45,7 +47,7 @@ void BM_CompareImages(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(compare_images(a, b));
   state.SetLabel(std::to_string(size[0]) + "x" + std::to_string(size[1]));
 }
-BENCHMARK(BM_CompareImages)->DenseRange(0, 1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CompareImages)->DenseRange(0, 1)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
 
 void BM_Flip(benchmark::State& state) {
   const int* size = kSizes[state.range(0)];
@@ -53,7 +55,7 @@ void BM_Flip(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(compute_flip(a, b));
   state.SetLabel(std::to_string(size[0]) + "x" + std::to_string(size[1]));
 }
-BENCHMARK(BM_Flip)->DenseRange(0, 1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Flip)->DenseRange(0, 1)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
 
 void BM_FlipPercentile(benchmark::State& state) {
   const int* size = kSizes[state.range(0)];
@@ -62,7 +64,7 @@ void BM_FlipPercentile(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(flip_percentile(*flip, 95));
   state.SetLabel(std::to_string(size[0]) + "x" + std::to_string(size[1]));
 }
-BENCHMARK(BM_FlipPercentile)->DenseRange(0, 1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FlipPercentile)->DenseRange(0, 1)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace toyrun
