@@ -13,7 +13,7 @@ add_executable(gl_tests gl/channels_test.cpp gl/chaos_test.cpp gl/context_test.c
 target_link_libraries(gl_tests PRIVATE test_support GTest::gtest_main)
 toyrun_discover_tests(gl_tests LABELS gl TIMEOUT 120)
 
-add_executable(cli_tests cli/render_cli_test.cpp cli/compile_timeout_test.cpp
+add_executable(cli_tests cli/render_cli_test.cpp cli/compile_timeout_test.cpp cli/flip_cli_test.cpp
                          cli/robust_cli_test.cpp cli/batch_cli_test.cpp)
 target_link_libraries(cli_tests PRIVATE test_support GTest::gtest_main)
 add_dependencies(cli_tests toyrun)

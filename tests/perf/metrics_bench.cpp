@@ -47,7 +47,10 @@ void BM_CompareImages(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(compare_images(a, b));
   state.SetLabel(std::to_string(size[0]) + "x" + std::to_string(size[1]));
 }
-BENCHMARK(BM_CompareImages)->DenseRange(0, 1)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CompareImages)
+    ->DenseRange(0, 1)
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kMillisecond);
 
 void BM_Flip(benchmark::State& state) {
   const int* size = kSizes[state.range(0)];
@@ -64,7 +67,10 @@ void BM_FlipPercentile(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(flip_percentile(*flip, 95));
   state.SetLabel(std::to_string(size[0]) + "x" + std::to_string(size[1]));
 }
-BENCHMARK(BM_FlipPercentile)->DenseRange(0, 1)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FlipPercentile)
+    ->DenseRange(0, 1)
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace toyrun
