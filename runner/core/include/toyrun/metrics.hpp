@@ -37,7 +37,7 @@ ImageStats compute_stats(const Image& image);
 struct CompareOptions {
   double threshold = 1.0 / 255.0;  // a pixel "differs" when any RGB channel differs by more
   bool include_alpha = false;      // alpha is 1 in Image passes; off by default
-  // Also the mean LDR-FLIP error (flip.hpp): off by default, it costs ~10x the other metrics.
+  // Also the mean LDR-FLIP error (flip.hpp): off by default, it costs 4-8x the other metrics.
   bool flip = false;
   double flip_pixels_per_degree = kFlipDefaultPixelsPerDegree;
 };
