@@ -11,6 +11,7 @@ add_library(toyrun_core STATIC
   src/context.cpp
   src/diagnostics.cpp
   src/egl_context.cpp
+  src/flip.cpp
   src/frame_memory.cpp
   src/gl_api.cpp
   src/glsl_scan.cpp
@@ -72,6 +73,7 @@ if(TOYRUN_BUILD_TESTS)
     src/compile_policy_test.cpp
     src/contact_sheet_test.cpp
     src/diagnostics_test.cpp
+    src/flip_test.cpp
     src/frame_memory_test.cpp
     src/glsl_scan_test.cpp
     src/image_io_test.cpp

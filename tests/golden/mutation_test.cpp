@@ -162,8 +162,11 @@ TEST(GoldenMutations, NoticeableChangesFailAndUnchangedCopiesPass) {
     if (!m.defines.empty()) entry["defines"] = m.defines;
     cases.push_back(entry);
   }
-  json manifest = {
-      {"golden_dir", source_path("golden")}, {"defaults", course["defaults"]}, {"cases", cases}};
+  // FLIP is measured for the table of docs/golden-tolerances.md (bounds of 1: never decisive).
+  json defaults = course["defaults"];
+  defaults["checks"].push_back({{"metric", "flip"}, {"max", 1}});
+  defaults["checks"].push_back({{"metric", "flip_p99"}, {"max", 1}});
+  json manifest = {{"golden_dir", source_path("golden")}, {"defaults", defaults}, {"cases", cases}};
   const std::string path = tmp.write("mutations.golden.json", manifest.dump(2));
   const std::string report_path = tmp.file("report.json");
   CommandResult r = run_toyrun("test '" + path + "' -q --json '" + report_path + "' --artifacts '" +
@@ -201,6 +204,25 @@ TEST(GoldenMutations, NoticeableChangesFailAndUnchangedCopiesPass) {
         checks += buf;
       }
       std::printf("%s\n", checks.c_str());
+    }
+    // FLIP sees every change: 0 where no pixel changes, and at least 0.0025 for every required
+    // mutation (the smallest measured is 0.0031, shadow_steps_16/hard_shadow at 800x450; a
+    // floor, not a tolerance: softpipe's envmap at 160x90 scores 0.0088, see
+    // docs/golden-tolerances.md#flip).
+    bool saw_flip = false;
+    for (const json& k : c.value("checks", json::array())) {
+      if (k["metric"] != "flip") continue;
+      saw_flip = true;
+      ASSERT_TRUE(k["value"].is_number()) << name << ": " << k.dump();
+      const double flip = k["value"].get<double>();
+      if (expect == Mutation::kPass) {
+        EXPECT_EQ(flip, 0.0) << name;
+      } else if (expect == Mutation::kFail) {
+        EXPECT_GE(flip, 0.0025) << name;
+      }
+    }
+    if (result != "error") {
+      EXPECT_TRUE(saw_flip) << name << ": no flip value in the report";
     }
     // A mutant must fail its checks: an error (say, a compile error) would prove nothing.
     if (expect == Mutation::kMeasured) {
