@@ -122,12 +122,12 @@ void Viewer::record(toyrun::InputEvent e) {
 void Viewer::write_recording() {
   if (options_.record.empty()) return;
   if (Status s = write_file_atomic(options_.record, input_timeline_json(recorded_)); !s) {
-    std::cerr << "toyrun view: --record: " << s.error().message << "\n";
+    std::cerr << "toyrun view: --record: " << terminal_safe(s.error().message) << "\n";
     if (exit_code_ == 0) exit_code_ = static_cast<int>(exit_code_for(s.error().kind));
     return;
   }
   std::cerr << "toyrun view: recorded " << recorded_.events.size() << " input events to "
-            << options_.record << "\n";
+            << terminal_safe(options_.record) << "\n";
 }
 
 void Viewer::reload(const std::vector<std::string>& changed, bool fresh) {
