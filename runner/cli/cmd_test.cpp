@@ -21,6 +21,8 @@ struct TestFlags {
   std::string opt = "auto";
   bool update = false, list = false, quiet = false, chaos_check = false, no_isolate = false;
   double chaos_perturb = 1e-6;
+  bool add_baseline = false;  // --add-baseline (with --update)
+  int retries = 0;            // --retries
 };
 
 struct PartialRun {
@@ -91,6 +93,11 @@ void print_case(const CaseReport& c, bool quiet) {
 }
 
 int run(const TestFlags& f) {
+  if (f.add_baseline && !f.update) {
+    std::cerr << "toyrun: --add-baseline adds an accepted baseline while writing goldens: give "
+                 "it with --update\n";
+    return static_cast<int>(ExitCode::kUsage);
+  }
   CaseSelection selection;
   selection.filters = f.filters;
   selection.exact = f.cases;
@@ -128,6 +135,8 @@ int run(const TestFlags& f) {
   if (Status s = plan_cases_compile(f, cases); !s) return report_error(s.error(), false);
   SuiteOptions options;
   options.update = f.update;
+  options.add_baseline = f.add_baseline;
+  options.retries = f.retries;
   options.artifacts_dir = f.artifacts;
   options.require_renderer = f.require_renderer;
   options.version = TOYRUN_VERSION_STRING;
@@ -189,6 +198,13 @@ void register_test(CLI::App& app, int& exit_code) {
                   "Run the K-th of N stable parts (K/N, by a hash of the case name)");
   cmd->add_flag("--update", flags->update,
                 "Write the goldens of the selected cases from this run's renders");
+  cmd->add_flag("--add-baseline", flags->add_baseline,
+                "With --update: keep each primary golden and add (or replace) an accepted "
+                "baseline for this machine's renderer and CPU vendor where the render fails it");
+  cmd->add_option("--retries", flags->retries,
+                  "Render a failed, errored, timed-out or crashed case again up to N times; a "
+                  "pass on a retry is reported as flaky and does not fail the run")
+      ->check(integer_in(0, kMaxRetries));
   cmd->add_flag("--list", flags->list, "Print the selected case names and exit");
   cmd->add_option("--artifacts", flags->artifacts,
                   "Folder for the actual, golden and heatmap images of failed cases")

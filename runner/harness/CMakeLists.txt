@@ -6,6 +6,7 @@ add_library(toyrun_harness STATIC
   src/diagnostics_json.cpp
   src/bench.cpp
   src/bench_report.cpp
+  src/golden_baselines.cpp
   src/golden_chaos.cpp
   src/golden_check.cpp
   src/golden_manifest.cpp
@@ -29,6 +30,7 @@ if(TOYRUN_BUILD_TESTS)
   add_executable(harness_tests
     src/batch_test.cpp
     src/bench_report_test.cpp
+    src/golden_baselines_test.cpp
     src/golden_check_test.cpp
     src/golden_manifest_test.cpp
     src/golden_report_test.cpp

@@ -59,7 +59,7 @@ add_test(NAME golden/softpipe_800x450
 set_tests_properties(golden/softpipe_800x450 PROPERTIES LABELS "golden;gl" TIMEOUT 300
                      ENVIRONMENT "GALLIUM_DRIVER=softpipe")
 
-add_executable(golden_tests bad_input_test.cpp chaos_check_test.cpp isolation_test.cpp
+add_executable(golden_tests bad_input_test.cpp baselines_test.cpp chaos_check_test.cpp isolation_test.cpp
                             mutation_test.cpp)
 target_link_libraries(golden_tests PRIVATE test_support GTest::gtest_main)
 add_dependencies(golden_tests toyrun)

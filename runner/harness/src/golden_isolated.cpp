@@ -108,10 +108,12 @@ CaseReport error_report(const GoldenCase& c, const std::string& message) {
   SuiteReport suite;
   harness::LineReader in(in_fd);
   while (auto line = in.next_blocking()) {
-    const int index = std::atoi(line->c_str());
+    // "INDEX ATTEMPT"
+    int index = -1, attempt = 0;
+    if (std::sscanf(line->c_str(), "%d %d", &index, &attempt) < 1) break;
     if (index < 0 || static_cast<size_t>(index) >= cases.size()) break;
     g_case.store(index);
-    CaseReport r = runner.run(cases[static_cast<size_t>(index)], suite);
+    CaseReport r = runner.run(cases[static_cast<size_t>(index)], suite, attempt);
     g_case.store(-1);
     harness::write_all(out_fd, encode_case_answer(r, suite.devices) + "\n");
   }
@@ -155,6 +157,11 @@ std::string encode_case_answer(const CaseReport& r,
             {"frames_simulated", r.frames_simulated},
             {"devices", devs}};
   if (r.comparison) j["comparison"] = comparison_json(*r.comparison);
+  if (!r.baseline_file.empty()) j["baseline_file"] = r.baseline_file;
+  if (r.accepted) {
+    const Baseline& b = *r.accepted;
+    j["accepted"] = {b.file, b.renderer, b.cpu_vendor, b.accepted, b.backend};
+  }
   // A message may hold any byte a shader's name or the driver gave: never fail the answer.
   return j.dump(-1, ' ', false, json::error_handler_t::replace);
 }
@@ -171,7 +178,7 @@ std::optional<CaseReport> decode_case_answer(const std::string& line,
     r.backend = j.at("backend").get<std::string>();
     r.renderer = j.at("renderer").get<std::string>();
     const int result = j.at("result").get<int>();
-    if (result < 0 || result > static_cast<int>(CaseResult::kUpdated)) return std::nullopt;
+    if (result < 0 || result > static_cast<int>(CaseResult::kSkipped)) return std::nullopt;
     r.result = static_cast<CaseResult>(result);
     r.messages = j.at("messages").get<std::vector<std::string>>();
     for (const json& o : j.at("checks")) {
@@ -194,6 +201,13 @@ std::optional<CaseReport> decode_case_answer(const std::string& line,
     r.draw_ms = num_from(t.at(3));
     r.frames_simulated = j.at("frames_simulated").get<int>();
     if (j.contains("comparison")) r.comparison = comparison_from(j.at("comparison"));
+    if (j.contains("baseline_file")) r.baseline_file = j.at("baseline_file").get<std::string>();
+    if (j.contains("accepted")) {
+      const json& a = j.at("accepted");
+      r.accepted = Baseline{a.at(0).get<std::string>(), a.at(1).get<std::string>(),
+                            a.at(2).get<std::string>(), a.at(3).get<std::string>(),
+                            a.at(4).get<std::string>()};
+    }
     if (devices) {
       for (const auto& [name, d] : j.at("devices").items()) {
         DeviceInfo info;
@@ -228,37 +242,48 @@ SuiteReport run_golden_suite_isolated(const std::vector<GoldenCase>& cases,
   for (size_t i = 0; i < cases.size(); ++i) {
     const GoldenCase& c = cases[i];
     if (options.on_case_start) options.on_case_start(c);
-    const auto started = Clock::now();
-    CaseReport r;
-    if (!worker.alive() && !worker.start()) {
-      r = error_report(
-          c, std::string("crash: no worker process could be started: ") + std::strerror(errno));
-    } else {
-      worker.send(std::to_string(i));
-      const double limit_s = parent_limit_s(c, options);
-      std::string line;
-      const auto wait = worker.wait_line(line, limit_s > 0 ? limit_s * 1000.0 : -1.0);
-      std::optional<CaseReport> answer;
-      if (wait == harness::WorkerProcess::Wait::kLine) {
-        answer = decode_case_answer(line, &suite.devices);
+    auto attempt = [&](int n) {
+      const auto started = Clock::now();
+      CaseReport r;
+      if (c.error.empty() && !c.skip_reason.empty()) {  // as the runner would: no worker needed
+        r = error_report(c, "skipped: " + c.skip_reason);
+        r.result = CaseResult::kSkipped;
+        return r;
       }
-      if (answer) {
-        r = std::move(*answer);
-        if (json::parse(line, nullptr, false).value("worker_ends", false)) worker.stop(true);
-      } else if (wait == harness::WorkerProcess::Wait::kDeadline) {
-        worker.stop(true);
-        char why[160];
-        std::snprintf(why, sizeof why, "timeout: no answer within %.3g s; the worker was stopped",
-                      limit_s);
-        r = error_report(c, why);
+      // A retry gets a fresh worker: nothing the failed attempt left (caches, GL state) stays.
+      if (n > 0 && worker.alive()) worker.stop(true);
+      if (!worker.alive() && !worker.start()) {
+        r = error_report(
+            c, std::string("crash: no worker process could be started: ") + std::strerror(errno));
       } else {
-        const int status = worker.stop(true);
-        std::string why = harness::crash_message(status, worker.stderr_tail());
-        if (wait == harness::WorkerProcess::Wait::kLine) why += " (its answer was unreadable)";
-        r = error_report(c, why);
+        worker.send(std::to_string(i) + " " + std::to_string(n));
+        const double limit_s = parent_limit_s(c, options);
+        std::string line;
+        const auto wait = worker.wait_line(line, limit_s > 0 ? limit_s * 1000.0 : -1.0);
+        std::optional<CaseReport> answer;
+        if (wait == harness::WorkerProcess::Wait::kLine) {
+          answer = decode_case_answer(line, &suite.devices);
+        }
+        if (answer) {
+          r = std::move(*answer);
+          if (json::parse(line, nullptr, false).value("worker_ends", false)) worker.stop(true);
+        } else if (wait == harness::WorkerProcess::Wait::kDeadline) {
+          worker.stop(true);
+          char why[160];
+          std::snprintf(why, sizeof why, "timeout: no answer within %.3g s; the worker was stopped",
+                        limit_s);
+          r = error_report(c, why);
+        } else {
+          const int status = worker.stop(true);
+          std::string why = harness::crash_message(status, worker.stderr_tail());
+          if (wait == harness::WorkerProcess::Wait::kLine) why += " (its answer was unreadable)";
+          r = error_report(c, why);
+        }
       }
-    }
-    if (r.time_ms == 0) r.time_ms = ms_since(started);
+      if (r.time_ms == 0) r.time_ms = ms_since(started);
+      return r;
+    };
+    CaseReport r = run_with_retries(c, options, attempt);
     suite.cases.push_back(std::move(r));
     if (options.on_case) options.on_case(suite.cases.back());
   }

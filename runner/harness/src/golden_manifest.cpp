@@ -47,7 +47,10 @@ const std::set<std::string> kCaseFields = {"name",
                                            "precision",
                                            "checks",
                                            "comment"};
-const std::set<std::string> kTopFields = {"golden_dir", "defaults", "cases", "comment"};
+const std::set<std::string> kTopFields = {"golden_dir", "defaults", "cases",
+                                          "flaky",      "skip",     "comment"};
+const std::set<std::string> kFlakyFields = {"case", "reason", "retries", "comment"};
+const std::set<std::string> kSkipFields = {"case", "reason", "comment"};
 const std::set<std::string> kCheckFields = {"metric",    "max",     "min",
                                             "threshold", "channel", "comment"};
 
@@ -69,7 +72,10 @@ bool real_in(const json& v, double min, double max) {
 
 // A JSON integer within [min, max] (a huge one is unsigned or does not fit int).
 bool integer_in(const json& v, int64_t min, int64_t max) {
-  if (v.is_number_unsigned()) return v.get<uint64_t>() <= static_cast<uint64_t>(max) && min <= 0;
+  if (v.is_number_unsigned()) {  // nlohmann reads every non-negative integer as unsigned
+    const uint64_t u = v.get<uint64_t>();
+    return u <= static_cast<uint64_t>(max) && (min <= 0 || u >= static_cast<uint64_t>(min));
+  }
   return v.is_number_integer() && v.get<int64_t>() >= min && v.get<int64_t>() <= max;
 }
 
@@ -360,8 +366,9 @@ Result<json> parse_top_level(const std::string& text, const std::string& path) {
   if (!doc.is_object()) return file_error(path, "expected an object with \"cases\"");
   for (const auto& [key, v] : doc.items()) {
     if (!kTopFields.count(key)) {
-      return file_error(path, "unknown top-level field '" + key +
-                                  "' (expected golden_dir, defaults, cases or comment)");
+      return file_error(path,
+                        "unknown top-level field '" + key +
+                            "' (expected golden_dir, defaults, cases, flaky, skip or comment)");
     }
   }
   if (!doc.contains("cases") || !doc["cases"].is_array()) {
@@ -413,6 +420,74 @@ json merge_defaults(const json& defaults, const json& entry) {
   }
   for (const auto& [key, v] : entry.items()) merged[key] = v;
   return merged;
+}
+
+// A "flaky" or "skip" pattern names a case: its full name, a glob over full names, or the entry's
+// name (every case of the entry).
+bool pattern_matches(const std::string& pattern, const GoldenCase& c) {
+  return pattern == c.base || pattern == c.name || fnmatch(pattern.c_str(), c.name.c_str(), 0) == 0;
+}
+
+// The "flaky" and "skip" lists, applied to the expanded cases. Each item is an object
+// {case, reason[, retries]} whose pattern must match a case of this manifest.
+std::optional<Error> apply_case_lists(const json& doc, const std::string& path, Manifest& m) {
+  for (const char* list : {"skip", "flaky"}) {
+    if (!doc.contains(list)) continue;
+    const bool skip = std::string(list) == "skip";
+    const json& items = doc[list];
+    if (!items.is_array()) {
+      return file_error(path, "field '" + std::string(list) + "': expected an array of {case, " +
+                                  (skip ? "reason}" : "reason[, retries]}"));
+    }
+    for (size_t i = 0; i < items.size(); ++i) {
+      const json& item = items[i];
+      const std::string field = std::string(list) + "[" + std::to_string(i) + "]";
+      if (!item.is_object()) {
+        return file_error(path, "field '" + field + "': expected an object {case, reason" +
+                                    (skip ? "}" : "[, retries]}"));
+      }
+      for (const auto& [key, v] : item.items()) {
+        if (!(skip ? kSkipFields : kFlakyFields).count(key)) {
+          return file_error(
+              path, "field '" + field + "." + key + "': unknown field (expected " +
+                        (skip ? "case, reason or comment)" : "case, reason, retries or comment)"));
+        }
+      }
+      for (const char* key : {"case", "reason"}) {
+        if (!item.contains(key) || !item[key].is_string() || item[key].get<std::string>().empty()) {
+          return file_error(path,
+                            "field '" + field + "." + key + "': missing or not a non-empty string");
+        }
+      }
+      int retries = kDefaultFlakyRetries;
+      if (item.contains("retries")) {
+        if (!integer_in(item["retries"], 1, kMaxRetries)) {
+          return file_error(path, "field '" + field + ".retries': expected an integer " +
+                                      describe_range(int64_t{1}, int64_t{kMaxRetries}));
+        }
+        retries = item["retries"].get<int>();
+      }
+      const std::string pattern = item["case"].get<std::string>();
+      const std::string reason = item["reason"].get<std::string>();
+      bool any = false;
+      for (GoldenCase& c : m.cases) {
+        if (!pattern_matches(pattern, c)) continue;
+        any = true;
+        if (skip) {
+          c.skip_reason = reason;
+        } else {
+          c.flaky_reason = reason;
+          c.flaky_retries = retries;
+        }
+      }
+      if (!any) {
+        return file_error(path, "field '" + field + ".case': '" + pattern +
+                                    "' matches no case of this manifest (an entry name, a case "
+                                    "name or a glob over case names)");
+      }
+    }
+  }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -480,6 +555,7 @@ Result<Manifest> parse_manifest(const std::string& text, const std::string& path
     }
     for (GoldenCase& c : expanded) m.cases.push_back(std::move(c));
   }
+  if (auto err = apply_case_lists(doc, path, m)) return *err;
   return m;
 }
 

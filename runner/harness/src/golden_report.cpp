@@ -29,8 +29,14 @@ json four(const std::array<double, 4>& v) {
 std::string worst_text(const CaseReport& c) {
   if (c.result == CaseResult::kError) return c.messages.empty() ? "error" : "error (see above)";
   if (c.result == CaseResult::kUpdated) return "golden written";
-  if (const CheckOutcome* w = c.worst()) return w->message();
-  return c.messages.empty() ? "-" : c.messages.front();
+  if (c.result == CaseResult::kSkipped) return c.messages.empty() ? "skipped" : c.messages.front();
+  std::string text = c.messages.empty() ? "-" : c.messages.front();
+  if (const CheckOutcome* w = c.worst()) text = w->message();
+  if (c.result == CaseResult::kFlaky) {
+    text += " (passed on attempt " + std::to_string(c.attempts) + ")";
+  }
+  if (c.accepted) text += " (accepted baseline " + c.accepted->file + ")";
+  return text;
 }
 
 }  // namespace
@@ -57,6 +63,12 @@ std::string summary_table(const SuiteReport& report) {
                 report.count(CaseResult::kFail), report.count(CaseResult::kError),
                 report.count(CaseResult::kUpdated), report.wall_ms / 1000.0);
   out += buf;
+  // Flaky and skipped cases do not fail the run, so they get a line of their own.
+  const int flaky = report.count(CaseResult::kFlaky), skipped = report.count(CaseResult::kSkipped);
+  if (flaky + skipped > 0) {
+    std::snprintf(buf, sizeof buf, "%d flaky (passed on a retry), %d skipped\n", flaky, skipped);
+    out += buf;
+  }
   for (const std::string& e : report.manifest_errors) out += "manifest error: " + e + "\n";
   return out;
 }
@@ -90,6 +102,18 @@ std::string report_json(const SuiteReport& report) {
               {"simulate_ms", c.simulate_ms},
               {"frames_simulated", c.frames_simulated}};
     if (!c.warnings.empty()) j["warnings"] = c.warnings;
+    j["attempts"] = c.attempts;
+    if (!c.retry_notes.empty()) j["retry_notes"] = c.retry_notes;
+    if (!c.known_flaky.empty()) j["known_flaky"] = c.known_flaky;
+    if (!c.baseline_file.empty()) {
+      json b = {{"file", c.baseline_file}, {"kind", c.accepted ? "accepted" : "primary"}};
+      if (c.accepted) {
+        b["renderer"] = c.accepted->renderer;
+        b["cpu_vendor"] = c.accepted->cpu_vendor;
+        b["accepted"] = c.accepted->accepted;
+      }
+      j["baseline"] = b;
+    }
     if (c.comparison) {
       const Comparison& m = *c.comparison;
       j["metrics"] = {{"max_abs", number(m.max_abs)},
@@ -118,6 +142,8 @@ std::string report_json(const SuiteReport& report) {
                 {"failed", report.count(CaseResult::kFail)},
                 {"errors", report.count(CaseResult::kError)},
                 {"updated", report.count(CaseResult::kUpdated)},
+                {"flaky", report.count(CaseResult::kFlaky)},
+                {"skipped", report.count(CaseResult::kSkipped)},
                 {"wall_ms", report.wall_ms}}},
               {"manifest_errors", report.manifest_errors},
               {"devices", devices},
@@ -131,17 +157,21 @@ std::string junit_xml(const SuiteReport& report) {
   const int failures = report.count(CaseResult::kFail);
   const int errors =
       report.count(CaseResult::kError) + static_cast<int>(report.manifest_errors.size());
+  const int skipped = report.count(CaseResult::kSkipped);
+  // skipped="N" only when a case was skipped: the attributes of a run without are as before.
+  const std::string skipped_attr =
+      skipped > 0 ? " skipped=\"" + std::to_string(skipped) + "\"" : std::string();
   std::snprintf(buf, sizeof buf,
-                "<testsuites name=\"toyrun golden\" tests=\"%zu\" failures=\"%d\" errors=\"%d\" "
+                "<testsuites name=\"toyrun golden\" tests=\"%zu\" failures=\"%d\" errors=\"%d\"%s "
                 "time=\"%.3f\">\n",
                 report.cases.size() + report.manifest_errors.size(), failures, errors,
-                report.wall_ms / 1000.0);
+                skipped_attr.c_str(), report.wall_ms / 1000.0);
   out += buf;
   std::snprintf(buf, sizeof buf,
-                "  <testsuite name=\"golden\" tests=\"%zu\" failures=\"%d\" errors=\"%d\" "
+                "  <testsuite name=\"golden\" tests=\"%zu\" failures=\"%d\" errors=\"%d\"%s "
                 "time=\"%.3f\">\n",
                 report.cases.size() + report.manifest_errors.size(), failures, errors,
-                report.wall_ms / 1000.0);
+                skipped_attr.c_str(), report.wall_ms / 1000.0);
   out += buf;
   for (const CaseReport& c : report.cases) {
     // classname: the entry (the part before the first '/'), so CI tools group the expansions.
@@ -152,13 +182,31 @@ std::string junit_xml(const SuiteReport& report) {
     std::string body;
     for (const std::string& m : c.messages) body += m + "\n";
     for (const std::string& w : c.warnings) body += "warning: " + w + "\n";
-    if (c.result == CaseResult::kFail || c.result == CaseResult::kError) {
+    // A flaky pass is a passed test with properties saying so (and its notes in system-out);
+    // the matched baseline is a property of every compared case that is not the primary.
+    std::string props;
+    auto prop = [&props](const std::string& name, const std::string& value) {
+      props += "        <property name=\"" + xml_escape(name) + "\" value=\"" + xml_escape(value) +
+               "\"/>\n";
+    };
+    if (c.result == CaseResult::kFlaky) prop("flaky", "true");
+    if (c.attempts > 1) prop("attempts", std::to_string(c.attempts));
+    if (!c.known_flaky.empty()) prop("known_flaky", c.known_flaky);
+    if (c.accepted) prop("baseline", c.baseline_file);
+    if (!props.empty()) props = "      <properties>\n" + props + "      </properties>\n";
+    if (c.result == CaseResult::kSkipped) {
+      const std::string first = c.messages.empty() ? "skipped" : c.messages.front();
+      out += ">\n" + props + "      <skipped message=\"" + xml_escape(first) +
+             "\"/>\n    </testcase>\n";
+    } else if (c.result == CaseResult::kFail || c.result == CaseResult::kError) {
       const char* tag = c.result == CaseResult::kFail ? "failure" : "error";
       const std::string first = c.messages.empty() ? to_string(c.result) : c.messages.front();
-      out += ">\n      <" + std::string(tag) + " message=\"" + xml_escape(first) + "\">" +
-             xml_escape(body) + "</" + tag + ">\n    </testcase>\n";
-    } else if (!body.empty()) {
-      out += ">\n      <system-out>" + xml_escape(body) + "</system-out>\n    </testcase>\n";
+      out += ">\n" + props + "      <" + std::string(tag) + " message=\"" + xml_escape(first) +
+             "\">" + xml_escape(body) + "</" + tag + ">\n    </testcase>\n";
+    } else if (!body.empty() || !props.empty()) {
+      out += ">\n" + props +
+             (body.empty() ? "" : "      <system-out>" + xml_escape(body) + "</system-out>\n") +
+             "    </testcase>\n";
     } else {
       out += "/>\n";
     }

@@ -2,9 +2,12 @@
 // is loaded (the renderer reuses compiled programs and textures), drawn, checked and, on failure,
 // leaves its actual image, the golden and a heatmap under the artifacts folder.
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -39,13 +42,19 @@ class SuiteRunner {
   SuiteRunner(SessionPool& sessions, const SuiteOptions& options)
       : sessions_(sessions), options_(options) {}
 
-  CaseReport run(const GoldenCase& c, SuiteReport& suite) {
+  CaseReport run(const GoldenCase& c, SuiteReport& suite, int attempt) {
     const auto t0 = Clock::now();
     CaseReport r;
     r.name = c.name;
     r.manifest = c.manifest;
     r.golden = c.error.empty() ? c.golden_path() : "";
     r.backend = to_string(c.spec.context.backend);
+    if (c.error.empty() && !c.skip_reason.empty()) {
+      r.result = CaseResult::kSkipped;
+      r.messages.push_back("skipped: " + c.skip_reason);
+      return r;
+    }
+    attempt_ = attempt;
     run_case(c, r, suite);
     r.time_ms = ms_since(t0);
     return r;
@@ -167,7 +176,8 @@ class SuiteRunner {
     }
     r.compile_ms = report->compile_ms;
     const std::string key = render_key(c, report->usage);
-    if (auto it = images_.find(key); it != images_.end()) {
+    // A retry renders again: the render it would reuse may be the one that failed.
+    if (auto it = images_.find(key); it != images_.end() && attempt_ == 0) {
       r.reused = true;
       return it->second;
     }
@@ -235,6 +245,12 @@ class SuiteRunner {
                     ".5) (set allow_non_finite to accept them)");
       }
     }
+    if (const FailHook hook = parse_fail_hook(std::getenv("TOYRUN_TEST_FAIL_ATTEMPTS"));
+        attempt_ < hook.attempts && !options_.update) {
+      if (hook.crash) std::raise(SIGKILL);
+      return fail(r, "failed by the test hook TOYRUN_TEST_FAIL_ATTEMPTS on attempt " +
+                         std::to_string(attempt_ + 1));
+    }
     const std::string golden = c.golden_path();
     if (options_.update && !written_.count(golden)) {
       if (r.result == CaseResult::kFail) {
@@ -244,15 +260,23 @@ class SuiteRunner {
       }
       written_.insert(golden);
       r.result = CaseResult::kUpdated;
+      const DeviceInfo& device = suite.devices[to_string(c.spec.context.backend)];
+      if (options_.add_baseline && fs::exists(golden, ec)) {
+        return add_baseline(c, r, *actual, device);
+      }
       // An identical golden is left alone: EXR files carry a date, and a rewrite would only
       // churn the repository.
       if (same_pixels(golden, *actual)) {
         r.messages.push_back("unchanged " + golden);
         return;
       }
-      const DeviceInfo& device = suite.devices[to_string(c.spec.context.backend)];
       if (Status s = write_golden(c, *actual, device); !s) return error(r, s.error().format());
       r.messages.push_back("wrote " + golden);
+      if (options_.add_baseline) {
+        r.messages.push_back("(no golden yet: the first baseline is the primary golden)");
+      } else {
+        remove_accepted_baselines(c, r);
+      }
       return;
     }
     if (!fs::exists(golden, ec)) {
@@ -260,47 +284,276 @@ class SuiteRunner {
       return fail(r, "missing golden " + golden + "; create it with: toyrun test " +
                          quote(c.manifest) + " --update --case " + quote(c.name));
     }
-    auto expected =
-        read_image(golden, c.spec.target.float_target ? ReadAs::kRGBA32F : ReadAs::kRGBA8);
-    if (!expected) {
+    Verdict primary = compare(c, golden, *actual);
+    if (!primary.usable) {
       write_artifact(c, r, "actual" + ext, *actual);
-      return fail(r, "unreadable golden: " + expected.error().message);
+      for (const std::string& m : primary.failures) fail(r, m);
+      return;
     }
-    if (expected->width != actual->width || expected->height != actual->height) {
-      write_artifact(c, r, "actual" + ext, *actual);
-      return fail(r, "golden " + golden + " is " + std::to_string(expected->width) + "x" +
-                         std::to_string(expected->height) + ", the render " + c.size_tag() +
-                         "; rewrite it with --update --case " + quote(c.name));
-    }
-    Comparison all;
-    auto outcomes = evaluate_checks(*actual, *expected, c.checks, &all);
-    if (!outcomes) return error(r, outcomes.error().message);
-    r.comparison = all;
-    r.checks = *outcomes;
-    for (const CheckOutcome& o : r.checks) {
-      if (!o.ok) fail(r, o.message());
+    if (primary.error) return error(r, primary.failures.front());
+    r.comparison = primary.all;
+    r.checks = primary.outcomes;
+    if (primary.failures.empty()) {
+      r.baseline_file = golden;
+    } else {
+      // The primary failed: an accepted baseline of another machine may hold.
+      std::vector<std::string> notes;
+      if (match_accepted(c, r, *actual, primary, notes)) {
+        if (options_.chaos_perturb != 0) probe_chaos(c, r, *actual);
+        return;
+      }
+      for (const std::string& m : primary.failures) fail(r, m);
+      for (const std::string& m : notes) fail(r, m);
     }
     if (options_.chaos_perturb != 0) probe_chaos(c, r, *actual);
     if (r.result == CaseResult::kFail) {
       write_artifact(c, r, "actual" + ext, *actual);
-      write_artifact(c, r, "golden" + ext, *expected);
-      const double scale = std::max(all.max_abs, 1.0 / 255.0);
-      write_artifact(c, r, "diff.png",
-                     difference_heatmap(*actual, *expected, std::isfinite(scale) ? scale : 1.0));
+      write_artifact(c, r, "golden" + ext, *primary.expected);
+      const double scale = std::max(primary.all.max_abs, 1.0 / 255.0);
+      write_artifact(
+          c, r, "diff.png",
+          difference_heatmap(*actual, *primary.expected, std::isfinite(scale) ? scale : 1.0));
     }
+  }
+
+  // A render against one golden file.
+  struct Verdict {
+    bool usable = true;                 // the file was read and has the render's size
+    bool error = false;                 // the checks could not be evaluated
+    std::vector<std::string> failures;  // failed checks, or why the file is unusable
+    std::vector<CheckOutcome> outcomes;
+    Comparison all;
+    std::optional<Image> expected;
+  };
+
+  static Verdict compare(const GoldenCase& c, const std::string& path, const Image& actual) {
+    Verdict v;
+    auto expected =
+        read_image(path, c.spec.target.float_target ? ReadAs::kRGBA32F : ReadAs::kRGBA8);
+    if (!expected) {
+      v.usable = false;
+      v.failures.push_back("unreadable golden: " + expected.error().message);
+      return v;
+    }
+    if (expected->width != actual.width || expected->height != actual.height) {
+      v.usable = false;
+      v.failures.push_back("golden " + path + " is " + std::to_string(expected->width) + "x" +
+                           std::to_string(expected->height) + ", the render " + c.size_tag() +
+                           "; rewrite it with --update --case " + quote(c.name));
+      return v;
+    }
+    auto outcomes = evaluate_checks(actual, *expected, c.checks, &v.all);
+    if (!outcomes) {
+      v.error = true;
+      v.failures.push_back(outcomes.error().message);
+      return v;
+    }
+    v.outcomes = *outcomes;
+    for (const CheckOutcome& o : v.outcomes) {
+      if (!o.ok) v.failures.push_back(o.message());
+    }
+    v.expected = std::move(expected).value();
+    return v;
+  }
+
+  // Tries the accepted baselines of the case's golden in their index's order; the first that
+  // passes becomes the report's comparison. Otherwise `notes` says why each failed.
+  bool match_accepted(const GoldenCase& c, CaseReport& r, const Image& actual,
+                      const Verdict& primary, std::vector<std::string>& notes) {
+    const std::string golden = c.golden_path();
+    auto index = load_baseline_index(golden);
+    if (!index) {
+      r.result = CaseResult::kError;
+      notes.push_back(index.error().message);
+      return false;
+    }
+    const fs::path dir = fs::path(golden).parent_path();
+    for (const Baseline& b : index->baselines) {
+      const std::string path = (dir / b.file).string();
+      Verdict v = compare(c, path, actual);
+      if (v.usable && !v.error && v.failures.empty()) {
+        r.comparison = v.all;
+        r.checks = v.outcomes;
+        r.baseline_file = path;
+        r.accepted = b;
+        r.messages.push_back("passed against the accepted baseline " + b.describe() +
+                             "; the primary golden failed: " + primary.failures.front());
+        return true;
+      }
+      notes.push_back("accepted baseline " + b.describe() + ": " +
+                      (v.failures.empty() ? "failed" : v.failures.front()));
+    }
+    return false;
+  }
+
+  // --update --add-baseline with a primary golden: the render becomes this machine's accepted
+  // baseline unless it already passes against the primary or an accepted baseline.
+  void add_baseline(const GoldenCase& c, CaseReport& r, const Image& actual,
+                    const DeviceInfo& device) {
+    const std::string golden = c.golden_path();
+    auto index = load_baseline_index(golden);
+    if (!index) return error(r, index.error().message);
+    const Verdict primary = compare(c, golden, actual);
+    if (primary.usable && !primary.error && primary.failures.empty()) {
+      r.result = CaseResult::kPass;
+      r.baseline_file = golden;
+      r.messages.push_back("no baseline added: the render passes against the primary golden " +
+                           golden);
+      return;
+    }
+    const fs::path dir = fs::path(golden).parent_path();
+    for (const Baseline& b : index->baselines) {
+      const Verdict v = compare(c, (dir / b.file).string(), actual);
+      if (v.usable && !v.error && v.failures.empty()) {
+        r.result = CaseResult::kPass;
+        r.baseline_file = (dir / b.file).string();
+        r.accepted = b;
+        r.messages.push_back("no baseline added: the render passes against the accepted baseline " +
+                             b.describe());
+        return;
+      }
+    }
+    Baseline b;
+    b.renderer = device.renderer.empty() ? r.renderer : device.renderer;
+    b.cpu_vendor = cpu_vendor();
+    b.accepted = utc_date_today();
+    b.backend = to_string(c.spec.context.backend);
+    const int same = find_machine_baseline(*index, b.renderer, b.cpu_vendor);
+    if (same >= 0) {
+      b.file = index->baselines[static_cast<size_t>(same)].file;  // this machine's, replaced
+    } else {
+      const std::string tag = baseline_tag(b.renderer, b.cpu_vendor);
+      b.file = baseline_file_name(golden, tag);
+      for (int n = 2; std::any_of(index->baselines.begin(), index->baselines.end(),
+                                  [&](const Baseline& o) { return o.file == b.file; });
+           ++n) {
+        b.file = baseline_file_name(golden, tag + "-" + std::to_string(n));
+      }
+    }
+    const std::string path = (dir / b.file).string();
+    if (!path_is_inside(path, c.golden_dir)) {
+      return error(r, "--add-baseline: " + path + " is outside " + c.golden_dir +
+                          " (the manifest's golden folder)");
+    }
+    if (same >= 0) {
+      index->baselines[static_cast<size_t>(same)] = b;
+    } else {
+      index->baselines.push_back(b);
+    }
+    if (Status s = write_image(path, actual); !s) return error(r, s.error().format());
+    if (Status s = write_file_atomic(baseline_index_path(golden), baseline_index_json(*index));
+        !s) {
+      return error(r, s.error().format());
+    }
+    r.baseline_file = path;
+    r.accepted = b;
+    r.messages.push_back(std::string(same >= 0 ? "replaced" : "added") + " the accepted baseline " +
+                         b.describe() + " beside " + golden + " (the primary golden is unchanged)");
+  }
+
+  // Plain --update replaced the primary's pixels: the accepted baselines showed the old image.
+  void remove_accepted_baselines(const GoldenCase& c, CaseReport& r) {
+    const std::string golden = c.golden_path();
+    const std::string index_path = baseline_index_path(golden);
+    std::error_code ec;
+    if (!fs::exists(fs::symlink_status(index_path, ec))) return;
+    auto index = load_baseline_index(golden);
+    if (!index) {
+      r.messages.push_back("accepted baselines not removed: " + index.error().message);
+      return;
+    }
+    const fs::path dir = fs::path(golden).parent_path();
+    int removed = 0;
+    for (const Baseline& b : index->baselines) {
+      const std::string path = (dir / b.file).string();
+      if (path_is_inside(path, c.golden_dir) && fs::remove(path, ec)) ++removed;
+    }
+    if (path_is_inside(index_path, c.golden_dir)) fs::remove(index_path, ec);
+    r.messages.push_back("removed " + std::to_string(removed) + " accepted baseline" +
+                         (removed == 1 ? "" : "s") + " and " + index_path +
+                         " (they showed the old image; add them again with --add-baseline)");
   }
 
   SessionPool& sessions_;
   const SuiteOptions& options_;
   std::map<std::string, Image> images_;
   std::set<std::string> written_;  // goldens written by this run (--update)
+  int attempt_ = 0;                // of the case running: 0, or the retry's number
 };
 
 GoldenCaseRunner::GoldenCaseRunner(SessionPool& sessions, const SuiteOptions& options)
     : impl_(std::make_unique<SuiteRunner>(sessions, options)) {}
 GoldenCaseRunner::~GoldenCaseRunner() = default;
-CaseReport GoldenCaseRunner::run(const GoldenCase& c, SuiteReport& suite) {
-  return impl_->run(c, suite);
+CaseReport GoldenCaseRunner::run(const GoldenCase& c, SuiteReport& suite, int attempt) {
+  return impl_->run(c, suite, attempt);
+}
+
+FailHook parse_fail_hook(const char* value) {
+  FailHook hook;
+  if (!value || !*value) return hook;
+  const std::string text = value;
+  const size_t colon = text.find(':');
+  const std::string count = text.substr(0, colon);
+  if (count.empty() || count.size() > 2 ||
+      !std::all_of(count.begin(), count.end(), [](unsigned char ch) { return std::isdigit(ch); })) {
+    return hook;
+  }
+  if (colon != std::string::npos) {
+    const std::string mode = text.substr(colon + 1);
+    if (mode != "crash" && mode != "fail") return hook;
+    hook.crash = mode == "crash";
+  }
+  hook.attempts = std::stoi(count);
+  return hook;
+}
+
+int allowed_retries(const GoldenCase& c, const SuiteOptions& options) {
+  if (options.update || !c.error.empty() || !c.skip_reason.empty()) return 0;
+  int n = std::clamp(options.retries, 0, kMaxRetries);
+  if (!c.flaky_reason.empty()) n = std::max(n, c.flaky_retries);
+  return n;
+}
+
+CaseReport run_with_retries(const GoldenCase& c, const SuiteOptions& options,
+                            const std::function<CaseReport(int attempt)>& attempt) {
+  const int retries = allowed_retries(c, options);
+  CaseReport r = attempt(0);
+  std::vector<std::string> notes;
+  double total_ms = r.time_ms;
+  int done = 1;
+  while ((r.result == CaseResult::kFail || r.result == CaseResult::kError) && done <= retries) {
+    notes.push_back("attempt " + std::to_string(done) + ": " + to_string(r.result) + ": " +
+                    (r.messages.empty() ? std::string("-") : r.messages.front()));
+    r = attempt(done);
+    total_ms += r.time_ms;
+    ++done;
+  }
+  r.attempts = done;
+  r.retry_notes = notes;
+  r.time_ms = total_ms;
+  if (!c.flaky_reason.empty()) r.known_flaky = c.flaky_reason;
+  std::vector<std::string> lead;
+  if (done > 1 && r.result == CaseResult::kPass) {
+    r.result = CaseResult::kFlaky;
+    std::string line =
+        "flaky: passed on attempt " + std::to_string(done) + " of " + std::to_string(done);
+    for (const std::string& n : notes) line += "; " + n;
+    lead.push_back(line);
+  } else if (done > 1) {
+    lead.push_back(
+        "failed " + std::to_string(done) + " attempts; earlier: " + notes.front() +
+        (notes.size() > 1 ? " (and " + std::to_string(notes.size() - 1) + " more)" : ""));
+  }
+  if (!c.flaky_reason.empty() && r.result != CaseResult::kSkipped) {
+    lead.push_back("known flaky (manifest): " + c.flaky_reason);
+  }
+  // The failure's own messages stay first (reports quote the first one as the failure).
+  if (r.result == CaseResult::kFlaky) {
+    r.messages.insert(r.messages.begin(), lead.begin(), lead.end());
+  } else {
+    r.messages.insert(r.messages.end(), lead.begin(), lead.end());
+  }
+  return r;
 }
 
 const char* to_string(CaseResult result) {
@@ -313,6 +566,10 @@ const char* to_string(CaseResult result) {
       return "error";
     case CaseResult::kUpdated:
       return "updated";
+    case CaseResult::kFlaky:
+      return "flaky";
+    case CaseResult::kSkipped:
+      return "skipped";
   }
   return "?";
 }
@@ -335,7 +592,7 @@ int SuiteReport::count(CaseResult result) const {
 
 int SuiteReport::exit_code() const {
   if (!manifest_errors.empty()) return static_cast<int>(ExitCode::kInput);
-  if (count(CaseResult::kFail) + count(CaseResult::kError) > 0) {
+  if (count(CaseResult::kFail) + count(CaseResult::kError) > 0) {  // not kFlaky, kSkipped
     return static_cast<int>(ExitCode::kTestFailed);
   }
   return 0;
@@ -349,7 +606,8 @@ SuiteReport run_golden_suite(SessionPool& sessions, const std::vector<GoldenCase
   GoldenCaseRunner runner(sessions, options);
   for (const GoldenCase& c : cases) {
     if (options.on_case_start) options.on_case_start(c);
-    suite.cases.push_back(runner.run(c, suite));
+    suite.cases.push_back(
+        run_with_retries(c, options, [&](int attempt) { return runner.run(c, suite, attempt); }));
     if (options.on_case) options.on_case(suite.cases.back());
   }
   suite.wall_ms = ms_since(t0);

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "toyrun/harness/golden_baselines.hpp"
 #include "toyrun/harness/golden_check.hpp"
 #include "toyrun/harness/golden_manifest.hpp"
 #include "toyrun/metrics.hpp"
@@ -18,7 +19,10 @@
 
 namespace toyrun {
 
-enum class CaseResult { kPass, kFail, kError, kUpdated };
+// kFlaky: failed, then passed on a retry (--retries, or a case the manifest lists as flaky); it
+// does not fail the run but is counted and reported apart. kSkipped: listed in the manifest's
+// "skip" (not rendered).
+enum class CaseResult { kPass, kFail, kError, kUpdated, kFlaky, kSkipped };
 const char* to_string(CaseResult result);
 
 struct CaseReport {
@@ -33,6 +37,13 @@ struct CaseReport {
   // Not failures: e.g. the chaos probe's "chaotic at its tolerance" (SuiteOptions::chaos_perturb).
   std::vector<std::string> warnings;
   bool reused = false;  // the image of an earlier case was reused (the shader is not animated)
+  // The golden file the render passed against: the primary golden or an accepted baseline
+  // beside it (accepted then holds its entry); empty when none passed or none was compared.
+  std::string baseline_file;
+  std::optional<Baseline> accepted;
+  int attempts = 1;                      // renders of the case (retries + 1)
+  std::vector<std::string> retry_notes;  // per failed attempt before the last: why it failed
+  std::string known_flaky;               // the manifest's reason when it lists the case as flaky
   double time_ms = 0;
   // Where a render's time went: GL compile + link (0 when the program was cached by an earlier
   // case), the frames run before a feedback scene's frame, and the frame's draw (llvmpipe
@@ -46,6 +57,15 @@ struct CaseReport {
 
 struct SuiteOptions {
   bool update = false;
+  // With update: keep the primary golden and add (or replace) an accepted baseline for this
+  // machine's renderer and CPU vendor, unless the render already passes against one of them.
+  // Without it, update replaces the primary and, when its pixels change, removes the accepted
+  // baselines beside it (they showed the old image).
+  bool add_baseline = false;
+  // A failed or errored case is rendered again up to this many times (never with update); one
+  // that then passes is kFlaky. A case listed as flaky in its manifest gets at least its
+  // entry's retries.
+  int retries = 0;
   std::string artifacts_dir = "artifacts/golden";  // per failed case: DIR/<case name>/
   // When set, a context whose GL_RENDERER does not contain this fails its cases (guards
   // calibration runs, e.g. "softpipe" under GALLIUM_DRIVER=softpipe).
@@ -66,7 +86,8 @@ struct SuiteReport {
   double wall_ms = 0;
 
   int count(CaseResult result) const;
-  // 3 when a manifest file was unusable, else 1 when a case failed or errored, else 0.
+  // 3 when a manifest file was unusable, else 1 when a case failed or errored, else 0 (flaky and
+  // skipped cases do not fail the run).
   int exit_code() const;
 };
 
@@ -81,11 +102,33 @@ class GoldenCaseRunner {
  public:
   GoldenCaseRunner(SessionPool& sessions, const SuiteOptions& options);
   ~GoldenCaseRunner();
-  CaseReport run(const GoldenCase& c, SuiteReport& suite);
+  // attempt > 0 (a retry) renders again instead of reusing an earlier render of the same key.
+  CaseReport run(const GoldenCase& c, SuiteReport& suite, int attempt = 0);
 
  private:
   std::unique_ptr<SuiteRunner> impl_;
 };
+
+// The retry policy: how many times a failed attempt of `c` may be rendered again (0 with
+// update, for a manifest error or a skipped case; else options.retries, at least the flaky
+// entry's retries for a case listed as flaky).
+int allowed_retries(const GoldenCase& c, const SuiteOptions& options);
+// Runs attempt(0), and while the result is a failure or an error and retries are left,
+// attempt(1), attempt(2)...: the last attempt's report, with attempts, retry_notes (one line per
+// earlier attempt) and time_ms summed; a pass after a failure becomes kFlaky with a message
+// "flaky: passed on attempt K of K; attempt 1: ..." (and "known flaky: REASON" for a listed
+// case); a failure after retries gets "failed N attempts". Used by both suite runners.
+CaseReport run_with_retries(const GoldenCase& c, const SuiteOptions& options,
+                            const std::function<CaseReport(int attempt)>& attempt);
+
+// The test hook TOYRUN_TEST_FAIL_ATTEMPTS=N[:crash] (docs/golden.md): the first N attempts of
+// every case fail after their render ("fail", the default) or kill their process with SIGKILL
+// ("crash"); for the tests of --retries only. {0, false} when unset or unreadable.
+struct FailHook {
+  int attempts = 0;
+  bool crash = false;
+};
+FailHook parse_fail_hook(const char* value);
 
 // run_golden_suite in a worker process (golden_isolated.cpp; the machinery of worker.hpp): the
 // calling process never creates a GL context (call it before any exists) and keeps the report.

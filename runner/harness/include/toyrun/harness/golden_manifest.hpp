@@ -23,6 +23,10 @@ namespace toyrun {
 // Manifests in a folder are the files whose names end in this.
 inline constexpr const char* kManifestSuffix = ".golden.json";
 
+// The retries a case listed in "flaky" gets when its entry names none; at most kMaxRetries.
+inline constexpr int kDefaultFlakyRetries = 2;
+inline constexpr int kMaxRetries = 10;
+
 // A manifest expands to at most this many cases (its lists multiply: 100 sizes x 100 times is
 // already 10000); past it, the entry that crosses the cap is an error naming its count.
 inline constexpr size_t kMaxManifestCases = 10000;
@@ -39,6 +43,11 @@ struct GoldenCase {
   std::vector<std::string> channel_flags;  // "N:SPEC" as written, for records
   bool allow_non_finite = false;
   std::vector<Check> checks;
+  // From the manifest's "skip" list: the case is reported as skipped with this reason.
+  std::string skip_reason;
+  // From its "flaky" list: the reason, and the retries the case gets at least.
+  std::string flaky_reason;
+  int flaky_retries = 0;
   // Set when the entry could not be read: the case is reported as errored with this message
   // (which names the file, the entry and the field) and not rendered.
   std::string error;
