@@ -194,7 +194,7 @@ TEST(GoldenRetries, APassOnARetryIsFlakyAndDoesNotFailTheRun) {
     const std::string junit = read_file(tmp.file("j.xml"));
     EXPECT_NE(junit.find("tests=\"1\" failures=\"0\" errors=\"0\""), std::string::npos) << junit;
     EXPECT_NE(junit.find("<property name=\"flaky\" value=\"true\"/>"), std::string::npos) << junit;
-    EXPECT_NE(junit.find("<system-out>flaky: passed on attempt 2 of 2"), std::string::npos)
+    EXPECT_NE(junit.find("<system-out>flaky: passed on attempt 2 of at most 3"), std::string::npos)
         << junit;
   }
   // Fewer retries than failing attempts: the case fails after all of them.

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
 #include <regex>
 
 #include "toyrun/harness/golden.hpp"
@@ -194,9 +195,10 @@ TEST(RetryPolicy, APassOnARetryIsFlakyWithItsHistory) {
   ASSERT_EQ(r.retry_notes.size(), 2u);
   EXPECT_EQ(r.retry_notes[1], "attempt 2: fail: rmse 0.5 > max 0.01 (try 2)");
   ASSERT_FALSE(r.messages.empty());
-  EXPECT_EQ(r.messages[0],
-            "flaky: passed on attempt 3 of 3; attempt 1: fail: rmse 0.5 > max 0.01 (try 1); "
-            "attempt 2: fail: rmse 0.5 > max 0.01 (try 2)");
+  EXPECT_EQ(
+      r.messages[0],
+      "flaky: passed on attempt 3 of at most 4; attempt 1: fail: rmse 0.5 > max 0.01 (try 1); "
+      "attempt 2: fail: rmse 0.5 > max 0.01 (try 2)");
   SuiteReport suite;
   suite.cases = {r};
   EXPECT_EQ(suite.exit_code(), 0);  // a flaky pass does not fail the run...
@@ -282,6 +284,81 @@ TEST(RetryPolicy, FailHookParsing) {
   EXPECT_EQ(parse_fail_hook("x").attempts, 0);
   EXPECT_EQ(parse_fail_hook("1:boom").attempts, 0);
   EXPECT_EQ(parse_fail_hook("-1").attempts, 0);
+}
+
+// The worker's answer keeps the matched baseline and the new results.
+TEST(BaselineReports, WorkerAnswerKeepsTheMatchedBaseline) {
+  CaseReport r;
+  r.name = "k/16x16/t0/egl";
+  r.result = CaseResult::kSkipped;
+  r.baseline_file = "golden/k/16x16/t0.nv.intel.png";
+  r.accepted = Baseline{"t0.nv.intel.png", "NVIDIA H100", "GenuineIntel", "2026-12-18", "egl"};
+  auto back = decode_case_answer(encode_case_answer(r, {}), nullptr);
+  ASSERT_TRUE(back.has_value());
+  EXPECT_EQ(back->result, CaseResult::kSkipped);
+  EXPECT_EQ(back->baseline_file, r.baseline_file);
+  ASSERT_TRUE(back->accepted.has_value());
+  EXPECT_EQ(back->accepted->renderer, "NVIDIA H100");
+  EXPECT_EQ(back->accepted->accepted, "2026-12-18");
+  r.accepted.reset();
+  r.result = CaseResult::kFlaky;
+  back = decode_case_answer(encode_case_answer(r, {}), nullptr);
+  ASSERT_TRUE(back.has_value());
+  EXPECT_EQ(back->result, CaseResult::kFlaky);
+  EXPECT_FALSE(back->accepted.has_value());
+}
+
+TEST(BaselineReports, FlakySkippedAndAcceptedInJsonJunitAndTable) {
+  SuiteReport suite;
+  CaseReport flaky;
+  flaky.name = "a/8x8/t0/egl";
+  flaky.result = CaseResult::kFlaky;
+  flaky.attempts = 2;
+  flaky.retry_notes = {"attempt 1: fail: x"};
+  flaky.messages = {"flaky: passed on attempt 2 of at most 3; attempt 1: fail: x"};
+  flaky.baseline_file = "golden/a/8x8/t0.png";
+  CaseReport skipped;
+  skipped.name = "b/8x8/t0/egl";
+  skipped.result = CaseResult::kSkipped;
+  skipped.messages = {"skipped: needs a GPU"};
+  CaseReport accepted;
+  accepted.name = "c/8x8/t0/egl";
+  accepted.result = CaseResult::kPass;
+  accepted.baseline_file = "golden/c/8x8/t0.r.v.png";
+  accepted.accepted = Baseline{"t0.r.v.png", "R", "V", "2026-12-18", "egl"};
+  suite.cases = {flaky, skipped, accepted};
+  EXPECT_EQ(suite.exit_code(), 0);
+
+  const nlohmann::json j = nlohmann::json::parse(report_json(suite));
+  EXPECT_EQ(j["summary"]["flaky"], 1);
+  EXPECT_EQ(j["summary"]["skipped"], 1);
+  EXPECT_EQ(j["summary"]["passed"], 1);
+  EXPECT_EQ(j["cases"][0]["result"], "flaky");
+  EXPECT_EQ(j["cases"][0]["attempts"], 2);
+  EXPECT_EQ(j["cases"][0]["baseline"]["kind"], "primary");
+  EXPECT_FALSE(j["cases"][1].contains("baseline"));
+  EXPECT_EQ(j["cases"][2]["baseline"]["kind"], "accepted");
+  EXPECT_EQ(j["cases"][2]["baseline"]["renderer"], "R");
+  EXPECT_EQ(j["cases"][2]["baseline"]["accepted"], "2026-12-18");
+
+  const std::string junit = junit_xml(suite);
+  EXPECT_NE(junit.find("tests=\"3\" failures=\"0\" errors=\"0\" skipped=\"1\""), std::string::npos)
+      << junit;
+  EXPECT_NE(junit.find("<property name=\"flaky\" value=\"true\"/>"), std::string::npos);
+  EXPECT_NE(junit.find("<property name=\"attempts\" value=\"2\"/>"), std::string::npos);
+  EXPECT_NE(junit.find("<skipped message=\"skipped: needs a GPU\"/>"), std::string::npos);
+  EXPECT_NE(junit.find("<property name=\"baseline\" value=\"golden/c/8x8/t0.r.v.png\"/>"),
+            std::string::npos);
+
+  const std::string table = summary_table(suite);
+  EXPECT_NE(table.find("1 flaky (passed on a retry), 1 skipped"), std::string::npos) << table;
+  EXPECT_NE(table.find("(passed on attempt 2)"), std::string::npos) << table;
+  EXPECT_NE(table.find("(accepted baseline t0.r.v.png)"), std::string::npos) << table;
+  // A suite without either keeps its old summary: no extra line.
+  SuiteReport plain;
+  plain.cases = {accepted};
+  EXPECT_EQ(summary_table(plain).find("flaky"), std::string::npos);
+  EXPECT_EQ(junit_xml(plain).find("skipped="), std::string::npos);
 }
 
 }  // namespace

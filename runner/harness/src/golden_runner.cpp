@@ -535,8 +535,8 @@ CaseReport run_with_retries(const GoldenCase& c, const SuiteOptions& options,
   std::vector<std::string> lead;
   if (done > 1 && r.result == CaseResult::kPass) {
     r.result = CaseResult::kFlaky;
-    std::string line =
-        "flaky: passed on attempt " + std::to_string(done) + " of " + std::to_string(done);
+    std::string line = "flaky: passed on attempt " + std::to_string(done) + " of at most " +
+                       std::to_string(retries + 1);
     for (const std::string& n : notes) line += "; " + n;
     lead.push_back(line);
   } else if (done > 1) {
