@@ -52,6 +52,11 @@ TEST(GoldenBaselines, AnAcceptedBaselinePassesWhereThePrimaryFailsAndTheReportNa
   ASSERT_EQ(run_toyrun("test m.golden.json --update", tmp.path()).exit_code, 0);
   const std::string primary = read_file(tmp.file(kGolden));
   ASSERT_FALSE(primary.empty());
+  // The primary's record names the machine as an accepted baseline's entry does.
+  const json record = json::parse(read_file(tmp.file("golden/k/16x16/t0.json")));
+  EXPECT_FALSE(record["cpu_vendor"].get<std::string>().empty());
+  EXPECT_TRUE(
+      std::regex_match(record["accepted"].get<std::string>(), std::regex(R"(\d{4}-\d\d-\d\d)")));
 
   // "Another machine": the render now differs from the primary golden.
   tmp.write("k.glsl", shader("0.8, 0.1, 0.3"));

@@ -104,6 +104,8 @@ class SuiteRunner {
         {"gl_vendor", device.vendor},
         {"gl_renderer", device.renderer},
         {"gl_version", device.version},
+        {"cpu_vendor", cpu_vendor()},  // llvmpipe's low bits differ between CPU vendors
+        {"accepted", utc_date_today()},
         {"size", c.size_tag()},
         {"fps", c.spec.fps},
         {"float", c.spec.target.float_target},
