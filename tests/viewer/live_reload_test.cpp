@@ -118,7 +118,9 @@ TEST(ViewerLiveReload, BufferPassFilesAreWatched) {
   ASSERT_STARTED(run);
   json load = run.next_event("load");
   ASSERT_EQ(load["ok"], true) << load.dump() << run.err();
-  EXPECT_EQ(load["continuous"], true);  // buffers carry state: drawn like an animated shader
+  // The buffer reads nothing that changes between frames: drawn once and kept, so the scene is
+  // static (drawn for its load and for each reload only).
+  EXPECT_EQ(load["continuous"], false);
   expect_solid(run.next_screenshot(1), {0, 0, 255, 255});
   tmp.write("buf.glsl", solid("1.0, 1.0, 1.0"));
   expect_solid(run.next_screenshot(2), {255, 255, 255, 255});
