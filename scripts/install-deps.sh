@@ -3,6 +3,7 @@
 # Idempotent: packages already present are left alone. Needs root (or sudo).
 # clang, its runtime libraries (libclang-rt: ASan, UBSan, libFuzzer; only recommended by clang)
 # and llvm-14 (llvm-symbolizer) are for scripts/sanitize.sh and scripts/fuzz-smoke.sh.
+# python3-yaml: tests/ci parses the CI examples of docs/ci.md.
 set -euo pipefail
 pkgs=(
   cmake g++ make pkg-config git
@@ -14,6 +15,7 @@ pkgs=(
   libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth xdotool
+  python3 python3-yaml
   clang libclang-rt-14-dev llvm-14
 )
 missing=()

@@ -94,5 +94,6 @@ void register_compare(CLI::App& app, int& exit_code);   // cmd_compare.cpp
 void register_view(CLI::App& app, int& exit_code);      // cmd_view.cpp
 void register_bench(CLI::App& app, int& exit_code);     // cmd_bench.cpp
 void register_stress(CLI::App& app, int& exit_code);    // cmd_stress.cpp
+void register_report(CLI::App& app, int& exit_code);    // cmd_report.cpp: report merge
 
 }  // namespace toyrun::cli

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "cli_common.hpp"
+#include "toyrun/harness/ci_shard.hpp"
 #include "toyrun/harness/golden.hpp"
 #include "toyrun/image_io.hpp"
 
@@ -21,6 +22,7 @@ struct TestFlags {
   std::string opt = "auto";
   bool update = false, list = false, quiet = false, chaos_check = false, no_isolate = false;
   double chaos_perturb = 1e-6;
+  int shard_count = 0;  // --shard-count, for --shard auto
 };
 
 struct PartialRun {
@@ -74,6 +76,7 @@ int write_reports(const SuiteReport& run, const TestFlags& f) {
 // The summary table and the reports; the suite's exit code unless a report cannot be written.
 int finish_run(SuiteReport& run, const SuiteReport& loaded, const TestFlags& f) {
   run.manifest_errors = loaded.manifest_errors;
+  run.shard = loaded.shard;
   std::cerr << "\n" << summary_table(run);
   const int code = write_reports(run, f);
   return code == 0 ? run.exit_code() : code;
@@ -94,12 +97,28 @@ int run(const TestFlags& f) {
   CaseSelection selection;
   selection.filters = f.filters;
   selection.exact = f.cases;
-  if (!f.shard.empty()) {
+  if (f.shard == "auto") {
+    auto shard = from_flag(shard_from_env(process_env(), f.shard_count), "--shard auto:");
+    if (!shard) return report_error(shard.error(), false);
+    if (!f.quiet) {
+      std::cerr << "toyrun: shard " << shard->index << "/" << shard->count << " from "
+                << shard->source << "\n";
+    }
+    selection.shard_index = shard->index;
+    selection.shard_count = shard->count;
+  } else if (f.shard_count > 0) {
+    std::cerr << "toyrun: --shard-count " << f.shard_count
+              << ": only with --shard auto (--shard K/N gives its own count)\n";
+    return static_cast<int>(ExitCode::kUsage);
+  } else if (!f.shard.empty()) {
     auto shard = parse_shard(f.shard);
     if (!shard) return report_error(shard.error(), false);
     selection.shard_index = shard->first;
     selection.shard_count = shard->second;
   }
+  CaseSelection whole = selection;  // every shard: the suite the reports' "shard" names
+  whole.shard_count = 1;
+  std::vector<std::string> suite_names;
   auto files = find_manifests(f.paths.empty() ? std::vector<std::string>{"tests/golden"} : f.paths);
   if (!files) return report_error(files.error(), false);
 
@@ -114,9 +133,12 @@ int run(const TestFlags& f) {
     }
     for (GoldenCase& c : manifest->cases) {
       if (f.timeout) c.spec.timeout_s = *f.timeout;
+      if (is_selected(c, whole)) suite_names.push_back(c.name);
       if (is_selected(c, selection)) cases.push_back(std::move(c));
     }
   }
+  suite.shard = ShardInfo{selection.shard_index, selection.shard_count, suite_names.size(),
+                          suite_id(suite_names)};
   if (f.list) {
     for (const GoldenCase& c : cases) std::cout << c.name << "\n";
     return suite.manifest_errors.empty() ? 0 : static_cast<int>(ExitCode::kInput);
@@ -144,6 +166,7 @@ int run(const TestFlags& f) {
   // only after the reports hold every finished case and the hung one as an error.
   PartialRun partial;
   partial.report.manifest_errors = suite.manifest_errors;
+  partial.report.shard = suite.shard;
   options.on_case_start = [&partial](const GoldenCase& c) {
     std::lock_guard<std::mutex> lock(partial.mutex);
     partial.running = c.name;
@@ -186,7 +209,12 @@ void register_test(CLI::App& app, int& exit_code) {
                   "repeatable, any may match");
   cmd->add_option("--case", flags->cases, "Run the case with exactly this name (repeatable)");
   cmd->add_option("--shard", flags->shard,
-                  "Run the K-th of N stable parts (K/N, by a hash of the case name)");
+                  "Run the K-th of N stable parts (K/N, by a hash of the case name); auto: K and "
+                  "N from the CI's variables (GitLab, Kubernetes, Slurm; docs/ci.md)");
+  cmd->add_option("--shard-count", flags->shard_count,
+                  "N of --shard auto where the CI gives only the index (a Kubernetes Indexed "
+                  "Job's completions)")
+      ->check(integer_in(1, kMaxShardCount));
   cmd->add_flag("--update", flags->update,
                 "Write the goldens of the selected cases from this run's renders");
   cmd->add_flag("--list", flags->list, "Print the selected case names and exit");

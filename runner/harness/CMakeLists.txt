@@ -6,6 +6,7 @@ add_library(toyrun_harness STATIC
   src/diagnostics_json.cpp
   src/bench.cpp
   src/bench_report.cpp
+  src/ci_shard.cpp
   src/golden_chaos.cpp
   src/golden_check.cpp
   src/golden_manifest.cpp
@@ -13,6 +14,7 @@ add_library(toyrun_harness STATIC
   src/golden_isolated.cpp
   src/golden_runner.cpp
   src/plot_svg.cpp
+  src/report_merge.cpp
   src/stress.cpp
   src/stress_chaos.cpp
   src/stress_report.cpp
@@ -29,9 +31,11 @@ if(TOYRUN_BUILD_TESTS)
   add_executable(harness_tests
     src/batch_test.cpp
     src/bench_report_test.cpp
+    src/ci_shard_test.cpp
     src/golden_check_test.cpp
     src/golden_manifest_test.cpp
     src/golden_report_test.cpp
+    src/report_merge_test.cpp
     src/stress_test.cpp
     src/sweep_test.cpp
     src/worker_test.cpp)

@@ -9,6 +9,23 @@ foreach(i RANGE ${last})
   if(name STREQUAL NAME)
     string(JSON args GET "${doc}" cases ${i} args)
     string(JSON code GET "${doc}" cases ${i} exit)
+    # "env": ["VAR=value", ...]: run with these set and the CI shard variables of the machine
+    # running the test unset (--shard auto reads them).
+    string(JSON env_count ERROR_VARIABLE no_env LENGTH "${doc}" cases ${i} env)
+    if(NOT no_env)
+      set(env_prefix "${CMAKE_COMMAND}" -E env)
+      foreach(var CI_NODE_INDEX CI_NODE_TOTAL JOB_COMPLETION_INDEX SLURM_ARRAY_TASK_ID
+                  SLURM_ARRAY_TASK_COUNT SLURM_ARRAY_TASK_MIN SLURM_ARRAY_TASK_STEP)
+        list(APPEND env_prefix --unset=${var})
+      endforeach()
+      if(env_count GREATER 0)
+        math(EXPR env_last "${env_count} - 1")
+        foreach(e RANGE ${env_last})
+          string(JSON value GET "${doc}" cases ${i} env ${e})
+          list(APPEND env_prefix "${value}")
+        endforeach()
+      endif()
+    endif()
   endif()
 endforeach()
 if(NOT DEFINED args)
@@ -18,7 +35,7 @@ separate_arguments(argv UNIX_COMMAND "${args}")
 # Outputs go to the scratch folder: "-o out.png" is rewritten to a path there.
 list(TRANSFORM argv REPLACE "^out\\.png$" "${WORK}/${NAME}.png")
 file(MAKE_DIRECTORY "${WORK}")
-execute_process(COMMAND "${TOYRUN}" ${argv} WORKING_DIRECTORY "${CASES}/cases"
+execute_process(COMMAND ${env_prefix} "${TOYRUN}" ${argv} WORKING_DIRECTORY "${CASES}/cases"
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 # Paths the CLI made absolute (channel files) read as relative to cases/, on any machine.
 string(REPLACE "${CASES}/cases/" "" err "${err}")

@@ -523,7 +523,8 @@ Result<std::pair<int, int>> parse_shard(const std::string& text) {
   int k = 0, n = 0;
   char extra = 0;
   if (std::sscanf(text.c_str(), "%d/%d%c", &k, &n, &extra) != 2 || n < 1 || k < 1 || k > n) {
-    return make_error(ErrorKind::kUsage, "--shard " + text + ": expected K/N with 1 <= K <= N");
+    return make_error(ErrorKind::kUsage,
+                      "--shard " + text + ": expected K/N with 1 <= K <= N, or auto");
   }
   return std::pair{k, n};
 }

@@ -1,4 +1,5 @@
 // Reports of a golden run: the summary table printed at the end, the JSON report and JUnit XML.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -122,7 +123,22 @@ std::string report_json(const SuiteReport& report) {
               {"manifest_errors", report.manifest_errors},
               {"devices", devices},
               {"cases", cases}};
+  if (report.shard) {
+    out["shard"] = {{"index", report.shard->index},
+                    {"count", report.shard->count},
+                    {"suite_cases", report.shard->suite_cases},
+                    {"suite_id", report.shard->suite_id}};
+  }
   return out.dump(2) + "\n";
+}
+
+std::string suite_id(std::vector<std::string> case_names) {
+  std::sort(case_names.begin(), case_names.end());
+  std::string all;
+  for (const std::string& n : case_names) all += n + "\n";
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(case_hash(all)));
+  return buf;
 }
 
 std::string junit_xml(const SuiteReport& report) {

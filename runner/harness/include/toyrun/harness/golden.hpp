@@ -59,11 +59,22 @@ struct SuiteOptions {
   std::function<void(const CaseReport&)> on_case;        // called after each case
 };
 
+// Which part of a suite a run is (`toyrun test --shard`), for `toyrun report merge` to check
+// that the reports it joins are the shards of one suite: the report's "shard" object.
+struct ShardInfo {
+  int index = 1, count = 1;  // K/N
+  size_t suite_cases = 0;    // the cases of the whole selection, every shard together
+  std::string suite_id;      // suite_id() of their names
+};
+// FNV-1a (hex) of the sorted case names: equal for the shards of one checkout and selection.
+std::string suite_id(std::vector<std::string> case_names);
+
 struct SuiteReport {
   std::vector<CaseReport> cases;
   std::map<std::string, DeviceInfo> devices;  // by backend name
   std::vector<std::string> manifest_errors;   // unusable manifest files
   double wall_ms = 0;
+  std::optional<ShardInfo> shard;  // the report's "shard"; toyrun test always sets it
 
   int count(CaseResult result) const;
   // 3 when a manifest file was unusable, else 1 when a case failed or errored, else 0.

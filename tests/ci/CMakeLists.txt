@@ -1,0 +1,14 @@
+# The CI examples of docs/ci.md (docs/ci/*.yml) and the shard and merge commands they run, as far
+# as a machine without those CIs can check them (labels ci, cli; nothing renders): check_ci.py.
+# Needs python3 with PyYAML (Debian python3-yaml, in scripts/install-deps.sh).
+find_package(Python3 COMPONENTS Interpreter)
+if(NOT Python3_Interpreter_FOUND)
+  message(STATUS "tests/ci: no python3, the CI example tests are not registered")
+  return()
+endif()
+foreach(mode yaml auto merge)
+  add_test(NAME ci/${mode}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_ci.py ${mode}
+                   $<TARGET_FILE:toyrun> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(ci/${mode} PROPERTIES LABELS "ci;cli" TIMEOUT 120)
+endforeach()
