@@ -1,5 +1,6 @@
 # The CI examples of docs/ci.md (docs/ci/*.yml) and the shard and merge commands they run, as far
-# as a machine without those CIs can check them (labels ci, cli; nothing renders): check_ci.py.
+# as a machine without those CIs can check them (labels ci, cli; nothing renders but
+# ci/real_shards, label gl): check_ci.py.
 # Needs python3 with PyYAML (Debian python3-yaml, in scripts/install-deps.sh).
 find_package(Python3 COMPONENTS Interpreter)
 if(NOT Python3_Interpreter_FOUND)
@@ -12,3 +13,8 @@ foreach(mode yaml auto merge)
                    $<TARGET_FILE:toyrun> ${PROJECT_SOURCE_DIR})
   set_tests_properties(ci/${mode} PROPERTIES LABELS "ci;cli" TIMEOUT 120)
 endforeach()
+# The same with real renders: the semantics manifest in 3 shards, then merged.
+add_test(NAME ci/real_shards
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_ci.py real
+                 $<TARGET_FILE:toyrun> ${PROJECT_SOURCE_DIR})
+set_tests_properties(ci/real_shards PROPERTIES LABELS "ci;cli;gl" TIMEOUT 300)

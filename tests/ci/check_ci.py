@@ -12,6 +12,8 @@
   check_ci.py merge TOYRUN SOURCE_DIR   `toyrun report merge` on synthetic shard reports
       (scripts/synth-shard-reports.py): the merged JSON and JUnit hold every case once, the
       failures, and the exit code; a missing shard is named and fails the merge.
+  check_ci.py real  TOYRUN SOURCE_DIR   (renders; label gl) tests/golden/semantics.golden.json in
+      3 shards with GitLab's variables, merged: every case once, all passing, exit 0.
 """
 import collections
 import json
@@ -238,9 +240,46 @@ def merge_checks(toyrun, source_dir):
               "merge without shard 3 names it: " + err)
 
 
+def real_checks(toyrun, source_dir):
+    """tests/golden/semantics.golden.json rendered in 3 GitLab shards and merged (label gl)."""
+    manifest = os.path.join(source_dir, "tests/golden/semantics.golden.json")
+    everything = listed(toyrun, ["test", manifest], {}, source_dir)
+    with tempfile.TemporaryDirectory() as tmp:
+        reports = []
+        for k in (1, 2, 3):
+            out = os.path.join(tmp, "golden-%d.json" % k)
+            code, _, err = run([toyrun, "test", manifest, "--shard", "auto", "-q", "--json", out,
+                                "--artifacts", os.path.join(tmp, "artifacts")],
+                               clean_env({"CI_NODE_INDEX": str(k), "CI_NODE_TOTAL": "3"}),
+                               source_dir)
+            check(code == 0, "shard %d/3: exit %d: %s" % (k, code, err[-2000:]))
+            with open(out) as f:
+                shard = json.load(f)["shard"]
+            check(shard["index"] == k and shard["count"] == 3 and
+                  shard["suite_cases"] == len(everything), "shard %d: %s" % (k, shard))
+            reports.append(out)
+        merged_json = os.path.join(tmp, "golden.json")
+        merged_xml = os.path.join(tmp, "golden.xml")
+        code, _, err = run([toyrun, "report", "merge"] + reports +
+                           ["--json", merged_json, "--junit", merged_xml], clean_env({}), tmp)
+        check(code == 0, "merge: exit %d: %s" % (code, err))
+        with open(merged_json) as f:
+            merged = json.load(f)
+        names = [c["name"] for c in merged["cases"]]
+        check(sorted(names) == sorted(everything),
+              "merged: %d cases, the manifest lists %d" % (len(names), len(everything)))
+        check(merged["summary"]["passed"] == len(everything) and merged["exit_code"] == 0,
+              "merged summary: %s" % merged["summary"])
+        suites = ET.parse(merged_xml).getroot()
+        check(suites.get("tests") == str(len(everything)) and suites.get("failures") == "0",
+              "merged JUnit: tests=%s failures=%s" % (suites.get("tests"), suites.get("failures")))
+        print("3 rendered shards of %d cases merged: %s" % (len(everything), err.strip()))
+
+
 def main():
     mode, toyrun, source_dir = sys.argv[1:4]
-    {"yaml": yaml_checks, "auto": auto_checks, "merge": merge_checks}[mode](toyrun, source_dir)
+    {"yaml": yaml_checks, "auto": auto_checks, "merge": merge_checks,
+     "real": real_checks}[mode](toyrun, source_dir)
     if failures:
         print("%d check(s) failed" % len(failures))
         sys.exit(1)

@@ -210,6 +210,16 @@ TEST(ReportMerge, AFileThatIsNotAReportIsAnError) {
       << m.error().message;
 }
 
+TEST(ReportMerge, TheTestReportSaysWhichShardItIs) {
+  SuiteReport r;
+  r.shard = ShardInfo{2, 4, 54, "00000000000000ab"};
+  json j = json::parse(report_json(r));
+  EXPECT_EQ(
+      j["shard"],
+      json({{"index", 2}, {"count", 4}, {"suite_cases", 54}, {"suite_id", "00000000000000ab"}}));
+  EXPECT_FALSE(json::parse(report_json(SuiteReport{})).contains("shard"));
+}
+
 TEST(ReportMerge, SuiteIdIgnoresOrderAndSeesEveryName) {
   EXPECT_EQ(suite_id({"a", "b"}), suite_id({"b", "a"}));
   EXPECT_NE(suite_id({"a", "b"}), suite_id({"a", "b", "c"}));
