@@ -16,6 +16,7 @@
       3 shards with GitLab's variables, merged: every case once, all passing, exit 0.
 """
 import collections
+import importlib.util
 import json
 import os
 import re
@@ -240,6 +241,15 @@ def merge_checks(toyrun, source_dir):
               "merge without shard 3 names it: " + err)
 
 
+def synth_suite_id(source_dir, names):
+    """scripts/synth-shard-reports.py's suite_id: the same as toyrun's (golden_report.cpp)."""
+    spec = importlib.util.spec_from_file_location(
+        "synth", os.path.join(source_dir, "scripts/synth-shard-reports.py"))
+    synth = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(synth)
+    return synth.suite_id(names)
+
+
 def real_checks(toyrun, source_dir):
     """tests/golden/semantics.golden.json rendered in 3 GitLab shards and merged (label gl)."""
     manifest = os.path.join(source_dir, "tests/golden/semantics.golden.json")
@@ -256,7 +266,9 @@ def real_checks(toyrun, source_dir):
             with open(out) as f:
                 shard = json.load(f)["shard"]
             check(shard["index"] == k and shard["count"] == 3 and
-                  shard["suite_cases"] == len(everything), "shard %d: %s" % (k, shard))
+                  shard["suite_cases"] == len(everything) and
+                  shard["suite_id"] == synth_suite_id(source_dir, everything),
+                  "shard %d: %s" % (k, shard))
             reports.append(out)
         merged_json = os.path.join(tmp, "golden.json")
         merged_xml = os.path.join(tmp, "golden.xml")
