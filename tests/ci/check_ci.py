@@ -26,8 +26,6 @@ import sys
 import tempfile
 import xml.etree.ElementTree as ET
 
-import yaml
-
 SHARD_VARS = ["CI_NODE_INDEX", "CI_NODE_TOTAL", "JOB_COMPLETION_INDEX", "SLURM_ARRAY_TASK_ID",
               "SLURM_ARRAY_TASK_COUNT", "SLURM_ARRAY_TASK_MIN", "SLURM_ARRAY_TASK_STEP"]
 failures = []
@@ -94,6 +92,7 @@ def lines_with(text, needle):
 
 
 def yaml_checks(toyrun, source_dir):
+    import yaml  # PyYAML (Debian python3-yaml); only this mode needs it
     ci_dir = os.path.join(source_dir, "docs/ci")
     read = vars_read_by_toyrun(source_dir)
     check(set(SHARD_VARS) == read, "ci_shard.cpp reads %s, this test knows %s" %
