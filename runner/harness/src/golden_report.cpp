@@ -1,9 +1,11 @@
 // Reports of a golden run: the summary table printed at the end, the JSON report and JUnit XML.
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "toyrun/harness/golden.hpp"
+#include "toyrun/harness/review_page.hpp"  // shell_quote
 #include "xml.hpp"
 
 #ifndef TOYRUN_VERSION
@@ -61,7 +63,11 @@ std::string summary_table(const SuiteReport& report) {
   return out;
 }
 
-std::string report_json(const SuiteReport& report) {
+std::string report_json(const SuiteReport& report, const std::string& report_path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path report_dir =
+      report_path.empty() ? fs::path() : fs::absolute(report_path, ec).parent_path();
   json cases = json::array();
   for (const CaseReport& c : report.cases) {
     json checks = json::array();
@@ -90,6 +96,20 @@ std::string report_json(const SuiteReport& report) {
               {"simulate_ms", c.simulate_ms},
               {"frames_simulated", c.frames_simulated}};
     if (!c.warnings.empty()) j["warnings"] = c.warnings;
+    // For the review page (review_page.hpp): the artifacts by kind, relative to the report's
+    // folder, and the command that rewrites a failed case's golden.
+    if (!report_dir.empty() && !c.artifacts.empty()) {
+      json rel = json::object();
+      for (const std::string& a : c.artifacts) {
+        const fs::path abs = fs::absolute(a, ec).lexically_normal();
+        rel[fs::path(a).stem().string()] = abs.lexically_relative(report_dir).generic_string();
+      }
+      j["artifacts_relative"] = rel;
+    }
+    if (c.result == CaseResult::kFail && !c.manifest.empty()) {
+      j["update_command"] =
+          "toyrun test " + shell_quote(c.manifest) + " --update --case " + shell_quote(c.name);
+    }
     if (c.comparison) {
       const Comparison& m = *c.comparison;
       j["metrics"] = {{"max_abs", number(m.max_abs)},

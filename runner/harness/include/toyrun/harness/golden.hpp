@@ -115,7 +115,9 @@ std::optional<std::string> chaos_warning(Renderer& renderer, const GoldenCase& c
 
 // Reports (golden_report.cpp).
 std::string summary_table(const SuiteReport& report);
-std::string report_json(const SuiteReport& report);  // the --json file
-std::string junit_xml(const SuiteReport& report);    // the --junit file
+// The --json file. With `report_path` (where it will be written), each case with artifacts
+// also gets "artifacts_relative" ({"actual": path, ...} relative to that file's folder).
+std::string report_json(const SuiteReport& report, const std::string& report_path = "");
+std::string junit_xml(const SuiteReport& report);  // the --junit file
 
 }  // namespace toyrun
