@@ -5,6 +5,7 @@ add_executable(toyrun
   cmd_compare.cpp
   cmd_info.cpp
   cmd_render.cpp
+  cmd_report_html.cpp
   cmd_stress.cpp
   cmd_test.cpp
   cmd_validate.cpp

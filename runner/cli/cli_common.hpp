@@ -11,6 +11,10 @@
 #include "toyrun/result.hpp"
 #include "toyrun/session.hpp"
 
+namespace toyrun {
+struct ReviewPage;  // toyrun/harness/review_page.hpp
+}
+
 namespace toyrun::cli {
 
 // Raw flag values as CLI11 fills them; `resolve` turns them into core types.
@@ -94,5 +98,9 @@ void register_compare(CLI::App& app, int& exit_code);   // cmd_compare.cpp
 void register_view(CLI::App& app, int& exit_code);      // cmd_view.cpp
 void register_bench(CLI::App& app, int& exit_code);     // cmd_bench.cpp
 void register_stress(CLI::App& app, int& exit_code);    // cmd_stress.cpp
+// `toyrun report html` under the `report` command (cmd_report_html.cpp), and the review page
+// writer test --html and compare --html share: 0, or the exit code of the error it printed.
+void add_report_html(CLI::App& report, int& exit_code);
+int write_review(const ReviewPage& page, const std::string& dir);
 
 }  // namespace toyrun::cli

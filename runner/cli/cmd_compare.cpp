@@ -6,6 +6,7 @@
 
 #include "cli_common.hpp"
 #include "toyrun/harness/golden_check.hpp"
+#include "toyrun/harness/review_page.hpp"
 #include "toyrun/image_io.hpp"
 #include "toyrun/metrics.hpp"
 
@@ -13,7 +14,7 @@ namespace toyrun::cli {
 namespace {
 
 struct CompareFlags {
-  std::string actual, golden, heatmap;
+  std::string actual, golden, heatmap, html;
   std::vector<std::string> checks;
   double threshold = kDefaultDiffThreshold;
   double heatmap_scale = 0;
@@ -58,6 +59,30 @@ void print_stats(const char* label, const std::string& path, const ImageStats& s
   }
 }
 
+// The review page of the two images (--html): one case, its checks and metrics, the flip and
+// the zoom; `heatmap` empty when the sizes differ.
+int write_compare_page(const CompareFlags& f, bool ok, const std::vector<std::string>& lines,
+                       const std::vector<CheckOutcome>& outcomes, std::optional<Image> heatmap) {
+  ReviewPage page;
+  page.title = "toyrun compare: review";
+  ReviewCase c;
+  c.name = f.actual + " vs " + f.golden;
+  c.result = ok ? "pass" : "fail";
+  c.messages = lines;
+  for (const CheckOutcome& o : outcomes) {
+    c.checks.push_back({o.message(), o.ok});
+    if (!o.ok && c.headline.empty()) c.headline = o.message();
+  }
+  if (c.headline.empty() && !lines.empty()) c.headline = lines.front();
+  c.actual.path = f.actual;
+  c.golden.path = f.golden;
+  if (heatmap) c.diff.pixels = std::move(heatmap);
+  if (!ok) c.update_command = "cp " + shell_quote(f.actual) + " " + shell_quote(f.golden);
+  page.summary = std::string(ok ? "pass" : "fail") + ": A " + f.actual + ", B " + f.golden;
+  page.cases.push_back(std::move(c));
+  return write_review(page, f.html);
+}
+
 int run(const CompareFlags& f) {
   std::vector<Check> checks;
   for (const std::string& spec : f.checks) {
@@ -80,22 +105,38 @@ int run(const CompareFlags& f) {
       std::cout << nlohmann::json({{"ok", false}, {"error", cmp.error().message}}).dump(2) << "\n";
     }
     std::cerr << "toyrun: " << cmp.error().message << "\n";
+    if (!f.html.empty()) {
+      if (int code = write_compare_page(f, false, {cmp.error().message}, {}, {}); code != 0) {
+        return code;
+      }
+    }
     return static_cast<int>(ExitCode::kTestFailed);
   }
   auto outcomes = evaluate_checks(*a, *b, checks);
   if (!outcomes) return report_error(outcomes.error(), f.json);
   bool ok = true;
   for (const CheckOutcome& o : *outcomes) ok = ok && o.ok;
-  if (!f.heatmap.empty()) {
+  std::optional<Image> heatmap;
+  if (!f.heatmap.empty() || !f.html.empty()) {
     const double scale =
         f.heatmap_scale > 0 ? f.heatmap_scale : std::max(1.0 / 255.0, cmp->max_abs);
-    if (Status s =
-            write_image(f.heatmap, difference_heatmap(*a, *b, std::isfinite(scale) ? scale : 1.0));
-        !s) {
-      return report_error(s.error(), f.json);
-    }
+    heatmap = difference_heatmap(*a, *b, std::isfinite(scale) ? scale : 1.0);
+  }
+  if (!f.heatmap.empty()) {
+    if (Status s = write_image(f.heatmap, *heatmap); !s) return report_error(s.error(), f.json);
   }
   const Comparison& m = *cmp;
+  if (!f.html.empty()) {
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  "max_abs %.6f at (%d, %d); rmse %.6f; psnr %.3f dB; ssim %.6f; "
+                  "fraction_over %.6f (> %.5f)",
+                  m.max_abs, m.worst_x, m.worst_y, m.rmse, m.psnr, m.ssim, m.fraction_over,
+                  f.threshold);
+    if (int code = write_compare_page(f, ok, {buf}, *outcomes, std::move(heatmap)); code != 0) {
+      return code;
+    }
+  }
   if (f.json) {
     nlohmann::json checks_json = nlohmann::json::array();
     for (const CheckOutcome& o : *outcomes) {
@@ -158,6 +199,9 @@ void register_compare(CLI::App& app, int& exit_code) {
                   "Difference shown as white (default: the largest difference)")
       ->check(real_in(0, 1e30));
   cmd->add_flag("--json", flags->json, "Print the result as JSON");
+  cmd->add_option("--html", flags->html,
+                  "Write a review page of the two images here (A/B flip, zoom, heatmap)")
+      ->check(not_empty("a folder"));
   cmd->callback([flags, &exit_code] { exit_code = run(*flags); });
 }
 

@@ -8,6 +8,7 @@
 
 #include "cli_common.hpp"
 #include "toyrun/harness/golden.hpp"
+#include "toyrun/harness/review_page.hpp"
 #include "toyrun/image_io.hpp"
 
 namespace toyrun::cli {
@@ -17,7 +18,7 @@ struct TestFlags {
   std::vector<std::string> paths;
   std::vector<std::string> filters, cases;
   std::optional<double> timeout;
-  std::string shard, artifacts = "artifacts/golden", json, junit, require_renderer;
+  std::string shard, artifacts = "artifacts/golden", json, junit, require_renderer, html;
   std::string opt = "auto";
   bool update = false, list = false, quiet = false, chaos_check = false, no_isolate = false;
   double chaos_perturb = 1e-6;
@@ -59,12 +60,26 @@ Status plan_cases_compile(const TestFlags& f, std::vector<GoldenCase>& cases) {
 int write_reports(const SuiteReport& run, const TestFlags& f) {
   int code = 0;
   if (!f.json.empty()) {
-    if (Status s = write_file_atomic(f.json, report_json(run)); !s) {
+    if (Status s = write_file_atomic(f.json, report_json(run, f.json)); !s) {
       code = report_error(s.error(), false);
     }
   }
   if (!f.junit.empty()) {
     if (Status s = write_file_atomic(f.junit, junit_xml(run)); !s) {
+      code = report_error(s.error(), false);
+    }
+  }
+  if (!f.html.empty()) {
+    // The page's folder gets the report too (its artifact paths relative to it), so that
+    // `toyrun report html DIR/report.json` can rebuild the page.
+    const std::string report_path = (std::filesystem::path(f.html) / "report.json").string();
+    const std::string text = report_json(run, report_path);
+    auto page = review_from_report_json(text, report_path);
+    if (!page) return report_error(page.error(), false);
+    page->title = "toyrun test: review";
+    if (int c = write_review(*page, f.html); c != 0) {
+      code = c;
+    } else if (Status s = write_file_atomic(report_path, text); !s) {
       code = report_error(s.error(), false);
     }
   }
@@ -195,6 +210,10 @@ void register_test(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--json", flags->json, "Write a JSON report to this file");
   cmd->add_option("--junit", flags->junit, "Write a JUnit XML report to this file");
+  cmd->add_option("--html", flags->html,
+                  "Write the review page here: index.html with every case, failures first, "
+                  "their images copied beside it (opens from file://)")
+      ->check(not_empty("a folder"));
   cmd->add_option("--require-renderer", flags->require_renderer,
                   "Fail the cases unless GL_RENDERER contains this (e.g. softpipe)");
   cmd->add_option("--timeout", flags->timeout,

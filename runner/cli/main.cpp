@@ -19,6 +19,11 @@ int main(int argc, char** argv) {
   toyrun::cli::register_view(app, exit_code);
   toyrun::cli::register_bench(app, exit_code);
   toyrun::cli::register_stress(app, exit_code);
+  // A minimal `report` parent for `report html` (cmd_report_html.cpp); cmd_report.cpp's
+  // `report merge` is to join it.
+  CLI::App* report = app.add_subcommand("report", "Work with saved JSON reports of toyrun test");
+  report->require_subcommand(1);
+  toyrun::cli::add_report_html(*report, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
