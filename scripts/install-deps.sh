@@ -3,6 +3,8 @@
 # Idempotent: packages already present are left alone. Needs root (or sudo).
 # clang, its runtime libraries (libclang-rt: ASan, UBSan, libFuzzer; only recommended by clang)
 # and llvm-14 (llvm-symbolizer) are for scripts/sanitize.sh and scripts/fuzz-smoke.sh.
+# chromium, nodejs and npm (then `npm ci` in tests/review: playwright-core) are for the review
+# page's browser test (tests/review, label browser).
 set -euo pipefail
 pkgs=(
   cmake g++ make pkg-config git
@@ -15,6 +17,7 @@ pkgs=(
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth xdotool
   clang libclang-rt-14-dev llvm-14
+  chromium nodejs npm
 )
 missing=()
 for p in "${pkgs[@]}"; do
@@ -22,10 +25,17 @@ for p in "${pkgs[@]}"; do
 done
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#pkgs[@]} packages present"
-  exit 0
+else
+  sudo_cmd=()
+  [ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
+  echo "install-deps: installing ${missing[*]}"
+  "${sudo_cmd[@]}" apt-get update -q
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
 fi
-sudo_cmd=()
-[ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
-echo "install-deps: installing ${missing[*]}"
-"${sudo_cmd[@]}" apt-get update -q
-DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
+# The review page test's node package (playwright-core, pinned by its package-lock.json; it
+# drives the system's chromium and downloads no browser).
+review=$(cd "$(dirname "${BASH_SOURCE[0]}")/../tests/review" && pwd)
+if [ ! -d "$review/node_modules/playwright-core" ]; then
+  echo "install-deps: npm ci in tests/review"
+  (cd "$review" && npm ci --no-audit --no-fund)
+fi
