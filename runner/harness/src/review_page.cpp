@@ -38,14 +38,21 @@ double number_value(const json& v) {
   return NAN;
 }
 
+// A field of the expected type, else `fallback` (json::value throws on another type).
+std::string text_field(const json& j, const char* key, const std::string& fallback) {
+  const auto it = j.find(key);
+  return it != j.end() && it->is_string() ? it->get<std::string>() : fallback;
+}
+
 // A check as CheckOutcome::message() writes it: "rmse 0.01902 > max 0.01".
 ReviewCheck check_from_json(const json& c) {
   ReviewCheck out;
-  out.ok = c.value("ok", false);
-  std::string s = c.value("metric", "?");
+  const auto ok = c.find("ok");
+  out.ok = ok != c.end() && ok->is_boolean() && ok->get<bool>();
+  std::string s = text_field(c, "metric", "?");
   if (s == "fraction_over" && c.contains("threshold"))
     s += "(>" + number_text(c["threshold"]) + ")";
-  const std::string channel = c.value("channel", "all");
+  const std::string channel = text_field(c, "channel", "all");
   if (channel != "all") s += "[" + channel + "]";
   const bool lower = c.contains("min");
   const char* op = out.ok ? (lower ? " >= min " : " <= max ") : (lower ? " < min " : " > max ");

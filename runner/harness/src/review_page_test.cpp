@@ -181,6 +181,17 @@ TEST(ReviewPage, BadReportsNameTheFileAndField) {
   ASSERT_FALSE(no_result.ok());
   EXPECT_EQ(no_result.error().message, "r.json: cases[0].result: expected a string");
   EXPECT_EQ(no_result.error().kind, ErrorKind::kInput);
+  // Fields of another type are shown as unknown, not thrown.
+  auto odd = review_from_report_json(
+      R"({"cases": [{"name": "a", "result": "fail", "time_ms": "x", "messages": [1],
+          "checks": [{"metric": 3, "ok": "yes", "value": null, "max": {}}],
+          "artifacts": [2], "artifacts_relative": {"actual": 5}, "manifest": 7}]})",
+      "r.json");
+  ASSERT_TRUE(odd.ok()) << odd.error().message;
+  EXPECT_EQ(odd->cases[0].checks.at(0).text, "? ? > max ?");
+  EXPECT_FALSE(odd->cases[0].checks.at(0).ok);
+  EXPECT_FALSE(odd->cases[0].actual.present());
+  EXPECT_TRUE(odd->cases[0].update_command.empty());
 }
 
 TEST(ReviewPage, Base64) {
