@@ -319,20 +319,20 @@ std::string review_html(const ReviewPage& page, const std::vector<std::string>& 
       const std::string d = html_escape(dir);
       rows += "<div class=\"images\">\n";
       if (c.actual.present() && c.golden.present()) {
-        rows += "<figure class=\"flip\"><img class=\"ab\" src=\"" + d + "/actual.png\" data-a=\"" +
-                d + "/actual.png\" data-b=\"" + d +
+        rows += "<figure class=\"flip\"><img class=\"ab\" loading=\"lazy\" src=\"" + d +
+                "/actual.png\" data-a=\"" + d + "/actual.png\" data-b=\"" + d +
                 "/golden.png\" alt=\"actual / golden\" title=\"click: flip A/B\"><figcaption>"
                 "<span class=\"ab-label\">A: actual</span> (click: flip to the other) &middot; "
                 "<a href=\"" +
                 d + "/actual.png\">actual</a> <a href=\"" + d +
                 "/golden.png\">golden</a></figcaption></figure>\n";
       } else if (c.actual.present()) {
-        rows += "<figure><img class=\"actual\" src=\"" + d +
+        rows += "<figure><img class=\"actual\" loading=\"lazy\" src=\"" + d +
                 "/actual.png\" alt=\"actual\"><figcaption>actual (no golden)</figcaption>"
                 "</figure>\n";
       }
       if (c.diff.present()) {
-        rows += "<figure><img class=\"heatmap\" src=\"" + d +
+        rows += "<figure><img class=\"heatmap\" loading=\"lazy\" src=\"" + d +
                 "/diff.png\" alt=\"heatmap\"><figcaption>heatmap (white: the largest "
                 "difference)</figcaption></figure>\n";
       }
@@ -377,7 +377,9 @@ Result<ReviewWriteResult> write_review_page(const ReviewPage& page, const std::s
     const fs::path dir = fs::path(out_dir) / rel;
     fs::create_directories(dir, ec);
     if (ec) return make_error(ErrorKind::kInput, dir.string() + ": cannot create the folder");
-    json urls = json::object();
+    // {"actual":"data:image/png;base64,...",...}: names and base64 need no JSON escapes, and
+    // writing it directly spares json::dump scanning every byte of the images again.
+    std::string urls;
     for (auto [name, image] : {std::pair<const char*, ReviewImage*>{"actual", &c.actual},
                                {"golden", &c.golden},
                                {"diff", &c.diff}}) {
@@ -390,12 +392,13 @@ Result<ReviewWriteResult> write_review_page(const ReviewPage& page, const std::s
         *image = ReviewImage{};
         continue;
       }
-      urls[name] = "data:image/png;base64," + base64_encode(*bytes);
+      urls += std::string(urls.empty() ? "{\"" : ",\"") + name + "\":\"data:image/png;base64," +
+              base64_encode(*bytes) + "\"";
       ++result.images;
     }
     if (urls.empty()) continue;
     image_dirs[i] = rel;
-    const std::string js = "toyrunReviewPixels(" + std::to_string(i) + ", " + urls.dump() + ");\n";
+    const std::string js = "toyrunReviewPixels(" + std::to_string(i) + ", " + urls + "});\n";
     if (Status s = write_file_atomic((dir / "pixels.js").string(), js); !s) {
       return std::move(s).error();
     }
