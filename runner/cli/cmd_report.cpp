@@ -5,6 +5,8 @@
 
 #include "cli_common.hpp"
 #include "toyrun/harness/report_merge.hpp"
+#include "toyrun/harness/review_page.hpp"
+#include "toyrun/input_file.hpp"
 #include "toyrun/image_io.hpp"
 
 namespace toyrun::cli {
@@ -12,9 +14,25 @@ namespace {
 
 struct MergeFlags {
   std::vector<std::string> reports;
-  std::string json, junit;
+  std::string json, junit, html;
   bool quiet = false;
 };
+
+// The review page of the merged suite: each shard's cases with its images (the paths in a
+// shard's report are relative to that report's folder).
+int write_merged_review(const MergeFlags& f, const MergedReport& merged) {
+  ReviewPage page;
+  for (const std::string& path : f.reports) {
+    auto text = read_input_file(path, input_limits().manifest);
+    if (!text) return report_error(text.error(), false);
+    auto shard = review_from_report_json(*text, path);
+    if (!shard) return report_error(shard.error(), false);
+    for (ReviewCase& c : shard->cases) page.cases.push_back(std::move(c));
+  }
+  page.summary = merge_summary(merged);
+  if (!page.summary.empty() && page.summary.back() == '\n') page.summary.pop_back();
+  return write_review(page, f.html);
+}
 
 int merge(const MergeFlags& f) {
   auto merged = merge_report_files(f.reports);
@@ -40,6 +58,9 @@ int merge(const MergeFlags& f) {
       return report_error(s.error(), false);
     }
   }
+  if (!f.html.empty()) {
+    if (int code = write_merged_review(f, *merged); code != 0) return code;
+  }
   return merged->exit_code();
 }
 
@@ -50,6 +71,8 @@ void add_report_merge(CLI::App& report, int& exit_code) {
   cmd->add_option("reports", flags->reports, "The shards' JSON reports")->required();
   cmd->add_option("--json", flags->json, "Write the merged JSON report to this file");
   cmd->add_option("--junit", flags->junit, "Write the merged JUnit XML report to this file");
+  cmd->add_option("--html", flags->html, "Write the merged suite's review page into this folder")
+      ->check(not_empty("a folder"));
   cmd->add_flag("-q,--quiet", flags->quiet, "Print only the summary, not each failed case");
   cmd->callback([flags, &exit_code] { exit_code = merge(*flags); });
 }
@@ -60,7 +83,7 @@ void register_report(CLI::App& app, int& exit_code) {
   CLI::App* report = app.add_subcommand("report", "Work on the JSON reports of toyrun test");
   report->require_subcommand(1);
   add_report_merge(*report, exit_code);
-  // `report html` (cmd_report_html.cpp) registers here: add_report_html(*report, exit_code);
+  add_report_html(*report, exit_code);  // cmd_report_html.cpp
 }
 
 }  // namespace toyrun::cli
