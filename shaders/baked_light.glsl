@@ -1,24 +1,12 @@
 // Course scene 7: baked (precomputed) light. Buffer A (baked_light_buffer.glsl) holds the
 // plane's light from an area light, computed once with BAKE_SAMPLES shadow rays per texel; the
-// Image pass looks the plane up in it (bilinear, between the four nearest texels) and shades the
-// pyramid directly with the course's soft shadow. Its truth is the same light computed for every
+// Image pass looks the plane up in it (bilinear, between the four nearest texels) and lights the
+// pyramid with the same area light, live. Its truth is the plane's light computed for every
 // pixel: `-D BAKE_LIVE=1` (`toyrun bench baked_light.glsl --reference BAKE_LIVE=1 --sweep
 // LIGHTMAP_SIZE=64,128,256,512`); the bake's error is the light map's resolution.
 #iChannel0 "file://baked_light_buffer.glsl"
 #include "lib/course_scene.glsl"
 #include "lib/baked_light.glsl"
-
-float softshadow(in vec3 ro, in vec3 rd, float mint, float maxt, float k) {
-  float res = 1.0;
-  float t = mint;
-  for (int i = 0; i < 256 && t < maxt; i++) {
-    float h = sdScene(ro + rd * t);
-    if (h < 0.001) return 0.0;
-    res = min(res, k * h / t);
-    t += h;
-  }
-  return res;
-}
 
 // The light map at a plane point, bilinear between texel centres.
 float bakedLight(vec3 p) {
@@ -49,9 +37,7 @@ void mainImage(out vec4 fragColor, in vec2 fragCoord) {
       col = vec3(bakedLight(p));
 #endif
     } else {
-      vec3 lightDir = normalize(LIGHT_POS - p);
-      float diffuse = clamp(dot(normal, lightDir), 0.2, 1.0);
-      col = vec3(diffuse * softshadow(p, lightDir, 0.01, 100.0, 14.0));
+      col = vec3(areaLight(p, normal));  // the pyramid (and the plane past the map): live
     }
   }
   fragColor = vec4(col, 1.0);

@@ -38,17 +38,18 @@ float hardShadowTo(vec3 p, vec3 target) {
   return 1.0;
 }
 
-// Diffuse light at a point of the plane (normal +y), from BAKE_SAMPLES points of the disc, with
-// the course's ambient floor of 0.2.
-float planeLight(vec3 p) {
+// Diffuse light at p with normal n, from BAKE_SAMPLES points of the disc, with the course's
+// ambient floor of 0.2.
+float areaLight(vec3 p, vec3 n) {
   float sum = 0.0;
   for (int k = 0; k < BAKE_SAMPLES; k++) {
     vec3 s = lightSample(k, BAKE_SAMPLES);
-    float diffuse = clamp(normalize(s - p).y, 0.2, 1.0);
+    float diffuse = clamp(dot(n, normalize(s - p)), 0.2, 1.0);
     sum += diffuse * hardShadowTo(p, s);
   }
   return sum / float(BAKE_SAMPLES);
 }
+float planeLight(vec3 p) { return areaLight(p, vec3(0, 1, 0)); }
 
 // Light map texel <-> plane point.
 vec3 texelToPlane(vec2 texel) {

@@ -44,8 +44,8 @@ Result<json> parse_json(const ReportInput& in) {
 }
 
 Result<CaseResult> parse_result(const std::string& text) {
-  for (CaseResult r :
-       {CaseResult::kPass, CaseResult::kFail, CaseResult::kError, CaseResult::kUpdated}) {
+  for (CaseResult r : {CaseResult::kPass, CaseResult::kFail, CaseResult::kError,
+                       CaseResult::kUpdated, CaseResult::kFlaky, CaseResult::kSkipped}) {
     if (text == to_string(r)) return r;
   }
   return make_error(ErrorKind::kInput, "'" + text + "'");
@@ -256,6 +256,8 @@ Result<MergedReport> merge_reports(const std::vector<ReportInput>& inputs) {
                 {"failed", m.suite.count(CaseResult::kFail)},
                 {"errors", m.suite.count(CaseResult::kError)},
                 {"updated", m.suite.count(CaseResult::kUpdated)},
+                {"flaky", m.suite.count(CaseResult::kFlaky)},
+                {"skipped", m.suite.count(CaseResult::kSkipped)},
                 {"wall_ms", wall_max}}},
               {"manifest_errors", m.suite.manifest_errors},
               {"devices", devices},
@@ -281,14 +283,23 @@ Result<MergedReport> merge_report_files(const std::vector<std::string>& paths) {
   return merge_reports(inputs);
 }
 
+// ", 2 flaky, 1 skipped" when there are any.
+std::string flaky_skipped(const SuiteReport& s) {
+  std::string out;
+  if (int n = s.count(CaseResult::kFlaky)) out += ", " + std::to_string(n) + " flaky";
+  if (int n = s.count(CaseResult::kSkipped)) out += ", " + std::to_string(n) + " skipped";
+  return out;
+}
+
 std::string merge_summary(const MergedReport& m) {
   char buf[256];
   std::snprintf(buf, sizeof buf,
                 "merged %zu of %d shards: %zu cases: %d passed, %d failed, %d errors, %d goldens "
-                "written\n",
+                "written%s\n",
                 m.shards.size(), m.shard_count, m.suite.cases.size(),
                 m.suite.count(CaseResult::kPass), m.suite.count(CaseResult::kFail),
-                m.suite.count(CaseResult::kError), m.suite.count(CaseResult::kUpdated));
+                m.suite.count(CaseResult::kError), m.suite.count(CaseResult::kUpdated),
+                flaky_skipped(m.suite).c_str());
   return buf;
 }
 

@@ -61,13 +61,17 @@ ReviewCheck check_from_json(const json& c) {
   return out;
 }
 
+// The page's order: what needs a look first. kRanks counts them.
 int rank(const std::string& result) {
   if (result == "fail") return 0;
   if (result == "error") return 1;
-  if (result == "updated") return 2;
-  if (result == "pass") return 3;
+  if (result == "flaky") return 2;  // passed on a retry: visible, not silently passed
+  if (result == "updated") return 3;
+  if (result == "skipped") return 4;
+  if (result == "pass") return 5;
   return 1;  // an unknown word is shown with the errors
 }
+constexpr int kRanks = 6;
 
 Result<std::string> read_bytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -259,11 +263,14 @@ Result<ReviewPage> review_from_report_json(const std::string& json_text,
     }
     page.cases.push_back(std::move(r));
   }
-  int counts[4] = {0, 0, 0, 0};
+  int counts[kRanks] = {};
   for (const ReviewCase& r : page.cases) ++counts[rank(r.result)];
   char buf[256];
-  std::snprintf(buf, sizeof buf, "%zu cases: %d failed, %d errors, %d goldens written, %d passed",
-                page.cases.size(), counts[0], counts[1], counts[2], counts[3]);
+  std::snprintf(buf, sizeof buf,
+                "%zu cases: %d failed, %d errors, %d flaky, %d goldens written, %d skipped, %d "
+                "passed",
+                page.cases.size(), counts[0], counts[1], counts[2], counts[3], counts[4],
+                counts[5]);
   page.summary = buf;
   if (doc.contains("summary") && doc["summary"].is_object() && doc["summary"].contains("wall_ms") &&
       doc["summary"]["wall_ms"].is_number()) {
@@ -293,7 +300,7 @@ std::string review_html(const ReviewPage& page, const std::vector<std::string>& 
     const ReviewCase& c = page.cases[i];
     const std::string dir = i < image_dirs.size() ? image_dirs[i] : "";
     const std::string status = html_escape(c.result);
-    const bool problem = rank(c.result) < 2;
+    const bool problem = rank(c.result) < 3;
     rows += "<details class=\"case s-" + status + "\" data-status=\"" + status + "\" data-name=\"" +
             html_escape(c.name) + "\" data-index=\"" + std::to_string(i) + "\"";
     if (!dir.empty()) rows += " data-pixels=\"" + html_escape(dir + "/pixels.js") + "\"";
