@@ -10,10 +10,11 @@
 
 // The light map at a plane point, bilinear between texel centres.
 float bakedLight(vec3 p) {
-  vec2 t = planeToTexel(p) - 0.5;
+  int size = lightMapSize(iResolution.xy);
+  vec2 t = planeToTexel(p, size) - 0.5;
   vec2 f = fract(t);
   ivec2 i = ivec2(floor(t));
-  ivec2 hi = ivec2(LIGHTMAP_SIZE - 1);
+  ivec2 hi = ivec2(size - 1);
   float a = texelFetch(iChannel0, clamp(i, ivec2(0), hi), 0).r;
   float b = texelFetch(iChannel0, clamp(i + ivec2(1, 0), ivec2(0), hi), 0).r;
   float c = texelFetch(iChannel0, clamp(i + ivec2(0, 1), ivec2(0), hi), 0).r;

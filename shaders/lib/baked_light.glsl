@@ -2,7 +2,8 @@
 // the scene) over the course's plane. Shared by its Buffer A (the bake) and, with
 // BAKE_LIVE, by its Image pass (the same light computed per pixel, the bake's truth).
 #ifndef LIGHTMAP_SIZE
-#define LIGHTMAP_SIZE 256    // light map texels a side (the lower-left region of Buffer A)
+#define LIGHTMAP_SIZE 256    // light map texels a side (the lower-left region of Buffer A, at
+                             // most the buffer's smaller side: lightMapSize)
 #endif
 #ifndef BAKE_EXTENT
 #define BAKE_EXTENT 4.0      // the map covers x, z in [-BAKE_EXTENT, BAKE_EXTENT] of the plane
@@ -51,9 +52,15 @@ float areaLight(vec3 p, vec3 n) {
 }
 float planeLight(vec3 p) { return areaLight(p, vec3(0, 1, 0)); }
 
-// Light map texel <-> plane point.
-vec3 texelToPlane(vec2 texel) {
-  vec2 xz = (texel / float(LIGHTMAP_SIZE)) * 2.0 - 1.0;
+// The map's side in texels: LIGHTMAP_SIZE, or less where the buffer (the viewport's size) is
+// smaller.
+int lightMapSize(vec2 bufferSize) {
+  return int(min(float(LIGHTMAP_SIZE), min(bufferSize.x, bufferSize.y)));
+}
+
+// Light map texel <-> plane point, for a map of `size` texels a side.
+vec3 texelToPlane(vec2 texel, int size) {
+  vec2 xz = (texel / float(size)) * 2.0 - 1.0;
   return vec3(xz.x, 0, xz.y) * BAKE_EXTENT;
 }
-vec2 planeToTexel(vec3 p) { return (p.xz / BAKE_EXTENT * 0.5 + 0.5) * float(LIGHTMAP_SIZE); }
+vec2 planeToTexel(vec3 p, int size) { return (p.xz / BAKE_EXTENT * 0.5 + 0.5) * float(size); }

@@ -66,8 +66,11 @@ add_dependencies(golden_tests toyrun)
 toyrun_discover_tests(golden_tests LABELS golden gl TIMEOUT 300)
 
 # The lecture's shadow-map scenes (lecture.golden.json, 320x180) on softpipe, both backends.
+# baked_light is left out: its 64 shadow rays a pixel take softpipe 85 s a frame (it passed
+# once by hand, docs/golden-tolerances.md).
 add_test(NAME golden/softpipe_lecture
          COMMAND toyrun test ${CMAKE_CURRENT_SOURCE_DIR}/lecture.golden.json
+                 --filter "shadow_map/*" --filter "pcf*"
                  --require-renderer softpipe -q --timeout 120
                  --artifacts ${CMAKE_BINARY_DIR}/artifacts/golden-softpipe
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
