@@ -97,5 +97,37 @@ TEST(ReviewCli, ReportHtmlErrors) {
   EXPECT_TRUE(fs::exists(tmp.file("out/index.html")));
 }
 
+// `report merge --html`: the page of the merged suite holds every shard's cases, each with the
+// images its own shard's report points at (shard reports in different folders).
+TEST(ReviewCli, MergedShardsMakeOnePageWithEachShardsImages) {
+  TempDir tmp;
+  write_suite(tmp);
+  ASSERT_EQ(run_toyrun("test m.golden.json --update -q", tmp.path()).exit_code, 0);
+  tmp.write("s.glsl", kBlue60);  // g fails, same passes
+  // Two shards: which case lands in which depends on the name hash, so run both.
+  for (int k = 1; k <= 2; ++k) {
+    const std::string dir = "shard" + std::to_string(k);
+    fs::create_directories(tmp.file(dir));
+    run_toyrun("test ../m.golden.json -q --shard " + std::to_string(k) +
+                   "/2 --artifacts art --json r.json",
+               tmp.file(dir));
+  }
+  CommandResult r = run_toyrun(
+      "report merge shard1/r.json shard2/r.json --json merged.json --html page -q", tmp.path());
+  EXPECT_EQ(r.exit_code, 1) << r.err;  // the merged suite's code: g failed
+  const std::string html = read_file(tmp.file("page/index.html"));
+  EXPECT_NE(html.find("data-name=\"g/16x8/t0/egl\""), std::string::npos) << html.substr(0, 400);
+  EXPECT_NE(html.find("data-name=\"same/16x8/t0/egl\""), std::string::npos);
+  // g's actual image, copied from the shard that ran it.
+  const json merged = json::parse(read_file(tmp.file("merged.json")));
+  std::string actual;
+  for (const json& c : merged["cases"]) {
+    if (c["name"] == "g/16x8/t0/egl") actual = c["artifacts"][0];
+  }
+  ASSERT_FALSE(actual.empty());
+  EXPECT_TRUE(fs::exists(tmp.file("page/img/0/actual.png")));
+  EXPECT_EQ(read_file(tmp.file("page/img/0/golden.png")).empty(), false);
+}
+
 }  // namespace
 }  // namespace toyrun::testing
