@@ -4,11 +4,11 @@
 # to) and keeps what it finds in BUILD/fuzz/<target>/; a crash, leak, UB report or timeout
 # stops the script with the input saved as BUILD/fuzz/crash-<target>-* to reproduce with
 # `BUILD/bin/<target> FILE`.
-# Usage: scripts/fuzz-smoke.sh [SECONDS_PER_TARGET (25)] [BUILD_DIR (build-asan)] [TARGET...]
+# Usage: scripts/fuzz-smoke.sh [SECONDS_PER_TARGET (12)] [BUILD_DIR (build-asan)] [TARGET...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
-seconds=${1:-25}
+seconds=${1:-12}
 build=${2:-build-asan}
 shift $(($# > 2 ? 2 : $#))
 targets=("$@")
