@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The sanitizer leg of CI: an ASan+UBSan build (clang, -O0, TOYRUN_SANITIZE and TOYRUN_FUZZ, in
+# The sanitizer leg of CI: an ASan+UBSan build (clang, -O1, TOYRUN_SANITIZE and TOYRUN_FUZZ, in
 # build-asan/) of only what its tests need, then the unit tests, the CLI tests (cli_tests and the
 # exact-text error cases), a few golden cases and one pass of each fuzz target over its seeds.
 # Mesa's own leaks are suppressed by tests/sanitizers/lsan.supp; leak checking stays on for
@@ -10,15 +10,15 @@ root=$PWD
 build=${1:-build-asan}
 start=$(date +%s)
 
-# -O0: the build is the leg's cost (an ASan build of a heavy source takes a third less time than at
-# -O1: golden_runner.cpp 10.8 s against 17.3 s here), while the tests' time goes mostly to Mesa and
-# glslang, which are not instrumented. Line tables are enough for symbolized stacks.
+# -O1 keeps the build and the tests fast; line tables are enough for symbolized stacks. (-O0
+# compiles a third faster, golden_runner.cpp 10.8 s against 17.3 s, but errors/lecture_typo then
+# prints another second glslang error: not yet understood, so -O1 stays.)
 # Warnings stay warnings here: clang's set differs from GCC's, which the normal build checks.
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Sanitize "${launcher[@]}" \
   -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
-  -DCMAKE_C_FLAGS="-O0 -gline-tables-only" -DCMAKE_CXX_FLAGS="-O0 -gline-tables-only" \
+  -DCMAKE_C_FLAGS="-O1 -gline-tables-only" -DCMAKE_CXX_FLAGS="-O1 -gline-tables-only" \
   -DTOYRUN_SANITIZE=ON -DTOYRUN_FUZZ=ON -DTOYRUN_WERROR=OFF \
   -DTOYRUN_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build "$build" -j2 --target toyrun core_tests harness_tests cli_tests \
