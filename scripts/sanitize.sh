@@ -21,7 +21,7 @@ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Sanitize "${launcher[@]}" \
   -DCMAKE_C_FLAGS="-O1 -gline-tables-only" -DCMAKE_CXX_FLAGS="-O1 -gline-tables-only" \
   -DTOYRUN_SANITIZE=ON -DTOYRUN_FUZZ=ON -DTOYRUN_WERROR=OFF \
   -DTOYRUN_BUILD_BENCHMARKS=OFF >/dev/null
-cmake --build "$build" -j2 --target toyrun core_tests harness_tests cli_tests \
+cmake --build "$build" -j3 --target toyrun core_tests harness_tests cli_tests \
   fuzz_source fuzz_manifest fuzz_scene_json fuzz_check fuzz_png
 built=$(date +%s)
 
