@@ -182,5 +182,30 @@ TEST(InfoSkip, NoFloatTargetUnlessAsked) {
   EXPECT_NEAR(b->at(0, 0, 0), 0.3 + 0.1 / 255.0, 3e-4);
 }
 
+// A buffer channel the Image pass declares without reading it, to give the buffers their order
+// (ssao.glsl does), is no waste when another pass reads that buffer: no warning. A buffer that
+// no pass reads is still warned about.
+TEST(InfoSkip, ABufferChannelReadByAnotherPassIsNotWarnedAbout) {
+  TempDir tmp;
+  tmp.write("a.glsl", "void mainImage(out vec4 c, in vec2 f) { c = vec4(0.25); }\n");
+  tmp.write(
+      "b.glsl",
+      "#iChannel0 \"file://a.glsl\"\n"
+      "void mainImage(out vec4 c, in vec2 f) { c = texelFetch(iChannel0, ivec2(f), 0) * 2.0; }\n");
+  tmp.write("unused.glsl", "void mainImage(out vec4 c, in vec2 f) { c = vec4(1); }\n");
+  tmp.write("image.glsl",
+            "#iChannel0 \"file://a.glsl\"\n#iChannel1 \"file://b.glsl\"\n"
+            "#iChannel2 \"file://unused.glsl\"\n"
+            "void mainImage(out vec4 c, in vec2 f) { c = texelFetch(iChannel1, ivec2(f), 0); }\n");
+  CommandResult r = run_toyrun("render image.glsl -o out.png --size 8x8", tmp.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.find("iChannel0 is configured"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("iChannel2 is configured but the shader never reads it"), std::string::npos)
+      << r.err;
+  auto image = read_image(tmp.file("out.png"));
+  ASSERT_TRUE(image.ok()) << image.error().format();
+  EXPECT_NEAR(image->at(0, 0, 0), 0.5, 1.0 / 255);  // B = 2 A: the passes ran in A, B order
+}
+
 }  // namespace
 }  // namespace toyrun::testing

@@ -567,6 +567,18 @@ class Scanner {
 
 Scan scan(std::string_view text) { return Scanner(text).run(); }
 
+bool declares_function(std::string_view text, std::string_view return_type, std::string_view name) {
+  const Scan s = scan(text);
+  const std::vector<Token>& t = s.tokens;
+  for (size_t i = 0; i + 2 < t.size(); ++i) {
+    if (t[i].active && token_text(text, t[i]) == return_type &&
+        token_text(text, t[i + 1]) == name && token_text(text, t[i + 2]) == "(") {
+      return true;
+    }
+  }
+  return false;
+}
+
 namespace {
 
 enum WordClass : unsigned char { kType = 1, kOpaque = 2, kKeyword = 4 };

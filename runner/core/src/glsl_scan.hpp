@@ -57,6 +57,11 @@ inline std::string_view token_text(std::string_view text, const Token& t) {
   return text.substr(t.offset, t.length);
 }
 
+// Whether `text` declares or defines a function `return_type name(` in code the compiler sees
+// (comments and inactive #if branches do not count): how a shader file says it is a Cube A pass
+// (void mainCubemap) or a Sound pass (vec2 mainSound).
+bool declares_function(std::string_view text, std::string_view return_type, std::string_view name);
+
 // GLSL ES 3.00 keywords that name a type: float, vec3, mat2x3, sampler2D, ...
 bool is_builtin_type(std::string_view word);
 // Opaque types (samplers): their precision is left alone by the rewrite.

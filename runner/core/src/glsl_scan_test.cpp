@@ -67,6 +67,17 @@ TEST(GlslScan, Macros) {
   EXPECT_EQ(s.tokens[1].macro, -1);
 }
 
+TEST(GlslScan, DeclaresFunction) {
+  EXPECT_TRUE(declares_function("void mainCubemap (out vec4 c, in vec2 f, in vec3 o, in vec3 d) {}",
+                                "void", "mainCubemap"));
+  EXPECT_TRUE(declares_function("vec2 mainSound(int s, float t);", "vec2", "mainSound"));
+  EXPECT_FALSE(declares_function("// void mainCubemap(\nvoid mainImage(out vec4 c, vec2 f) {}",
+                                 "void", "mainCubemap"));
+  EXPECT_FALSE(declares_function("#if 0\nvoid mainCubemap(\n#endif\n", "void", "mainCubemap"));
+  EXPECT_FALSE(declares_function("float mainCubemap(", "void", "mainCubemap"));
+  EXPECT_FALSE(declares_function("void mainCubemapX(", "void", "mainCubemap"));
+}
+
 TEST(GlslScan, Words) {
   EXPECT_TRUE(is_builtin_type("mat2x3"));
   EXPECT_TRUE(is_opaque_type("usampler2DArray"));

@@ -168,6 +168,22 @@ void schedule_passes(std::vector<Pass>& passes, const Scene& scene) {
   }
 }
 
+// Whether a pass other than `self` has a channel naming the same buffer as `spec` and reads it.
+bool buffer_read_by_other_pass(const Scene& scene, const std::vector<Pass>& passes, size_t self,
+                               const ChannelSpec& spec) {
+  for (size_t q = 0; q < passes.size(); ++q) {
+    if (q == self) continue;
+    for (int i = 0; i < kChannelCount; ++i) {
+      const ChannelSpec& other = scene.passes[q].channels[i];
+      if (other.type == ChannelType::kBuffer && other.source == spec.source &&
+          passes[q].program->usage.channels[i]) {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
 ShaderUsage scene_usage(const std::vector<Pass>& passes) {
   ShaderUsage usage = passes.back().program->usage;
   for (size_t p = 0; p < passes.size(); ++p) {
@@ -255,8 +271,13 @@ Result<CompileReport> Renderer::load(const Scene& scene, double timeout_s) {
     for (int i = 0; i < kChannelCount; ++i) {
       const ChannelSpec& spec = desc.channels[i];
       if (spec.empty()) continue;
-      // A channel the program never reads is not decoded or uploaded.
+      // A channel the program never reads is not decoded or uploaded. A buffer channel that
+      // another pass reads is no waste: in a .glsl scene its directive may be there only to give
+      // the buffers their order (ssao.glsl), so it is not warned about.
       if (!usage.channels[i] && !usage.channel_resolution) {
+        if (spec.type == ChannelType::kBuffer && buffer_read_by_other_pass(scene, passes, p, spec)) {
+          continue;
+        }
         report.warnings.push_back({Severity::kWarning, spec.origin, 0, 0,
                                    "iChannel" + std::to_string(i) +
                                        " is configured but the shader never reads it; not loaded",

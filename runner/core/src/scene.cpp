@@ -4,6 +4,8 @@
 #include <deque>
 #include <filesystem>
 
+#include "glsl_scan.hpp"
+
 namespace toyrun {
 
 std::vector<std::string> Scene::source_files() const {
@@ -75,16 +77,26 @@ class PassCollector {
     for (const PassDesc& b : buffers) {
       if (b.name == key) return {};
     }
-    if (static_cast<int>(buffers.size()) == kMaxBuffers) {
-      return make_error(ErrorKind::kInput,
-                        spec.origin + ": more than four buffer passes (Shadertoy has A-D)");
-    }
     LoadOptions load_options;
     load_options.media_dirs = options_media_dirs_;
     auto loaded = load_source(spec.source, load_options);
     if (!loaded) return std::move(loaded).error();
     PassDesc pass;
-    pass.kind = PassKind::kBuffer;
+    // A file that declares void mainCubemap(...) is the Cube A pass (drawn after the buffers).
+    const bool cube = glsl::declares_function(loaded.value().code, "void", "mainCubemap");
+    const auto is_cube = [](const PassDesc& b) { return b.kind == PassKind::kCubeMap; };
+    const auto cubes = std::count_if(buffers.begin(), buffers.end(), is_cube);
+    if (cube && cubes > 0) {
+      return make_error(ErrorKind::kInput,
+                        spec.origin +
+                            ": a second Cube A pass (a file that declares mainCubemap; "
+                            "Shadertoy has one)");
+    }
+    if (!cube && static_cast<int>(buffers.size() - cubes) == kMaxBuffers) {
+      return make_error(ErrorKind::kInput,
+                        spec.origin + ": more than four buffer passes (Shadertoy has A-D)");
+    }
+    pass.kind = cube ? PassKind::kCubeMap : PassKind::kBuffer;
     pass.name = key;
     pass.source = std::move(loaded).value();
     pass.channels = pass.source.channels;
@@ -111,6 +123,9 @@ Result<Scene> scene_from_loaded(Result<LoadedSource> loaded, const SceneOptions&
   scene.warnings = image.source.warnings;
   PassCollector collector(scene, options.media_dirs);
   if (Status s = collector.visit_channels(image); !s) return std::move(s).error();
+  // Shadertoy's order: Buffers A-D, then Cube A, then Image.
+  std::stable_partition(collector.buffers.begin(), collector.buffers.end(),
+                        [](const PassDesc& p) { return p.kind != PassKind::kCubeMap; });
   scene.passes.assign(std::make_move_iterator(collector.buffers.begin()),
                       std::make_move_iterator(collector.buffers.end()));
   scene.passes.push_back(std::move(image));

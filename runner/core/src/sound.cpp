@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <regex>
 
+#include "glsl_scan.hpp"
 #include "toyrun/clock.hpp"
 #include "toyrun/image_io.hpp"
 #include "toyrun/session.hpp"
@@ -43,8 +43,7 @@ void push_lines(LoadedSource& out, const char* text) {
 }
 
 bool defines_main_sound(const std::string& code) {
-  static const std::regex re(R"(\bvec2\s+mainSound\s*\()");
-  return std::regex_search(code, re);
+  return glsl::declares_function(code, "vec2", "mainSound");
 }
 
 void put_u16(std::string& s, uint32_t v) {
