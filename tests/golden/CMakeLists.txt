@@ -65,12 +65,14 @@ target_link_libraries(golden_tests PRIVATE test_support GTest::gtest_main)
 add_dependencies(golden_tests toyrun)
 toyrun_discover_tests(golden_tests LABELS golden gl TIMEOUT 300)
 
-# The lecture's shadow-map scenes (lecture.golden.json, 320x180) on softpipe, both backends.
-# baked_light is left out: its 64 shadow rays a pixel take softpipe 85 s a frame (it passed
-# once by hand, docs/golden-tolerances.md).
+# The lecture's scenes (lecture.golden.json, 320x180) on softpipe: the shadow maps on both
+# backends, ssao and the reflections on EGL (OSMesa gives the same pixels). baked_light is left
+# out: its 64 shadow rays a pixel take softpipe 85 s a frame (it passed once by hand,
+# docs/golden-tolerances.md).
 add_test(NAME golden/softpipe_lecture
          COMMAND toyrun test ${CMAKE_CURRENT_SOURCE_DIR}/lecture.golden.json
-                 --filter "shadow_map/*" --filter "pcf*"
+                 --filter "shadow_map/*" --filter "pcf*" --filter "ssao/*/egl"
+                 --filter "reflections*/egl"
                  --require-renderer softpipe -q --timeout 120
                  --artifacts ${CMAKE_BINARY_DIR}/artifacts/golden-softpipe
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -7,8 +7,10 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <utility>
 
@@ -235,6 +237,131 @@ TEST(GoldenMutations, NoticeableChangesFailAndUnchangedCopiesPass) {
   }
   // Every mutation and control at every default size.
   EXPECT_EQ(checked, static_cast<int>(all.size() * course["defaults"]["sizes"].size()));
+}
+
+// The lecture's scenes (tests/golden/lecture.golden.json): each mutation is a -D define on one
+// case, with that case's own checks and golden. The table printed is the source of the lecture
+// mutation table of docs/golden-tolerances.md.
+struct LectureMutation {
+  std::string golden_case;  // a case of lecture.golden.json
+  std::string define;       // NAME=VALUE, replacing the case's own NAME if it has one
+  Mutation::Expect expect = Mutation::kFail;
+};
+
+std::vector<LectureMutation> lecture_mutations() {
+  const std::string light = "LIGHT_POS=vec3(-1.9,2,1.0)";  // moved 0.1 along x
+  return {
+      {"shadow_map", "BIAS=0.01"},
+      {"shadow_map", "MAP_SIZE=64"},
+      {"shadow_map", "MAP_SIZE=100"},
+      {"shadow_map", light},
+      {"shadow_map", "BIAS=0.1", Mutation::kMeasured},  // passes: few pixels move at 128 texels
+      {"pcf", "PCF_TAPS=4"},
+      {"pcf", "PCF_TAPS=1"},
+      {"pcf", "PCF_RADIUS=3.0"},
+      {"pcf", "BIAS=0.03"},
+      {"pcf", "MAP_SIZE=100"},
+      {"pcf", light},
+      {"baked_light", "LIGHTMAP_SIZE=16"},
+      {"baked_light", "BAKE_SAMPLES=4"},
+      {"baked_light", "LIGHT_RADIUS=0.05"},
+      {"baked_light", "LIGHT_POS=vec3(-2,2.2,1.0)"},
+      {"baked_light", "LIGHTMAP_SIZE=64", Mutation::kMeasured},  // passes: the light is smooth
+      {"ssao", "AO_RADIUS=0.4"},
+      {"ssao", "AO_SAMPLES=8"},
+      {"ssao", "AO_STEPS=2"},
+      {"ssao", "AO_THICKNESS=0.1"},
+      {"ssao", "BLUR_RADIUS=0"},
+      {"ssao", "AMBIENT=0.85"},
+      {"ssao", "BLUR_RADIUS=1", Mutation::kMeasured},  // the noise changes a little
+      {"reflections", "REFLECT_MODE=1"},
+      {"reflections", "MIRROR=0.75"},
+      {"reflections", "PLANE_MIRROR=0.3"},
+      {"reflections", "PYRAMID_ALBEDO=vec3(0.8,0.5,0.2)"},
+      {"reflections", light},
+      // The cube map's centre moved 0.25 up: only the pyramid's grazing edges reflect the plane.
+      {"reflections", "ENV_CENTER=vec3(0,0.6,0)", Mutation::kMeasured},
+      {"reflections_traced", "BOUNCES=0"},
+      {"reflections_traced", "MIRROR=0.75"},
+      {"reflections_traced", light},
+      // A ray of this scene reflects at most twice (plane, then the pyramid, whose faces look up,
+      // then the sky): every BOUNCES >= 1 is the same image, pixel for pixel.
+      {"reflections_traced", "BOUNCES=1", Mutation::kPass},
+      {"reflections_traced", "BOUNCES=8", Mutation::kPass},
+  };
+}
+
+// `defines` with NAME=VALUE put in place of its NAME (or added).
+json with_define(json defines, const std::string& define) {
+  const std::string name = define.substr(0, define.find('='));
+  json out = json::array();
+  for (const json& d : defines) {
+    const std::string text = d.get<std::string>();
+    if (text.substr(0, text.find('=')) != name) out.push_back(text);
+  }
+  out.push_back(define);
+  return out;
+}
+
+TEST(GoldenMutations, LectureScenesNoticeableChangesFailAndControlsPass) {
+  const json lecture = json::parse(read_file(source_path("tests/golden/lecture.golden.json")));
+  std::map<std::string, json> by_name;
+  for (const json& c : lecture["cases"]) {
+    json merged = lecture["defaults"];
+    for (const auto& [key, v] : c.items()) merged[key] = v;
+    const std::string shader = c["shader"].get<std::string>();
+    merged["shader"] = source_path(shader.substr(shader.find("shaders/")));
+    merged["golden"] = c["name"];
+    merged["backends"] = {"egl"};
+    by_name[c["name"].get<std::string>()] = merged;
+  }
+  std::vector<LectureMutation> all = lecture_mutations();
+  for (const auto& [name, entry] : by_name) all.push_back({name, "", Mutation::kPass});  // controls
+  TempDir tmp;
+  json cases = json::array();
+  for (size_t i = 0; i < all.size(); ++i) {
+    ASSERT_TRUE(by_name.count(all[i].golden_case)) << all[i].golden_case;
+    json entry = by_name[all[i].golden_case];
+    entry["name"] = "m" + std::to_string(i) + "_" + all[i].golden_case;
+    if (!all[i].define.empty()) entry["defines"] = with_define(entry["defines"], all[i].define);
+    cases.push_back(entry);
+  }
+  json manifest = {{"golden_dir", source_path("golden")}, {"cases", cases}};
+  const std::string path = tmp.write("lecture_mutations.golden.json", manifest.dump(2));
+  const std::string report_path = tmp.file("report.json");
+  CommandResult r = run_toyrun("test '" + path + "' -q --json '" + report_path + "'", tmp.path());
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  const json report = json::parse(read_file(report_path), nullptr, false);
+  ASSERT_FALSE(report.is_discarded()) << r.err;
+  std::printf("%-20s %-34s %-7s %-9s %-9s %-9s %-9s\n", "case", "define", "result", "rmse", "ssim",
+              "frac>1/255", "mean_diff");
+  int checked = 0;
+  for (const json& c : report["cases"]) {
+    const std::string name = c["name"];
+    const size_t i = std::strtoul(name.c_str() + 1, nullptr, 10);  // "m<i>_<case>"
+    ASSERT_LT(i, all.size()) << name;
+    const LectureMutation& m = all[i];
+    if (c.contains("metrics")) {
+      const json& k = c["metrics"];
+      std::string mean = "-";
+      for (const json& check : c.value("checks", json::array())) {
+        if (check["metric"] == "mean_diff") mean = metric_text(check, "value");
+      }
+      std::printf("%-20s %-34s %-7s %-9s %-9s %-9s %-9s\n", m.golden_case.c_str(),
+                  m.define.empty() ? "(control)" : m.define.c_str(),
+                  c["result"].get<std::string>().c_str(), metric_text(k, "rmse").c_str(),
+                  metric_text(k, "ssim").c_str(), metric_text(k, "fraction_over_1_255").c_str(),
+                  mean.c_str());
+    }
+    if (m.expect == Mutation::kMeasured) {
+      EXPECT_NE(c["result"], "error") << name << " " << m.define << ": " << c["messages"].dump();
+    } else {
+      EXPECT_EQ(c["result"], m.expect == Mutation::kFail ? "fail" : "pass")
+          << name << " " << m.define << ": " << c["messages"].dump();
+    }
+    ++checked;
+  }
+  EXPECT_EQ(checked, static_cast<int>(all.size()));
 }
 
 }  // namespace
