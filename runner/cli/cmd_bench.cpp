@@ -182,6 +182,9 @@ void register_bench(CLI::App& app, int& exit_code) {
                   "Error for the Pareto front and plot: rmse, max_abs, ssim (1-SSIM), "
                   "fraction_over, flip (mean FLIP; also measured in every report)")
       ->capture_default_str();
+  cmd->add_flag("--all-passes", f->o.all_passes,
+                "Time every pass at every frame, as shadertoy.com draws them (by default a pass "
+                "that reads nothing that changes is drawn once and costs only the first frame)");
   cmd->add_flag("--flip", f->o.flip,
                 "Measure the mean FLIP against the reference too (the reports' flip column)");
   cmd->add_option("--threshold", f->o.threshold,

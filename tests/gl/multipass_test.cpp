@@ -328,6 +328,18 @@ TEST_F(Multipass, PassesWhoseInputsDoNotChangeAreDrawnOnce) {
   auto big = gl_.renderer->read_pixels(PixelFormat::kRGBA32F);
   ASSERT_TRUE(big.ok());
   EXPECT_EQ(big->at(3, 3, 0), 2.0f * (3.5f / 4.0f));  // B of the new size
+  // Redrawn every frame, as the site does (bench --all-passes): every pass counts each draw,
+  // and the image is the same.
+  gl_.renderer->set_redraw_every_frame(true);
+  for (int i = 0; i < 3; ++i) ASSERT_TRUE(gl_.renderer->draw(in, 30.0).ok());
+  EXPECT_EQ(gl_.renderer->pass_schedule()[0].draws, 5);
+  EXPECT_EQ(gl_.renderer->pass_schedule()[1].draws, 5);
+  auto redrawn = gl_.renderer->read_pixels(PixelFormat::kRGBA32F);
+  ASSERT_TRUE(redrawn.ok());
+  EXPECT_EQ(redrawn->at(3, 3, 0), 2.0f * (3.5f / 4.0f));
+  gl_.renderer->set_redraw_every_frame(false);
+  ASSERT_TRUE(gl_.renderer->draw(in, 30.0).ok());
+  EXPECT_EQ(gl_.renderer->pass_schedule()[0].draws, 5);
 }
 
 // A scene whose buffers are all drawn once, and whose Image pass reads nothing per frame, is

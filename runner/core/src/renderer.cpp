@@ -275,7 +275,8 @@ Result<CompileReport> Renderer::load(const Scene& scene, double timeout_s) {
       // another pass reads is no waste: in a .glsl scene its directive may be there only to give
       // the buffers their order (ssao.glsl), so it is not warned about.
       if (!usage.channels[i] && !usage.channel_resolution) {
-        if (spec.type == ChannelType::kBuffer && buffer_read_by_other_pass(scene, passes, p, spec)) {
+        if (spec.type == ChannelType::kBuffer &&
+            buffer_read_by_other_pass(scene, passes, p, spec)) {
           continue;
         }
         report.warnings.push_back({Severity::kWarning, spec.origin, 0, 0,
@@ -498,6 +499,8 @@ std::vector<PassSchedule> Renderer::pass_schedule() const {
   return out;
 }
 
+void Renderer::set_redraw_every_frame(bool on) { impl_->redraw_every_frame = on; }
+
 Status Renderer::reset_buffers() {
   Impl& m = *impl_;
   if (m.passes.empty()) return make_error(ErrorKind::kRender, "reset_buffers() before a load()");
@@ -535,7 +538,8 @@ Status Renderer::Impl::draw(const FrameInput& input, double timeout_s, bool imag
   m.gl.BindVertexArray(m.vao.get());
   for (Pass& pass : m.passes) {
     if (!image_pass && pass.kind == PassKind::kImage) continue;
-    if (pass.once && pass.targets->drawn && pass.targets->drawn_offset == input.frag_offset) {
+    if (pass.once && !m.redraw_every_frame && pass.targets->drawn &&
+        pass.targets->drawn_offset == input.frag_offset) {
       continue;  // its output is what it would draw again
     }
     ++pass.draws;

@@ -93,6 +93,7 @@ struct Renderer::Impl {
   int max_texture_size = 0, max_cube_map_size = 0;  // GL_MAX_TEXTURE_SIZE, ..._CUBE_MAP_...
   std::optional<Watchdog> watchdog;  // started on the first draw with a time limit
   bool drawn_since_load = false;     // the next draw is the first of the loaded programs
+  bool redraw_every_frame = false;   // set_redraw_every_frame: no pass is kept
   Renderer* owner = nullptr;
 
   // Renderer::draw (image_pass) and Renderer::simulate (buffers only).

@@ -156,8 +156,14 @@ Result<BenchResult> run_bench(Session& session, const Scene& scene, const BenchO
                               const BenchProgress& progress) {
   if (Status st = check_options(o); !st) return std::move(st).error();
   Renderer& renderer = session.renderer();
+  renderer.set_redraw_every_frame(o.all_passes);
+  struct Restore {
+    Renderer& r;
+    ~Restore() { r.set_redraw_every_frame(false); }
+  } restore{renderer};
 
   BenchResult result;
+  result.all_passes = o.all_passes;
   result.shader = o.spec.shader;
   result.device = renderer.device();
   result.metric = o.metric;

@@ -97,6 +97,7 @@ std::string bench_json(const BenchResult& r) {
                       {"axes", r.axes},
                       {"reference", r.reference_label},
                       {"reference_frame_ms", r.reference_frame_ms},
+                      {"all_passes", r.all_passes},
                       {"metric", to_string(r.metric)},
                       {"threshold", r.threshold},
                       {"frames_simulated", r.frames_simulated},

@@ -107,6 +107,10 @@ class Renderer {
   // process's timeout handler (watchdog.hpp; a GPU hang cannot be interrupted any other way), and
   // a frame that does finish late is ErrorKind::kTimeout.
   Status draw(const FrameInput& input, double timeout_s = 0);
+  // Draws every pass at every frame, as shadertoy.com does, instead of keeping the output of a
+  // pass that reads nothing that changes between frames (pass_schedule's "drawn once"): what a
+  // frame costs on the site, or with a moving camera (bench --all-passes).
+  void set_redraw_every_frame(bool on);
   // The same without the Image pass: advances the buffers (and Cube A) by one frame. Frames
   // before the one wanted are run this way.
   Status simulate(const FrameInput& input, double timeout_s = 0);

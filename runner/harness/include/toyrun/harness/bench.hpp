@@ -51,6 +51,9 @@ struct BenchOptions {
   double threshold = 1.0 / 255.0;  // for fraction_over
   ErrorMetric metric = ErrorMetric::kRmse;
   bool flip = false;  // measure FLIP (Comparison::flip) too; implied by metric kFlip
+  // Time every pass at every frame, as shadertoy.com draws them (Renderer::
+  // set_redraw_every_frame); by default a pass drawn once costs only the first frame.
+  bool all_passes = false;
 };
 
 struct BenchPoint {
@@ -71,6 +74,7 @@ struct BenchResult {
   std::vector<BenchPoint> points;
   std::string reference_label;    // "MAX_STEPS=1024 ...", "FILE.glsl X=1 ..." or the image path
   double reference_frame_ms = 0;  // one frame of the reference configuration (0 for an image)
+  bool all_passes = false;        // BenchOptions::all_passes
   ErrorMetric metric = ErrorMetric::kRmse;
   double threshold = 1.0 / 255.0;
   std::pair<int, int> size{0, 0};    // the first output size (for titles)
