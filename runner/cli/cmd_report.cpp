@@ -1,13 +1,16 @@
-// toyrun report: work on the JSON reports of `toyrun test`. `report merge` joins the reports of
-// a suite's shards (docs/ci.md) into one JSON report and one JUnit file.
+// toyrun report: work on the JSON reports of `toyrun test` and `toyrun bench`. `report merge`
+// joins the reports of a suite's shards (docs/ci.md) into one JSON report and one JUnit file;
+// `report pareto` plots several bench reports against one reference on one plot.
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
 #include "cli_common.hpp"
+#include "toyrun/harness/bench.hpp"
 #include "toyrun/harness/report_merge.hpp"
 #include "toyrun/harness/review_page.hpp"
-#include "toyrun/input_file.hpp"
 #include "toyrun/image_io.hpp"
+#include "toyrun/input_file.hpp"
 
 namespace toyrun::cli {
 namespace {
@@ -77,6 +80,48 @@ void add_report_merge(CLI::App& report, int& exit_code) {
   cmd->callback([flags, &exit_code] { exit_code = merge(*flags); });
 }
 
+struct ParetoFlags {
+  std::vector<std::string> reports, names;
+  std::string output;
+};
+
+int pareto(const ParetoFlags& f) {
+  if (!f.names.empty() && f.names.size() != f.reports.size()) {
+    return report_error(
+        make_error(ErrorKind::kUsage, "--name: " + std::to_string(f.names.size()) + " names for " +
+                                          std::to_string(f.reports.size()) + " reports (one each)"),
+        false);
+  }
+  std::vector<BenchResult> results;
+  std::vector<std::string> names;
+  for (size_t i = 0; i < f.reports.size(); ++i) {
+    auto text = read_input_file(f.reports[i], input_limits().manifest);
+    if (!text) return report_error(text.error(), false);
+    auto r = bench_from_json(*text, f.reports[i]);
+    if (!r) return report_error(r.error(), false);
+    results.push_back(std::move(r).value());
+    names.push_back(f.names.empty() ? std::filesystem::path(f.reports[i]).stem().string()
+                                    : f.names[i]);
+  }
+  auto svg = combined_bench_svg(results, names);
+  if (!svg) return report_error(svg.error(), false);
+  if (Status s = write_file_atomic(f.output, *svg); !s) return report_error(s.error(), false);
+  return 0;
+}
+
+void add_report_pareto(CLI::App& report, int& exit_code) {
+  auto flags = std::make_shared<ParetoFlags>();
+  CLI::App* cmd = report.add_subcommand(
+      "pareto",
+      "Plot the JSON reports of several toyrun bench runs (--out PREFIX.json) against the same "
+      "reference on one SVG, with one Pareto front over all of them");
+  cmd->add_option("reports", flags->reports, "bench JSON reports")->required();
+  cmd->add_option("--name", flags->names,
+                  "The legend's name of each report, in order (default: the file's stem)");
+  cmd->add_option("-o,--output", flags->output, "The SVG to write")->required();
+  cmd->callback([flags, &exit_code] { exit_code = pareto(*flags); });
+}
+
 }  // namespace
 
 void register_report(CLI::App& app, int& exit_code) {
@@ -84,6 +129,7 @@ void register_report(CLI::App& app, int& exit_code) {
   report->require_subcommand(1);
   add_report_merge(*report, exit_code);
   add_report_html(*report, exit_code);  // cmd_report_html.cpp
+  add_report_pareto(*report, exit_code);
 }
 
 }  // namespace toyrun::cli

@@ -212,6 +212,11 @@ Result<BenchResult> run_bench(Session& session, const Scene& scene, const BenchO
       std::vector<std::string> names;
       for (const Define& d : o.reference_defines) names.push_back(d.name);
       result.reference_label = ref.label(names, false, ref.supersample > 1);
+      result.reference_file = other ? o.reference_shader : o.spec.shader;
+      result.reference_defines = ref.defines;
+      std::sort(result.reference_defines.begin(), result.reference_defines.end(),
+                [](const Define& a, const Define& b) { return a.name < b.name; });
+      result.reference_supersample = ref.supersample;
       if (other) {  // "FILE.glsl", "FILE.glsl X=1 ss2"
         bool plain = names.empty() && ref.supersample == 1;
         result.reference_label =

@@ -89,6 +89,8 @@ std::string bench_json(const BenchResult& r) {
                         {"first", {p.non_finite.first_x, p.non_finite.first_y}}}},
                       {"pareto", p.pareto}});
   }
+  nlohmann::json reference_defines = nlohmann::json::object();
+  for (const Define& d : r.reference_defines) reference_defines[d.name] = d.value;
   nlohmann::json j = {{"shader", r.shader},
                       {"device",
                        {{"backend", r.device.backend},
@@ -98,11 +100,96 @@ std::string bench_json(const BenchResult& r) {
                       {"reference", r.reference_label},
                       {"reference_frame_ms", r.reference_frame_ms},
                       {"all_passes", r.all_passes},
+                      {"reference_file", r.reference_file},
+                      {"reference_defines", reference_defines},
+                      {"reference_supersample", r.reference_supersample},
+                      {"size", {r.size.first, r.size.second}},
                       {"metric", to_string(r.metric)},
                       {"threshold", r.threshold},
                       {"frames_simulated", r.frames_simulated},
                       {"points", points}};
   return j.dump(2) + "\n";
+}
+
+Result<BenchResult> bench_from_json(const std::string& text, const std::string& path) {
+  const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+  if (j.is_discarded() || !j.is_object()) {
+    return make_error(ErrorKind::kInput,
+                      path + ": not a JSON object (a toyrun bench --out report)");
+  }
+  for (const char* key : {"shader", "points", "metric", "reference_file", "size"}) {
+    if (!j.contains(key)) {
+      return make_error(ErrorKind::kInput,
+                        path + ": no '" + key +
+                            "' field (a toyrun bench report, written by this version of toyrun)");
+    }
+  }
+  BenchResult r;
+  std::string field;
+  try {
+    field = "shader";
+    r.shader = j["shader"].get<std::string>();
+    field = "device";
+    if (j.contains("device")) r.device.renderer = j["device"].value("renderer", "");
+    field = "metric";
+    auto metric = parse_error_metric(j["metric"].get<std::string>());
+    if (!metric) return make_error(ErrorKind::kInput, path + ": metric: " + metric.error().message);
+    r.metric = *metric;
+    field = "threshold";
+    r.threshold = j.value("threshold", 1.0 / 255.0);
+    field = "reference";
+    r.reference_label = j.value("reference", "");
+    field = "reference_file";
+    r.reference_file = j["reference_file"].get<std::string>();
+    field = "reference_defines";
+    const nlohmann::json reference_defines = j.value("reference_defines", nlohmann::json::object());
+    for (const auto& [name, value] : reference_defines.items()) {
+      r.reference_defines.push_back({name, value.get<std::string>()});
+    }
+    field = "reference_supersample";
+    r.reference_supersample = j.value("reference_supersample", 1);
+    field = "reference_frame_ms";
+    r.reference_frame_ms = j.value("reference_frame_ms", 0.0);
+    field = "all_passes";
+    r.all_passes = j.value("all_passes", false);
+    field = "size";
+    r.size = {j["size"].at(0).get<int>(), j["size"].at(1).get<int>()};
+    field = "axes";
+    if (j.contains("axes")) r.axes = j["axes"].get<std::vector<std::string>>();
+    const nlohmann::json& points = j["points"];
+    if (!points.is_array()) return make_error(ErrorKind::kInput, path + ": points: not an array");
+    for (size_t i = 0; i < points.size(); ++i) {
+      field = "points[" + std::to_string(i) + "]";
+      const nlohmann::json& q = points[i];
+      BenchPoint p;
+      p.label = q.at("label").get<std::string>();
+      const nlohmann::json defines = q.value("defines", nlohmann::json::object());
+      for (const auto& [name, value] : defines.items()) {
+        p.config.defines.push_back({name, value.get<std::string>()});
+      }
+      p.config.width = q.at("width").get<int>();
+      p.config.height = q.at("height").get<int>();
+      p.config.supersample = q.value("supersample", 1);
+      p.compile_ms = q.value("compile_ms", 0.0);
+      p.first_frame_ms = q.value("first_frame_ms", 0.0);
+      const nlohmann::json& t = q.at("frame_ms");
+      p.frame_ms.median = t.at("median").get<double>();
+      p.frame_ms.p10 = t.value("p10", p.frame_ms.median);
+      p.frame_ms.p90 = t.value("p90", p.frame_ms.median);
+      p.frame_ms.repeats = t.value("repeats", 0);
+      const nlohmann::json& e = q.at("error");
+      p.error.rmse = e.at("rmse").get<double>();
+      p.error.max_abs = e.at("max_abs").get<double>();
+      p.error.ssim = e.at("ssim").get<double>();
+      p.error.fraction_over = e.at("fraction_over").get<double>();
+      if (e.contains("flip") && e["flip"].is_number()) p.error.flip = e["flip"].get<double>();
+      p.pareto = q.value("pareto", false);
+      r.points.push_back(std::move(p));
+    }
+  } catch (const nlohmann::json::exception& ex) {
+    return make_error(ErrorKind::kInput, path + ": " + field + ": " + ex.what());
+  }
+  return r;
 }
 
 Status write_bench_reports(const BenchResult& r, const std::string& prefix) {

@@ -125,5 +125,78 @@ TEST(BenchReport, SvgLabelsTheFrontOnly) {
   EXPECT_EQ(svg.find("inf"), std::string::npos);
 }
 
+TEST(BenchReport, JsonReadsBackWhatThePlotNeeds) {
+  BenchResult r = sample_result();
+  r.reference_file = "dir/scene.glsl";
+  r.reference_defines = {{"STEPS", "1024"}};
+  r.all_passes = true;
+  auto back = bench_from_json(bench_json(r), "r.json");
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_EQ(back->shader, r.shader);
+  EXPECT_EQ(back->reference_file, "dir/scene.glsl");
+  ASSERT_EQ(back->reference_defines.size(), 1u);
+  EXPECT_EQ(back->reference_defines[0].value, "1024");
+  EXPECT_TRUE(back->all_passes);
+  EXPECT_EQ(back->size, r.size);
+  ASSERT_EQ(back->points.size(), r.points.size());
+  for (size_t i = 0; i < r.points.size(); ++i) {
+    EXPECT_EQ(back->points[i].label, r.points[i].label);
+    EXPECT_EQ(back->points[i].frame_ms.median, r.points[i].frame_ms.median);
+    EXPECT_EQ(back->points[i].error.rmse, r.points[i].error.rmse);
+    EXPECT_EQ(back->points[i].pareto, r.points[i].pareto);
+  }
+}
+
+TEST(BenchReport, JsonThatIsNoBenchReportIsAnInputError) {
+  auto bad = bench_from_json("[1, 2]", "x.json");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error().kind, ErrorKind::kInput);
+  EXPECT_EQ(bad.error().message, "x.json: not a JSON object (a toyrun bench --out report)");
+  auto old = bench_from_json(R"({"shader": "a.glsl", "points": [], "metric": "rmse"})", "o.json");
+  ASSERT_FALSE(old.ok());
+  EXPECT_EQ(old.error().message,
+            "o.json: no 'reference_file' field (a toyrun bench report, written by this version of "
+            "toyrun)");
+  nlohmann::json j = nlohmann::json::parse(bench_json(sample_result()));
+  j["points"][1]["frame_ms"]["median"] = "fast";
+  auto typed = bench_from_json(j.dump(), "t.json");
+  ASSERT_FALSE(typed.ok());
+  EXPECT_EQ(typed.error().message.rfind("t.json: points[1]: ", 0), 0u) << typed.error().message;
+}
+
+// Two techniques against one reference: one front over both, each named in the legend.
+TEST(BenchReport, CombinedPlotHasOneFrontOverAllTechniques) {
+  BenchResult a = sample_result();  // (1 ms, 0.2) (2, 0.05) (3, 0.1) (4, 0)
+  a.reference_file = "ref.glsl";
+  BenchResult b = a;
+  b.points = {point("8", 1.5, 0.01), point("9", 3.5, 0.3)};
+  auto svg = combined_bench_svg({a, b}, {"map", "march"});
+  ASSERT_TRUE(svg.ok()) << svg.error().message;
+  // The front: map STEPS=16 (1 ms), march STEPS=8 (1.5 ms, better than everything slower but
+  // map STEPS=64's 0), map STEPS=64 (4 ms, 0). map STEPS=32, on a's own front, is dominated.
+  EXPECT_NE(svg->find(">map STEPS=16</text>"), std::string::npos);
+  EXPECT_NE(svg->find(">march STEPS=8</text>"), std::string::npos);
+  EXPECT_NE(svg->find(">map STEPS=64</text>"), std::string::npos);
+  EXPECT_EQ(svg->find(">map STEPS=32</text>"), std::string::npos);
+  EXPECT_NE(svg->find("<title>map STEPS=32:"), std::string::npos);
+  EXPECT_EQ(svg->find(">march STEPS=9</text>"), std::string::npos);
+  EXPECT_NE(svg->find(">map</text>"), std::string::npos);  // the legend
+  EXPECT_NE(svg->find(">march</text>"), std::string::npos);
+}
+
+TEST(BenchReport, CombinedPlotRefusesDifferentReferences) {
+  BenchResult a = sample_result();
+  a.reference_file = "ref.glsl";
+  a.reference_defines = {{"STEPS", "1024"}};
+  BenchResult b = a;
+  b.reference_defines = {{"STEPS", "512"}};
+  auto svg = combined_bench_svg({a, b}, {"a", "b"});
+  ASSERT_FALSE(svg.ok());
+  EXPECT_EQ(svg.error().kind, ErrorKind::kInput);
+  EXPECT_EQ(svg.error().message,
+            "b measured its error against ref.glsl STEPS=512 at 8x4, a against ref.glsl "
+            "STEPS=1024 at 8x4: their errors cannot share one axis");
+}
+
 }  // namespace
 }  // namespace toyrun

@@ -75,6 +75,12 @@ struct BenchResult {
   std::string reference_label;    // "MAX_STEPS=1024 ...", "FILE.glsl X=1 ..." or the image path
   double reference_frame_ms = 0;  // one frame of the reference configuration (0 for an image)
   bool all_passes = false;        // BenchOptions::all_passes
+  // What the reference is, exactly (empty file for an image): the shader it was rendered from,
+  // all its defines (base and --reference's, sorted by name) and its supersampling. Two results
+  // share an error axis when these and the size are equal (combined_bench_svg).
+  std::string reference_file;
+  std::vector<Define> reference_defines;
+  int reference_supersample = 1;
   ErrorMetric metric = ErrorMetric::kRmse;
   double threshold = 1.0 / 255.0;
   std::pair<int, int> size{0, 0};    // the first output size (for titles)
@@ -102,6 +108,16 @@ void mark_pareto(std::vector<BenchPoint>& points, ErrorMetric metric);
 std::string bench_csv(const BenchResult& result);
 std::string bench_json(const BenchResult& result);
 std::string bench_svg(const BenchResult& result);
+
+// A report read back from bench_json's text (`path` names it in errors): what a plot needs.
+Result<BenchResult> bench_from_json(const std::string& text, const std::string& path);
+
+// Several techniques on one plot: each result's points in its own colour, named in a legend by
+// `names[i]`, and one Pareto front over all of them (no point of any result both faster and more
+// accurate). The results must have measured the same reference (file, defines, supersampling)
+// at the same size with the same metric; otherwise ErrorKind::kInput naming the two that differ.
+Result<std::string> combined_bench_svg(const std::vector<BenchResult>& results,
+                                       const std::vector<std::string>& names);
 
 // Writes PREFIX.csv, PREFIX.json and PREFIX.svg (creating PREFIX's folder).
 Status write_bench_reports(const BenchResult& result, const std::string& prefix);
