@@ -59,7 +59,8 @@ if(TOYRUN_BUILD_TESTS)
     src/review_page_test.cpp
     src/stress_test.cpp
     src/sweep_test.cpp
-    src/worker_test.cpp)
+    src/worker_test.cpp
+    src/xml_test.cpp)
   target_include_directories(harness_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_link_libraries(harness_tests PRIVATE toyrun_harness GTest::gtest GTest::gtest_main
                                               nlohmann_json::nlohmann_json)

@@ -2,7 +2,10 @@
 
 namespace toyrun {
 
-std::string xml_escape(const std::string& s) {
+namespace {
+
+// & < > " and ' (as `apos`); control characters other than tab and newline become spaces.
+std::string escape_markup(const std::string& s, const char* apos) {
   std::string out;
   for (char ch : s) {
     switch (ch) {
@@ -19,7 +22,7 @@ std::string xml_escape(const std::string& s) {
         out += "&quot;";
         break;
       case '\'':
-        out += "&apos;";
+        out += apos;
         break;
       default:
         // Control characters other than tab/newline are not allowed in XML 1.0.
@@ -32,5 +35,11 @@ std::string xml_escape(const std::string& s) {
   }
   return out;
 }
+
+}  // namespace
+
+std::string xml_escape(const std::string& s) { return escape_markup(s, "&apos;"); }
+
+std::string html_escape(const std::string& s) { return escape_markup(s, "&#39;"); }
 
 }  // namespace toyrun

@@ -1,4 +1,4 @@
-// Private: text for XML and SVG files.
+// Private: text for XML, SVG and HTML files.
 #pragma once
 
 #include <string>
@@ -8,5 +8,7 @@ namespace toyrun {
 // Escapes & < > " ' and replaces control characters other than tab and newline (not allowed
 // in XML 1.0) with spaces.
 std::string xml_escape(const std::string& s);
+// The same for HTML: ' as &#39; (HTML 4 has no &apos;).
+std::string html_escape(const std::string& s);
 
 }  // namespace toyrun
