@@ -125,8 +125,16 @@ TEST(ReviewCli, MergedShardsMakeOnePageWithEachShardsImages) {
     if (c["name"] == "g/16x8/t0/egl") actual = c["artifacts"][0];
   }
   ASSERT_FALSE(actual.empty());
-  EXPECT_TRUE(fs::exists(tmp.file("page/img/0/actual.png")));
-  EXPECT_EQ(read_file(tmp.file("page/img/0/golden.png")).empty(), false);
+  std::string shard;  // the shard folder whose artifacts hold g
+  for (const char* dir : {"shard1", "shard2"}) {
+    if (fs::exists(tmp.file(std::string(dir) + "/art/g/16x8/t0/egl/actual.png"))) shard = dir;
+  }
+  ASSERT_FALSE(shard.empty());
+  for (const char* f : {"actual.png", "golden.png", "diff.png"}) {
+    const std::string copied = read_file(tmp.file(std::string("page/img/0/") + f));
+    EXPECT_FALSE(copied.empty()) << f;
+    EXPECT_EQ(copied, read_file(tmp.file(shard + "/art/g/16x8/t0/egl/" + f))) << f;
+  }
 }
 
 }  // namespace
