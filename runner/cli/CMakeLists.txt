@@ -3,6 +3,7 @@ add_executable(toyrun
   cli_common.cpp
   cmd_bench.cpp
   cmd_compare.cpp
+  cmd_export.cpp
   cmd_info.cpp
   cmd_render.cpp
   cmd_report.cpp

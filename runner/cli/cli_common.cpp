@@ -26,7 +26,7 @@ void add_max_file_flag(CLI::App& app) {
       ->check(integer_in(1, static_cast<int64_t>(kMaxFileMbFlag)));
 }
 
-void add_scene_flags(CLI::App& app, SceneFlags& flags, bool with_size) {
+void add_scene_content_flags(CLI::App& app, SceneFlags& flags) {
   add_max_file_flag(app);
   app.add_option("-D,--define", flags.defines,
                  "Define a macro before the shader's code: -D NAME=VALUE (repeatable)");
@@ -40,6 +40,10 @@ void add_scene_flags(CLI::App& app, SceneFlags& flags, bool with_size) {
   app.add_option("--media-dir", flags.media_dirs,
                  "A folder besides the shader's own that its #include, #iChannel files and an "
                  "export's media may come from (repeatable)");
+}
+
+void add_scene_flags(CLI::App& app, SceneFlags& flags, bool with_size) {
+  add_scene_content_flags(app, flags);
   app.add_option("--backend", flags.backend,
                  "GL backend: egl (OpenGL ES 3, default) or osmesa (desktop GL 3.3); in `view`, "
                  "the window's ES or desktop context")

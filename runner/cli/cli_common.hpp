@@ -30,6 +30,9 @@ struct SceneFlags {
 };
 
 void add_scene_flags(CLI::App& app, SceneFlags& flags, bool with_size = true);
+// Only what makes up the scene (--max-file-mb, -D, --channelN, --media-dir): no backend, size or
+// semantics (`toyrun export`).
+void add_scene_content_flags(CLI::App& app, SceneFlags& flags);
 // --max-file-mb N: raises the per-file input limits (toyrun/input_file.hpp) to N MiB for this
 // process and its workers. Part of the scene flags; test and compare add it themselves.
 void add_max_file_flag(CLI::App& app);
@@ -101,6 +104,7 @@ void register_view(CLI::App& app, int& exit_code);      // cmd_view.cpp
 void register_bench(CLI::App& app, int& exit_code);     // cmd_bench.cpp
 void register_stress(CLI::App& app, int& exit_code);    // cmd_stress.cpp
 void register_report(CLI::App& app, int& exit_code);    // cmd_report.cpp: report merge
+void register_export(CLI::App& app, int& exit_code);    // cmd_export.cpp
 // `toyrun report html` under the `report` command (cmd_report_html.cpp), and the review page
 // writer test --html and compare --html share: 0, or the exit code of the error it printed.
 void add_report_html(CLI::App& report, int& exit_code);

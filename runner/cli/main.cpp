@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   toyrun::cli::register_bench(app, exit_code);
   toyrun::cli::register_stress(app, exit_code);
   toyrun::cli::register_report(app, exit_code);
+  toyrun::cli::register_export(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

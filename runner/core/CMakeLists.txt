@@ -32,6 +32,7 @@ add_library(toyrun_core STATIC
   src/confine.cpp
   src/scene.cpp
   src/scene_json.cpp
+  src/scene_export.cpp
   src/session.cpp
   src/sound.cpp
   src/shader_info.cpp

@@ -11,6 +11,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "toyrun/builtin_names.hpp"
 #include "toyrun/confine.hpp"
 #include "toyrun/input_file.hpp"
 #include "toyrun/scene.hpp"
@@ -310,6 +311,20 @@ class JsonLoader {
     } else if (ctype == "cubemap" && !cube_id_.is_null() && input.value("id", json()) == cube_id_) {
       spec.type = ChannelType::kBuffer;  // the Cube A pass
       spec.source = "Cube A";
+    } else if ((ctype == "texture" || ctype == "cubemap") && is_builtin_source(src)) {
+      // toyrun's own inputs, as `toyrun export` names them (scene_export.hpp).
+      spec.type = ctype == "cubemap" ? ChannelType::kCubeMap : ChannelType::kTexture2D;
+      auto type = builtin_channel_type(src);
+      if (!type) {
+        return fail(spec.origin + ": unknown built-in '" + src + "' (known: " +
+                    known_builtin_names() + ")");
+      }
+      if (*type != spec.type) {
+        return fail(spec.origin + ": " + src + " is a " +
+                    (*type == ChannelType::kCubeMap ? "cube map" : "2D texture") +
+                    ", not a '" + ctype + "' input");
+      }
+      spec.source = src;
     } else if (ctype == "texture" || ctype == "cubemap") {
       spec.type = ctype == "cubemap" ? ChannelType::kCubeMap : ChannelType::kTexture2D;
       auto found = find_media(src, spec.type);
