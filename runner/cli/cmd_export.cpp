@@ -16,11 +16,11 @@ struct ExportFlags {
 
 int run(const ExportFlags& f) {
   if (std::filesystem::path(f.output).extension() != ".json") {
-    return report_error(make_error(ErrorKind::kUsage,
-                                   "-o " + f.output +
-                                       ": an export is a .json file (toyrun reads a .json file "
-                                       "as an export)"),
-                        false);
+    return report_error(
+        make_error(ErrorKind::kUsage, "-o " + f.output +
+                                          ": an export is a .json file (toyrun reads a .json file "
+                                          "as an export)"),
+        false);
   }
   auto options = resolve_scene_options(f.scene);
   if (!options) return report_error(options.error(), false);
@@ -41,13 +41,15 @@ int run(const ExportFlags& f) {
 void register_export(CLI::App& app, int& exit_code) {
   auto flags = std::make_shared<ExportFlags>();
   CLI::App* cmd = app.add_subcommand(
-      "export", "Write a scene as shadertoy.com's JSON export (code self-contained, the site's "
-                "input ids and samplers; media the site lacks are named and warned about)");
+      "export",
+      "Write a scene as shadertoy.com's JSON export (code self-contained, the site's "
+      "input ids and samplers; media the site lacks are named and warned about)");
   cmd->add_option("shader", flags->shader, "Shadertoy-style shader (.glsl) or export (.json)")
       ->required();
   cmd->add_option("-o,--output", flags->output, "The export to write (.json), atomically")
       ->required();
-  cmd->add_option("--name", flags->name, "The shader's name on the site (default: the file's stem)");
+  cmd->add_option("--name", flags->name,
+                  "The shader's name on the site (default: the file's stem)");
   cmd->add_option("--description", flags->description, "The shader's description on the site");
   add_scene_content_flags(*cmd, flags->scene);
   cmd->callback([flags, &exit_code] { exit_code = run(*flags); });

@@ -88,6 +88,7 @@ if(TOYRUN_BUILD_TESTS)
     src/prelude_test.cpp
     src/render_job_test.cpp
     src/result_test.cpp
+    src/scene_export_test.cpp
     src/scene_json_test.cpp
     src/confine_test.cpp
     src/sound_test.cpp

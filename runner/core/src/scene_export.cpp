@@ -177,8 +177,12 @@ class Exporter {
                         Json inputs, const Json* output) {
     Json outputs = Json::array();
     if (output != nullptr) outputs.push_back(*output);
-    return {{"inputs", std::move(inputs)}, {"outputs", std::move(outputs)}, {"code", code},
-            {"name", name},                {"description", ""},             {"type", type}};
+    return {{"inputs", std::move(inputs)},
+            {"outputs", std::move(outputs)},
+            {"code", code},
+            {"name", name},
+            {"description", ""},
+            {"type", type}};
   }
 
   static Json sampler_json(const Sampler& s) {
@@ -191,8 +195,8 @@ class Exporter {
 
   void warn(const std::string& message) {
     const LoadedSource& image = scene_.passes.back().source;
-    warnings_.push_back({Severity::kWarning, image.files.empty() ? "" : image.files[0], 0, 0,
-                         message, "toyrun"});
+    warnings_.push_back(
+        {Severity::kWarning, image.files.empty() ? "" : image.files[0], 0, 0, message, "toyrun"});
   }
 
   // A file's path as the export names it: relative to the Image pass's folder, else its name.
@@ -215,12 +219,13 @@ class Exporter {
         case ChannelType::kBuffer: {
           const int b = scene_.pass_index(spec.source);
           if (b < 0) {
-            return make_error(ErrorKind::kInput,
-                              where + ": reads '" + spec.source + "', which is no pass of the scene");
+            return make_error(ErrorKind::kInput, where + ": reads '" + spec.source +
+                                                     "', which is no pass of the scene");
           }
           const bool cube = scene_.passes[b].kind == PassKind::kCubeMap;
           if (scene_.passes[b].kind == PassKind::kImage) {
-            return make_error(ErrorKind::kInput, where + ": reads the Image pass (the site cannot)");
+            return make_error(ErrorKind::kInput,
+                              where + ": reads the Image pass (the site cannot)");
           }
           input = {{"id", output_id(static_cast<size_t>(b))},
                    {"src", ""},
@@ -276,8 +281,7 @@ class Exporter {
         list += (list.empty() ? "" : ", ") + where + " " + to_string(wrap);
       }
       if (!differ) continue;
-      warn(pass_label(static_cast<size_t>(b)) +
-           " is read with different wraps (" + list +
+      warn(pass_label(static_cast<size_t>(b)) + " is read with different wraps (" + list +
            "); on shadertoy.com the last input loaded (" + uses.back().first + ", " +
            to_string(uses.back().second) + ") sets it for every reader");
     }
@@ -307,16 +311,16 @@ class Exporter {
       const LoadedSource& image = scene_.passes.back().source;
       name = image.files.empty() ? "Image" : fs::path(image.files[0]).stem().string();
     }
-    return {{"id", ""},           {"date", "0"},       {"viewed", 0},
-            {"name", name},       {"username", ""},    {"description", options_.description},
-            {"likes", 0},         {"published", 0},    {"flags", 0},
-            {"usePreview", 0},    {"tags", Json::array()}, {"hasliked", 0}};
+    return {{"id", ""},        {"date", "0"},           {"viewed", 0},
+            {"name", name},    {"username", ""},        {"description", options_.description},
+            {"likes", 0},      {"published", 0},        {"flags", 0},
+            {"usePreview", 0}, {"tags", Json::array()}, {"hasliked", 0}};
   }
 
   const Scene& scene_;
   const ExportOptions& options_;
   fs::path image_dir_;
-  std::map<size_t, int> letter_;  // buffer pass index -> 0..3
+  std::map<size_t, int> letter_;                                    // buffer pass index -> 0..3
   std::map<int, std::vector<std::pair<std::string, Wrap>>> wraps_;  // buffer pass -> readers
   std::vector<Diagnostic> warnings_;
 };

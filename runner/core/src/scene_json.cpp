@@ -316,13 +316,13 @@ class JsonLoader {
       spec.type = ctype == "cubemap" ? ChannelType::kCubeMap : ChannelType::kTexture2D;
       auto type = builtin_channel_type(src);
       if (!type) {
-        return fail(spec.origin + ": unknown built-in '" + src + "' (known: " +
-                    known_builtin_names() + ")");
+        return fail(spec.origin + ": unknown built-in '" + src +
+                    "' (known: " + known_builtin_names() + ")");
       }
       if (*type != spec.type) {
         return fail(spec.origin + ": " + src + " is a " +
-                    (*type == ChannelType::kCubeMap ? "cube map" : "2D texture") +
-                    ", not a '" + ctype + "' input");
+                    (*type == ChannelType::kCubeMap ? "cube map" : "2D texture") + ", not a '" +
+                    ctype + "' input");
       }
       spec.source = src;
     } else if (ctype == "texture" || ctype == "cubemap") {

@@ -219,5 +219,30 @@ TEST_F(SceneJson, ASecondImagePassIsAnError) {
             path_ + ": renderpass[1]: a second image pass (renderpass[0] is the first)");
 }
 
+// `toyrun export` names toyrun's built-ins by their names (scene_export.hpp); they load back as
+// the built-in, and a wrong or unknown one is an error naming the input.
+TEST_F(SceneJson, BuiltinSourcesLoadAsTheBuiltin) {
+  auto s = load(pass("image", "Image", 0,
+                     R"({"channel": 1, "ctype": "cubemap", "id": 0, "src": "builtin://sky"})"));
+  ASSERT_TRUE(s.ok()) << s.error().format();
+  EXPECT_EQ(s->passes[0].channels[1].type, ChannelType::kCubeMap);
+  EXPECT_EQ(s->passes[0].channels[1].source, "builtin://sky");
+
+  auto wrong = load(pass("image", "Image", 0,
+                         R"({"channel": 0, "ctype": "texture", "id": 0, "src": "builtin://sky"})"));
+  ASSERT_FALSE(wrong.ok());
+  EXPECT_EQ(wrong.error().message,
+            path_ + ": " + path_ +
+                "#Image iChannel0: builtin://sky is a cube map, not a 'texture' input");
+
+  auto unknown = load(pass("image", "Image", 0,
+                           R"({"channel": 0, "ctype": "texture", "id": 0, "src": "builtin://x"})"));
+  ASSERT_FALSE(unknown.ok());
+  EXPECT_NE(
+      unknown.error().message.find("#Image iChannel0: unknown built-in 'builtin://x' (known: "),
+      std::string::npos)
+      << unknown.error().message;
+}
+
 }  // namespace
 }  // namespace toyrun
