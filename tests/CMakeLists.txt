@@ -11,6 +11,10 @@ add_executable(gl_tests gl/channels_test.cpp gl/chaos_test.cpp gl/context_test.c
                         gl/semantics_test.cpp gl/sound_test.cpp gl/stateful_frames_test.cpp
                         gl/webgl_semantics_test.cpp)
 target_link_libraries(gl_tests PRIVATE test_support GTest::gtest_main)
+# Its cases are the scenes of this list, found when gl_tests is linked (gtest discovery): a
+# scene added to the list rebuilds it.
+set_source_files_properties(gl/export_round_trip_test.cpp PROPERTIES OBJECT_DEPENDS
+                            ${PROJECT_SOURCE_DIR}/shaders/export/scenes.txt)
 toyrun_discover_tests(gl_tests LABELS gl TIMEOUT 120)
 
 add_executable(cli_tests cli/render_cli_test.cpp cli/compile_timeout_test.cpp
@@ -28,6 +32,7 @@ add_subdirectory(perf)
 add_subdirectory(webgl)
 add_subdirectory(review)
 add_subdirectory(errors)
+add_subdirectory(export)
 add_subdirectory(ci)
 if(TOYRUN_FUZZ)
   add_subdirectory(fuzz)
