@@ -32,8 +32,9 @@ if(NOT DEFINED args)
   message(FATAL_ERROR "no case ${NAME} in ${CASES}/cases.json")
 endif()
 separate_arguments(argv UNIX_COMMAND "${args}")
-# Outputs go to the scratch folder: "-o out.png" is rewritten to a path there.
+# Outputs go to the scratch folder: "-o out.png" and "-o out.json" are rewritten to paths there.
 list(TRANSFORM argv REPLACE "^out\\.png$" "${WORK}/${NAME}.png")
+list(TRANSFORM argv REPLACE "^out\\.json$" "${WORK}/${NAME}.json")
 file(MAKE_DIRECTORY "${WORK}")
 execute_process(COMMAND ${env_prefix} "${TOYRUN}" ${argv} WORKING_DIRECTORY "${CASES}/cases"
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
