@@ -65,8 +65,9 @@ Result<Scene> load_scene(const std::string& path, const SceneOptions& options = 
 
 // The site's JSON export ({"Shader": {"renderpass": [...]}}) or its save format (a top-level
 // array of passes): Image, Buffers A-D, Cube A and Common. Media inputs ("/media/a/<hash>.png") are
-// looked up beside the JSON file (as media/a/<hash>.png or <hash>.png); --channelN overrides
-// apply to the Image pass.
+// looked up beside the JSON file (as media/a/<hash>.png or <hash>.png); a "builtin://NAME" src
+// (how `toyrun export` names toyrun's built-ins, scene_export.hpp) is that built-in; --channelN
+// overrides apply to the Image pass.
 Result<Scene> load_shadertoy_json(const std::string& path, const SceneOptions& options = {});
 // The same from text already in memory; media resolve beside `virtual_path`.
 Result<Scene> shadertoy_json_from_string(const std::string& text, const std::string& virtual_path,
