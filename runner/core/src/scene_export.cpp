@@ -219,6 +219,14 @@ class Exporter {
         case ChannelType::kBuffer: {
           const int b = scene_.pass_index(spec.source);
           if (b < 0) {
+            // An export's input naming a buffer no pass writes: the site reads zeros there too.
+            const std::string& n = spec.source;
+            if (n.size() == 8 && n.rfind("Buffer ", 0) == 0 && n[7] >= 'A' && n[7] <= 'D') {
+              warn(where + ": reads " + n +
+                   ", which no pass writes; it reads zeros, as on the site");
+              input = {{"id", kFirstBufferId + (n[7] - 'A')}, {"src", ""}, {"ctype", "buffer"}};
+              break;
+            }
             return make_error(ErrorKind::kInput, where + ": reads '" + spec.source +
                                                      "', which is no pass of the scene");
           }

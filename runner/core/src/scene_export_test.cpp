@@ -217,6 +217,28 @@ TEST_F(SceneExport, CommonCubeAndBufferLettersOfAnExport) {
   EXPECT_TRUE(out->warnings.empty());
 }
 
+// An export's input naming a buffer no pass writes (it reads zeros, on the site and in toyrun)
+// stays that buffer's input, with a warning.
+TEST_F(SceneExport, ABufferNoPassWritesKeepsItsId) {
+  const std::string path = write("in.json", R"({"Shader": {"renderpass": [
+    {"type": "image", "name": "Image", "outputs": [{"id": 37, "channel": 0}],
+     "inputs": [{"id": 259, "ctype": "buffer", "channel": 2}],
+     "code": "void mainImage(out vec4 c, in vec2 f) { c = texture(iChannel2, f); }\n"}
+  ]}})");
+  auto scene = load_shadertoy_json(path);
+  ASSERT_TRUE(scene.ok()) << scene.error().format();
+  auto out = export_shadertoy_json(*scene);
+  ASSERT_TRUE(out.ok()) << out.error().format();
+  const json input = json::parse(out->json)["Shader"]["renderpass"][0]["inputs"][0];
+  EXPECT_EQ(input["id"], 259);
+  EXPECT_EQ(input["ctype"], "buffer");
+  EXPECT_EQ(input["channel"], 2);
+  ASSERT_EQ(out->warnings.size(), 1u);
+  EXPECT_NE(out->warnings[0].message.find("Image iChannel2: reads Buffer C, which no pass writes"),
+            std::string::npos)
+      << out->warnings[0].message;
+}
+
 TEST_F(SceneExport, AFileTextureIsNamedRelativeToTheShaderAndWarned) {
   const std::string image = write("image.glsl",
                                   "#iChannel0 \"file://tex/wood.png\"\n"
