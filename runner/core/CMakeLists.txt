@@ -32,6 +32,7 @@ add_library(toyrun_core STATIC
   src/confine.cpp
   src/scene.cpp
   src/scene_json.cpp
+  src/scene_export.cpp
   src/session.cpp
   src/sound.cpp
   src/shader_info.cpp
@@ -87,6 +88,7 @@ if(TOYRUN_BUILD_TESTS)
     src/prelude_test.cpp
     src/render_job_test.cpp
     src/result_test.cpp
+    src/scene_export_test.cpp
     src/scene_json_test.cpp
     src/scene_test.cpp
     src/confine_test.cpp
