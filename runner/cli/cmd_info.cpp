@@ -46,8 +46,10 @@ nlohmann::json info_json(const ShaderInfo& info) {
   }
   nlohmann::json passes = nlohmann::json::array();
   for (const PassSchedule& p : info.passes) {
-    passes.push_back(
-        {{"name", p.name}, {"drawn", p.once ? "once" : "every frame"}, {"why", p.why}});
+    passes.push_back({{"name", p.name},
+                      {"file", p.file},
+                      {"drawn", p.once ? "once" : "every frame"},
+                      {"why", p.why}});
   }
   nlohmann::json reflection = nlohmann::json::array();
   for (const std::string& u : info.reflection) reflection.push_back(u);
@@ -84,8 +86,9 @@ void print_info(const ShaderInfo& info) {
               u.animated() ? "animated" : "static (a --frames sequence is drawn once)");
   if (info.passes.size() > 1) {
     for (const PassSchedule& p : info.passes) {
-      std::printf("  pass %-9s drawn %s: %s\n", p.name.c_str(), p.once ? "once" : "every frame",
-                  p.why.c_str());
+      const std::string file = p.file.empty() ? "" : " (" + p.file + ")";
+      std::printf("  pass %-9s%s drawn %s: %s\n", p.name.c_str(), file.c_str(),
+                  p.once ? "once" : "every frame", p.why.c_str());
     }
   }
   for (int i = 0; i < kChannelCount; ++i) {

@@ -20,6 +20,7 @@ namespace {
 struct RenderFlags {
   std::vector<std::string> shaders;
   std::string shader, output, frames, mouse, date, batch, sound, contact_sheet, input;
+  std::string pass, pointcloud, pointcloud_pass = "Buffer A";
   std::optional<double> duration;  // --sound's length in seconds
   int jobs = 1;
   SceneFlags scene;
@@ -39,6 +40,9 @@ Result<RenderJob> make_job(const RenderFlags& f) {
   RenderJob job;
   job.spec = std::move(spec).value();
   job.output = f.output;
+  job.pass = f.pass;
+  job.pointcloud = f.pointcloud;
+  job.pointcloud_pass = f.pointcloud_pass;
   auto opt = from_flag(parse_opt_request(f.opt), "--opt");
   if (!opt) return std::move(opt).error();
   job.opt = *opt;
@@ -95,6 +99,7 @@ nlohmann::json stats_json(const RenderStats& s) {
           {"frames_drawn", s.frames_drawn},
           {"frames_written", s.frames_written},
           {"frames_simulated", s.frames_simulated},
+          {"points", s.points},
           {"simulate_ms", s.simulate_ms},
           {"compile_mode", s.compile_mode},
           {"compile_reason", s.compile_reason}};
@@ -265,6 +270,13 @@ int run(RenderFlags& f) {
     return report_error(
         make_error(ErrorKind::kUsage, "--sound and --contact-sheet are separate runs"), f.json);
   }
+  if ((!f.pass.empty() || !f.pointcloud.empty()) &&
+      (!f.sound.empty() || !f.contact_sheet.empty())) {
+    return report_error(make_error(ErrorKind::kUsage,
+                                   "--pass and --pointcloud are for images (-o), not --sound or "
+                                   "--contact-sheet"),
+                        f.json);
+  }
   if (!f.contact_sheet.empty()) {
     if (f.shaders.size() > 1 || !f.batch.empty() || !f.output.empty()) {
       return report_error(make_error(ErrorKind::kUsage,
@@ -289,11 +301,15 @@ int run(RenderFlags& f) {
     f.shader = f.shaders.front();
     return run_sound(f);
   }
-  if (f.output.empty()) {
-    return report_error(
-        make_error(ErrorKind::kUsage,
-                   "render needs -o FILE (or --sound FILE.wav, --contact-sheet FILE.png)"),
-        f.json);
+  if (f.output.empty() && f.pointcloud.empty()) {
+    return report_error(make_error(ErrorKind::kUsage,
+                                   "render needs -o FILE (or --sound FILE.wav, --contact-sheet "
+                                   "FILE.png, --pointcloud FILE.ply)"),
+                        f.json);
+  }
+  if ((f.shaders.size() > 1 || !f.batch.empty()) && !f.pointcloud.empty()) {
+    return report_error(make_error(ErrorKind::kUsage, "--pointcloud takes one shader, not a batch"),
+                        f.json);
   }
   if (f.shaders.size() > 1 || !f.batch.empty()) return run_batch(f);
   f.shader = f.shaders.front();
@@ -318,6 +334,7 @@ int run(RenderFlags& f) {
   if (f.json) {
     nlohmann::json j = {{"ok", true},
                         {"output", f.output},
+                        {"pointcloud", f.pointcloud},
                         {"warnings", to_json(stats->warnings)},
                         {"device", to_json(stats->device)},
                         {"usage", to_json(stats->usage)},
@@ -393,7 +410,20 @@ void register_render(CLI::App& app, int& exit_code) {
   cmd->add_option("--crf", flags->crf,
                   "Video: constant quality (x264 0-51, VP9 0-63; lower is better)")
       ->check(integer_in(0, 63));
-  cmd->add_flag("--float", flags->float_target, "Render to RGBA32F (no clamping, NaN/Inf kept)");
+  cmd->add_option("--pass", flags->pass,
+                  "Write this pass's output instead of the Image pass's: Buffer A..D (also A, a, "
+                  "bufferA), Cube A (six files, suffixes _px _nx _py _ny _pz _nz) or Image; "
+                  "the names toyrun info shows")
+      ->check(not_empty("a pass name"));
+  cmd->add_option("--pointcloud", flags->pointcloud,
+                  "Write the hit pixels (w == 1) of --pointcloud-pass, whose xyz is a world "
+                  "position, as a binary PLY coloured from the Image pass")
+      ->check(not_empty("FILE.ply"));
+  cmd->add_option("--pointcloud-pass", flags->pointcloud_pass, "The position pass of --pointcloud")
+      ->check(not_empty("a pass name"))
+      ->capture_default_str();
+  cmd->add_flag("--float", flags->float_target,
+                "Render to RGBA32F (no clamping, NaN/Inf kept; a buffer's raw values with --pass)");
   cmd->add_flag("--stats", flags->stats, "Print where the time went");
   cmd->add_flag("--json", flags->json, "Print the result (or the diagnostics) as JSON");
   cmd->callback([flags, &exit_code] { exit_code = run(*flags); });

@@ -23,6 +23,8 @@ add_library(toyrun_core STATIC
   src/metrics.cpp
   src/mipmap.cpp
   src/osmesa_context.cpp
+  src/pass_output.cpp
+  src/point_cloud.cpp
   src/prelude.cpp
   src/render_job.cpp
   src/renderer.cpp
@@ -83,7 +85,9 @@ if(TOYRUN_BUILD_TESTS)
     src/knobs_test.cpp
     src/metrics_test.cpp
     src/mipmap_test.cpp
+    src/pass_output_test.cpp
     src/perturb_test.cpp
+    src/point_cloud_test.cpp
     src/prelude_test.cpp
     src/render_job_test.cpp
     src/result_test.cpp

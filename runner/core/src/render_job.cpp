@@ -14,6 +14,8 @@
 #include "toyrun/compile_pipeline.hpp"
 #include "toyrun/frame_memory.hpp"
 #include "toyrun/image_io.hpp"
+#include "toyrun/pass_output.hpp"
+#include "toyrun/point_cloud.hpp"
 #include "toyrun/strict_number.hpp"
 #include "toyrun/webgl_semantics.hpp"
 
@@ -183,12 +185,112 @@ Result<int> simulate_frames_before(Renderer& renderer, const RenderSpec& spec) {
   return first;
 }
 
+namespace {
+
+// Missing folders above `path` are created; failing to is the error.
+Status create_parent_folders(const std::string& path, const std::string& flag) {
+  std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  if (parent.empty()) return {};
+  std::error_code ec;
+  std::filesystem::create_directories(parent, ec);
+  if (ec) {
+    return make_error(ErrorKind::kInput, flag + " " + path + ": cannot create the folder '" +
+                                             parent.string() + "': " + ec.message());
+  }
+  return {};
+}
+
+// Which passes a job reads (RenderJob::pass, ::pointcloud_pass), checked against its scene and
+// its other outputs before anything is drawn.
+struct PassPlan {
+  int output = -1;      // the pass written to -o
+  int faces = 1;        // 6 for Cube A
+  int pointcloud = -1;  // the position pass of --pointcloud; -1: no cloud
+};
+
+Result<PassPlan> plan_passes(const Scene& scene, const RenderJob& job) {
+  PassPlan plan;
+  plan.output = static_cast<int>(scene.passes.size()) - 1;  // the Image pass is last
+  if (!job.pass.empty()) {
+    auto index = find_pass(scene, job.pass, "--pass");
+    if (!index) return std::move(index).error();
+    plan.output = *index;
+  }
+  const bool sequence = job.spec.frames && job.spec.frames->count() > 1;
+  if (scene.passes[static_cast<size_t>(plan.output)].kind == PassKind::kCubeMap) {
+    plan.faces = 6;
+    if (is_video_path(job.output)) {
+      return make_error(ErrorKind::kUsage,
+                        "--pass " + job.pass + ": Cube A is six images, not a video");
+    }
+  }
+  if (job.pointcloud.empty()) return plan;
+  const std::string& ply = job.pointcloud;
+  if (ply.size() < 4 || ply.compare(ply.size() - 4, 4, ".ply") != 0) {
+    return make_error(ErrorKind::kUsage, "--pointcloud " + ply + ": the cloud is written as .ply");
+  }
+  if (sequence) {
+    return make_error(ErrorKind::kUsage,
+                      "--pointcloud writes one frame's cloud: --frame or --time, not --frames");
+  }
+  auto index = find_pass(scene, job.pointcloud_pass, "--pointcloud-pass");
+  if (!index) return std::move(index).error();
+  const PassKind kind = scene.passes[static_cast<size_t>(*index)].kind;
+  if (kind == PassKind::kCubeMap) {
+    return make_error(ErrorKind::kUsage, "--pointcloud-pass " + job.pointcloud_pass +
+                                             ": Cube A's faces are not the Image pass's pixels; "
+                                             "name a buffer pass");
+  }
+  if (kind == PassKind::kImage && !job.spec.target.float_target) {
+    return make_error(ErrorKind::kUsage, "--pointcloud-pass " + job.pointcloud_pass +
+                                             ": positions from the Image pass need --float");
+  }
+  plan.pointcloud = *index;
+  if (Status s = check_output_path(ply); !s) return std::move(s).error();
+  return plan;
+}
+
+// Cube A's six faces after a draw, each to its cube_face_path.
+Status write_cube_faces(Renderer& renderer, int pass, PixelFormat format, const std::string& path,
+                        Image& image) {
+  for (int face = 0; face < 6; ++face) {
+    if (Status s = renderer.read_pass_into(pass, format, face, image); !s) return s;
+    if (Status s = write_image(cube_face_path(path, face), image); !s) return s;
+  }
+  return {};
+}
+
+// The cloud of the last frame drawn: `plan.pointcloud`'s hits, coloured from the Image pass.
+Result<int> write_point_cloud(Renderer& renderer, const Scene& scene, const PassPlan& plan,
+                              const std::string& path) {
+  Image positions, colors;
+  if (Status s = renderer.read_pass_into(plan.pointcloud, PixelFormat::kRGBA32F, 0, positions);
+      !s) {
+    return std::move(s).error();
+  }
+  const int image = static_cast<int>(scene.passes.size()) - 1;
+  if (Status s = renderer.read_pass_into(image, PixelFormat::kRGBA8, 0, colors); !s) {
+    return std::move(s).error();
+  }
+  auto points = extract_point_cloud(
+      positions, colors, "--pointcloud-pass " + shadertoy_pass_name(scene, plan.pointcloud));
+  if (!points) return std::move(points).error();
+  if (Status s = create_parent_folders(path, "--pointcloud"); !s) return std::move(s).error();
+  if (Status s = write_ply(path, *points); !s) return std::move(s).error();
+  return static_cast<int>(points->size());
+}
+
+}  // namespace
+
 Result<RenderStats> run_render_job(Session& session, const Scene& scene, const RenderJob& job,
                                    const ProgressFn& progress, Image* image_storage) {
   const auto t_start = Clock::now();
   const RenderSpec& spec = job.spec;
   RenderStats stats;
   if (Status s = check_frame_inputs(spec); !s) return std::move(s).error();
+  auto plan = plan_passes(scene, job);
+  if (!plan) return std::move(plan).error();
+  const bool write_images = !job.output.empty() || plan->pointcloud < 0;  // --pointcloud alone
   const bool sequence = spec.frames.has_value();
   const bool video = is_video_path(job.output);
   if (video && spec.target.float_target) {
@@ -200,7 +302,9 @@ Result<RenderStats> run_render_job(Session& session, const Scene& scene, const R
                                              "frames/f%04d.png");
   }
   // A path no image can be written to is found before the render, not after it.
-  if (Status s = check_output_path(job.output); !s) return std::move(s).error();
+  if (write_images) {
+    if (Status s = check_output_path(job.output); !s) return std::move(s).error();
+  }
   const PixelFormat format = spec.target.float_target ? PixelFormat::kRGBA32F : PixelFormat::kRGBA8;
   Image local;
   Image& image = image_storage ? *image_storage : local;
@@ -249,10 +353,15 @@ Result<RenderStats> run_render_job(Session& session, const Scene& scene, const R
       stats.draw_ms += frame_ms;
       ++stats.frames_drawn;
       t0 = Clock::now();
-      if (Status s = renderer.read_pixels_into(format, image); !s) return std::move(s).error();
+      if (plan->faces == 1 && write_images) {
+        if (Status s = renderer.read_pass_into(plan->output, format, 0, image); !s) {
+          return std::move(s).error();
+        }
+      }
       have_image = true;
       stats.readback_ms += ms_since(t0);
     }
+    if (!write_images) continue;
     auto t0 = Clock::now();
     if (writer) {  // every frame is encoded: a video has no frame to copy
       if (Status s = writer->write(image); !s) return std::move(s).error();
@@ -263,17 +372,13 @@ Result<RenderStats> run_render_job(Session& session, const Scene& scene, const R
     }
     auto path = format_frame_path(job.output, f);
     if (!path) return std::move(path).error();
-    std::filesystem::path parent = std::filesystem::path(*path).parent_path();
-    if (!parent.empty()) {  // missing folders are created; failing to is the error
-      std::error_code ec;
-      std::filesystem::create_directories(parent, ec);
-      if (ec) {
-        return make_error(ErrorKind::kInput, "-o " + *path + ": cannot create the folder '" +
-                                                 parent.string() + "': " + ec.message());
-      }
-    }
+    if (Status s = create_parent_folders(*path, "-o"); !s) return std::move(s).error();
     if (draw_once && !first_file.empty() && encoded.empty()) encoded = read_whole_file(first_file);
-    if (!encoded.empty()) {
+    if (plan->faces > 1) {  // Cube A: six files
+      if (Status s = write_cube_faces(renderer, plan->output, format, *path, image); !s) {
+        return std::move(s).error();
+      }
+    } else if (!encoded.empty()) {
       // The same frame again: its encoded bytes are copied, not encoded anew.
       if (Status s = write_file_atomic(*path, encoded); !s) return std::move(s).error();
     } else {
@@ -287,6 +392,13 @@ Result<RenderStats> run_render_job(Session& session, const Scene& scene, const R
   if (writer) {
     auto t0 = Clock::now();
     if (Status s = writer->finish(); !s) return std::move(s).error();
+    stats.encode_ms += ms_since(t0);
+  }
+  if (plan->pointcloud >= 0) {
+    auto t0 = Clock::now();
+    auto points = write_point_cloud(renderer, scene, *plan, job.pointcloud);
+    if (!points) return std::move(points).error();
+    stats.points = *points;
     stats.encode_ms += ms_since(t0);
   }
   stats.total_ms = ms_since(t_start);
@@ -393,6 +505,7 @@ Result<RenderStats> render_once(const RenderJob& job, const ProgressFn& progress
   auto t0 = Clock::now();
   auto scene = load_scene(spec.shader, spec.scene);
   if (!scene) return std::move(scene).error();
+  if (auto plan = plan_passes(*scene, job); !plan) return std::move(plan).error();  // before GL
   const double load_ms = ms_since(t0);
   const Workload workload = render_workload(spec);
   CompileDecision decision;

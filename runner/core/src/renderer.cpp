@@ -473,7 +473,7 @@ Status Renderer::Impl::allocate_buffers() {
 std::vector<PassSchedule> Renderer::pass_schedule() const {
   std::vector<PassSchedule> out;
   for (const Pass& pass : impl_->passes)
-    out.push_back({pass.name, pass.once, pass.why, pass.draws});
+    out.push_back({pass.name, pass.once, pass.why, pass.draws, {}});
   return out;
 }
 
@@ -583,6 +583,49 @@ Status Renderer::read_pixels_into(PixelFormat format, Image& out) {
   }
   out.flip_vertically();
   if (format != target_format) out = out.to_rgba8();  // a float target read as RGBA8
+  return {};
+}
+
+Status Renderer::read_pass_into(int index, PixelFormat format, int face, Image& out) {
+  Impl& m = *impl_;
+  if (index < 0 || index >= static_cast<int>(m.passes.size())) {
+    return make_error(ErrorKind::kUsage, "read_pass(): no pass " + std::to_string(index));
+  }
+  const Pass& pass = m.passes[static_cast<size_t>(index)];
+  if (!pass.targets) return read_pixels_into(format, out);  // the Image pass
+  if (!m.have_target) return make_error(ErrorKind::kRender, "read_pass() before a draw");
+  const BufferTargets& t = *pass.targets;
+  if (face < 0 || face >= (t.cube ? 6 : 1)) {
+    return make_error(ErrorKind::kUsage, pass.name + ": no face " + std::to_string(face));
+  }
+  const int w = t.cube ? kCubePassSize : m.target.width;
+  const int h = t.cube ? kCubePassSize : m.target.height;
+  Image floats = std::move(out);  // its storage, when it already has the size
+  if (floats.width != w || floats.height != h || floats.format != PixelFormat::kRGBA32F) {
+    floats = Image::make(w, h, PixelFormat::kRGBA32F);
+  }
+  // A framebuffer of its own: the pass's framebuffers are the draw's (Cube A's is re-aimed at
+  // each face while drawing).
+  GlHandle read_fbo = make_framebuffer(m.gl);
+  m.gl.BindFramebuffer(GL_FRAMEBUFFER, read_fbo.get());
+  m.gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0,
+                            t.cube ? GL_TEXTURE_CUBE_MAP_POSITIVE_X + face : GL_TEXTURE_2D,
+                            t.textures[t.current].get(), 0);
+  Status status;
+  if (m.gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+    status = make_error(ErrorKind::kRender, pass.name + ": cannot read its texture");
+  } else {
+    m.gl.ReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, floats.bytes.data());
+    if (GLenum e = m.gl.GetError(); e != GL_NO_ERROR) {
+      char msg[64];
+      std::snprintf(msg, sizeof msg, "GL error 0x%x in glReadPixels", e);
+      status = make_error(ErrorKind::kRender, pass.name + ": " + msg);
+    }
+  }
+  m.gl.BindFramebuffer(GL_FRAMEBUFFER, m.fbo.get());
+  if (!status) return status;
+  floats.flip_vertically();
+  out = format == PixelFormat::kRGBA8 ? floats.to_rgba8() : std::move(floats);
   return {};
 }
 

@@ -55,7 +55,7 @@ struct BufferTargets {
   GLenum target() const { return cube ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_2D; }
 };
 
-inline constexpr int kCubePassSize = 1024;  // the site's Cube A faces
+inline constexpr int kCubePassSize = kCubeFaceSize;  // the site's Cube A faces
 // Pass::buffer_inputs of a channel reading a buffer that no pass writes (a JSON export naming
 // Buffer C without a Buffer C pass): it reads Impl::zero_buffer, as the site's never-drawn buffer.
 inline constexpr int kNoPassBuffer = -2;

@@ -1,5 +1,6 @@
 #include "toyrun/shader_info.hpp"
 
+#include "toyrun/pass_output.hpp"
 #include "toyrun/session.hpp"
 #include "toyrun/validate.hpp"
 
@@ -53,6 +54,12 @@ Result<ShaderInfo> inspect_shader(Session& session, const Scene& scene) {
   if (!report) return std::move(report).error();
   ShaderInfo info = describe_loaded(scene, *report, session.device());
   info.passes = session.renderer().pass_schedule();
+  for (size_t i = 0; i < info.passes.size() && i < scene.passes.size(); ++i) {
+    PassSchedule& p = info.passes[i];
+    const std::string shadertoy = shadertoy_pass_name(scene, static_cast<int>(i));
+    if (p.name != shadertoy) p.file = p.name;
+    p.name = shadertoy;
+  }
   return info;
 }
 

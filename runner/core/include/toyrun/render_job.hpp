@@ -27,6 +27,15 @@ struct RenderJob {
   OptRequest opt = OptRequest::kFull;
   // An output ending in .mp4 or .webm is one video of the frames (video.hpp), encoded with these.
   VideoOptions video;
+  // The pass written instead of the Image pass (pass_output.hpp's names: "Buffer A", "a",
+  // "Cube A", ...; empty: the Image pass), read after the frame is drawn. A buffer is RGBA32F:
+  // with a float target (--float) its raw values are written, else clamped and rounded as the
+  // Image pass's RGBA8 target. Cube A writes six files, cube_face_path's suffixes.
+  std::string pass;
+  // A .ply of pass `pointcloud_pass`'s hit pixels, coloured from the Image pass (point_cloud.hpp:
+  // xyz a world position, w == 1 a hit); empty: none. With it, `output` may be empty.
+  std::string pointcloud;
+  std::string pointcloud_pass = "Buffer A";
 };
 
 // Where the time went, in milliseconds.
@@ -39,6 +48,7 @@ struct RenderStats {
   double first_draw_ms = 0;
   int frames_drawn = 0, frames_written = 0;
   int frames_simulated = 0;
+  int points = 0;                     // written to RenderJob::pointcloud
   std::string compile_mode = "full";  // compile_policy's mode ("full", "fast", "nounroll", ...)
   std::string compile_reason;         // why, when render_once decided
   DeviceInfo device;

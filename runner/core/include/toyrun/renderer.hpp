@@ -78,7 +78,12 @@ struct PassSchedule {
   std::string why;  // "reads nothing that changes between frames", "reads iTime, iChannel0 (Buffer
                     // A, last frame's)"
   int draws = 0;    // since the load
+  // inspect_shader (shader_info.hpp) gives `name` as Shadertoy's (pass_output.hpp: what render
+  // --pass takes) and a .glsl scene's file here; empty for an export's passes.
+  std::string file;
 };
+
+inline constexpr int kCubeFaceSize = 1024;  // Cube A's faces, as on the site
 
 class Renderer {
  public:
@@ -120,6 +125,14 @@ class Renderer {
   // The same into `out`, reusing its storage when the size and format match (sequences and
   // benchmarks read every frame into one image).
   Status read_pixels_into(PixelFormat format, Image& out);
+
+  // The output of pass `index` (Scene::passes order, as pass_schedule lists them) after the last
+  // draw or simulate, top row first, into `out`. A buffer pass: its latest frame, RGBA32F at the
+  // target's size whatever the target's format (as RGBA8: clamped and rounded as an RGBA8 target
+  // stores a colour, Image::to_rgba8). Cube A: face `face` (0..5: +X, -X, +Y, -Y, +Z, -Z, each
+  // kCubeFaceSize square, t growing upwards as GL's face images), RGBA16F values widened to
+  // RGBA32F. The Image pass: read_pixels_into. A bad index or face is ErrorKind::kUsage.
+  Status read_pass_into(int index, PixelFormat format, int face, Image& out);
 
   // The GL name of the framebuffer holding the output (for a viewer's blit).
   unsigned output_framebuffer() const;
