@@ -96,9 +96,9 @@ TEST(SoundCli, RefusesWhatItCannotDo) {
   EXPECT_NE(too_long.err.find("--duration"), std::string::npos) << too_long.err;
   CommandResult no_output = run_toyrun("render img.glsl", tmp.path());
   EXPECT_EQ(no_output.exit_code, 2) << no_output.err;
-  EXPECT_NE(
-      no_output.err.find("render needs -o FILE (or --sound FILE.wav, --contact-sheet FILE.png)"),
-      std::string::npos)
+  EXPECT_NE(no_output.err.find("render needs -o FILE (or --sound FILE.wav, --contact-sheet "
+                               "FILE.png, --pointcloud FILE.ply)"),
+            std::string::npos)
       << no_output.err;
   EXPECT_FALSE(std::filesystem::exists(tmp.file("x.wav")));
 }
