@@ -29,7 +29,7 @@ std::string shadertoy_pass_name(const Scene& scene, int index) {
       break;
   }
   const std::string& n = pass.name;
-  if (n.size() == 8 && n.compare(0, 7, "Buffer ") == 0 && n[7] >= 'A' && n[7] <= 'D') return n;
+  if (is_buffer_name(n)) return n;
   int before = 0;  // a .glsl scene's buffers: A, B, ... in execution order
   for (int i = 0; i < index; ++i)
     before += scene.passes[static_cast<size_t>(i)].kind == PassKind::kBuffer;

@@ -14,6 +14,7 @@
 #include "channel_loader.hpp"
 #include "gl_api.hpp"
 #include "toyrun/clock.hpp"
+#include "toyrun/pass_output.hpp"  // is_buffer_name
 #include "toyrun/renderer.hpp"
 #include "toyrun/watchdog.hpp"
 
@@ -59,11 +60,6 @@ inline constexpr int kCubePassSize = kCubeFaceSize;  // the site's Cube A faces
 // Pass::buffer_inputs of a channel reading a buffer that no pass writes (a JSON export naming
 // Buffer C without a Buffer C pass): it reads Impl::zero_buffer, as the site's never-drawn buffer.
 inline constexpr int kNoPassBuffer = -2;
-// "Buffer A" .. "Buffer D".
-inline bool is_buffer_name(const std::string& name) {
-  return name.size() == 8 && name.compare(0, 7, "Buffer ") == 0 && name[7] >= 'A' &&
-         name[7] <= 'D';
-}
 
 struct Pass {
   PassKind kind = PassKind::kImage;

@@ -10,6 +10,11 @@
 
 namespace toyrun {
 
+// "Buffer A" .. "Buffer D".
+inline bool is_buffer_name(const std::string& name) {
+  return name.size() == 8 && name.compare(0, 7, "Buffer ") == 0 && name[7] >= 'A' && name[7] <= 'D';
+}
+
 // The Shadertoy name of scene.passes[index]: "Buffer A".."Buffer D" (an export's own; a .glsl
 // scene's buffer files in the order they are first met, A first), "Cube A" or "Image".
 std::string shadertoy_pass_name(const Scene& scene, int index);

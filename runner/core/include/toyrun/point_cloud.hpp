@@ -24,8 +24,8 @@ struct CloudPoint {
 // The hit pixels of `positions` (RGBA32F, top row first, as Renderer::read_pass_into gives it)
 // in fragCoord order: the bottom row first, left to right. `colors` (RGBA8 of the same size)
 // gives each point's colour. `what` names the pass in errors. Errors (ErrorKind::kInput: the
-// shader, an input, wrote what the convention does not allow): no pixel with w == 1; a hit whose x, y or z is NaN or infinite,
-// named by its pixel ("pixel (12, 7) from the bottom left").
+// shader, an input, wrote what the convention does not allow): no pixel with w == 1; a hit whose x,
+// y or z is NaN or infinite, named by its pixel ("pixel (12, 7) from the bottom left").
 Result<std::vector<CloudPoint>> extract_point_cloud(const Image& positions, const Image& colors,
                                                     const std::string& what);
 
