@@ -32,14 +32,11 @@ float marchedOcclusion(vec3 p, vec3 n) {
 }
 
 void mainImage(out vec4 fragColor, in vec2 fragCoord) {
-  vec3 ro;
-  vec3 rd = cameraRay(fragCoord, ro);
   vec3 col = vec3(0.3, 0.35, 0.45);  // the background
   ivec2 px = ivec2(fragCoord);
 #if AO_TRUTH
-  float d = rayMarch(ro, rd, 0.01, MAX_DIST);
-  if (d <= MAX_DIST) {
-    vec3 p = ro + rd * d;
+  vec3 ro, p;
+  if (cameraHit(fragCoord, ro, p)) {
     col = vec3(AMBIENT * (1.0 - marchedOcclusion(p, calcNormal(p))));
   }
 #else

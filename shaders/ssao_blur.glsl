@@ -4,6 +4,7 @@
 // plane. x = the occlusion, w = 1 on a hit.
 #iChannel0 "file://ssao_depth.glsl"
 #iChannel1 "file://ssao_occlusion.glsl"
+#include "lib/course_scene.glsl"
 #include "lib/ssao.glsl"
 
 void mainImage(out vec4 fragColor, in vec2 fragCoord) {

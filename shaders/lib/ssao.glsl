@@ -48,6 +48,16 @@ float pixelHash(vec2 fragCoord) {
   return float(h >> 8) / 16777216.0;
 }
 
+// The point the course's camera sees at fragCoord, if its ray meets a surface. A march that runs
+// out of steps short of a surface (a ray grazing the plane near the horizon) is no hit: its last
+// point floats above the plane (toyrun render --pointcloud showed 1058 such points at 320x180).
+bool cameraHit(vec2 fragCoord, out vec3 ro, out vec3 p) {
+  vec3 rd = cameraRay(fragCoord, ro);
+  float d = rayMarch(ro, rd, 0.01, MAX_DIST);
+  p = ro + rd * d;
+  return d <= MAX_DIST && abs(sdScene(p)) < 2.0 * HIT_EPS;
+}
+
 // The screen pixel (fragCoord units) the course's camera sees world point q at; z < 0 behind.
 vec3 projectToScreen(vec3 q, vec3 ro, vec2 resolution) {
   vec3 v = q - ro;

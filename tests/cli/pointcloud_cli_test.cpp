@@ -193,6 +193,46 @@ TEST(PointCloudCli, ShadowMapPointsLieOnTheSceneAndMissesAreLeftOut) {
   std::printf("MAX_DIST 4: %s\n", (std::ostringstream() << near).str().c_str());
 }
 
+// ssao.glsl's Buffer A is the camera's depth map: every point on the scene, and every pixel whose
+// camera ray meets the scene within 20 units a point (those marches converge well inside 255
+// steps); no pixel whose ray misses within MAX_DIST is one. A march that runs out of steps near
+// the horizon is no hit (before ssao_depth.glsl tested that, 1058 points floated above the
+// plane at 320x180, up to 0.14 off).
+TEST(PointCloudCli, SsaoDepthMapPointsLieOnTheScene) {
+  TempDir tmp;
+  const int w = 320, h = 180;
+  CommandResult r = run_toyrun("render '" + source_path("shaders/ssao.glsl") +
+                                   "' -o img.png --pointcloud cloud.ply --pointcloud-pass A "
+                                   "--size 320x180",
+                               tmp.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  Ply ply = parse_ply(read_file(tmp.file("cloud.ply")));
+  ASSERT_EQ(ply.error, "");
+  size_t off = 0;
+  double worst = 0;
+  for (const auto& v : ply.xyz) {
+    const double d = std::abs(sd_scene({v[0], v[1], v[2]}));
+    worst = std::max(worst, d);
+    off += d > kSurfaceBound;
+  }
+  EXPECT_EQ(off, 0u) << "worst " << worst;
+  size_t near = 0, within = 0;  // rays meeting the scene within 20 units, within MAX_DIST 100
+  const V3 ro{0, 0.7, 4};
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const V3 rd = normalize({(x + 0.5 - 0.5 * w) / h, (y + 0.5 - 0.5 * h) / h, -1});
+      const double t = first_hit(ro, rd);
+      near += t <= 20;
+      within += t <= 100;
+    }
+  }
+  EXPECT_GE(ply.count, near);
+  EXPECT_LE(ply.count, within);
+  EXPECT_LT(within, static_cast<size_t>(w * h));  // the sky is no point
+  std::printf("ssao depth map: %zu points (%zu..%zu), worst |sdScene| %g\n", ply.count, near,
+              within, worst);
+}
+
 // The points are the pass's hits in fragCoord order, coloured from the Image pass's pixels.
 TEST(PointCloudCli, PointsAreThePassHitsWithTheImageColours) {
   TempDir tmp;
