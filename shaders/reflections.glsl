@@ -7,9 +7,10 @@
 //   REFLECT_MODE 1: the reflection ray is ray marched, up to BOUNCES mirror bounces; after the
 //     last one the ray sees the scene without the pyramid. It is the truth of mode 0
 //     (`toyrun bench reflections.glsl --reference REFLECT_MODE=1`, docs/course.md). In this scene
-//     a ray reflects at most twice (plane, pyramid, sky: the pyramid is convex and its faces look
-//     up), so every BOUNCES >= 1 gives the same image; BOUNCES 0 leaves the pyramid out of the
-//     plane's reflection, as mode 0 does.
+//     a ray meets at most three surfaces (pyramid, plane, pyramid: a ray leaving a pyramid face
+//     upwards only climbs, and the pyramid is convex), so BOUNCES >= 2 is exact; BOUNCES 1 misses
+//     the third, at a few grazing pixels where the pyramid meets the plane; BOUNCES 0 leaves the
+//     pyramid out of the plane's reflection, as mode 0 does.
 #iChannel0 "file://reflections_cube.glsl"
 #iChannel0::MinFilter "Linear"
 #iChannel0::WrapMode "Clamp"

@@ -284,10 +284,15 @@ std::vector<LectureMutation> lecture_mutations() {
       {"reflections_traced", "BOUNCES=0"},
       {"reflections_traced", "MIRROR=0.75"},
       {"reflections_traced", light},
-      // A ray of this scene reflects at most twice (plane, then the pyramid, whose faces look up,
-      // then the sky): every BOUNCES >= 1 is the same image, pixel for pixel.
-      {"reflections_traced", "BOUNCES=1", Mutation::kPass},
+      // A ray of this scene meets at most three surfaces (pyramid, plane, pyramid): a ray going up
+      // off a pyramid face (whose normals point up) only climbs, and the pyramid is convex, so it
+      // reaches the sky, which the environment after the last bounce also gives. BOUNCES 2 and
+      // more are the same image, pixel for pixel.
+      {"reflections_traced", "BOUNCES=2", Mutation::kPass},
       {"reflections_traced", "BOUNCES=8", Mutation::kPass},
+      // BOUNCES 1 misses the third surface, which only grazing rays where the pyramid meets the
+      // plane reach (9 pixels of 800x450, none of 320x180).
+      {"reflections_traced", "BOUNCES=1", Mutation::kMeasured},
   };
 }
 
