@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <vector>
+
 namespace toyrun {
 namespace {
 
@@ -35,6 +37,19 @@ TEST(FrameMemory, AFrameLargerThanTheMemoryAvailableIsAUsageErrorWithItsFigures)
   EXPECT_TRUE(check_frame_memory(f, 30 * kGiB));
   EXPECT_TRUE(check_frame_memory(f, std::nullopt));  // unknown: not refused
   EXPECT_TRUE(check_frame_memory(FrameFootprint{800, 450, false, 4, 1, true, true}, 1 * kGiB));
+}
+
+// Buffers and Cube A count, the Image pass does not.
+TEST(FrameMemory, FootprintCountsBufferAndCubePasses) {
+  const std::vector<PassKind> kinds = {PassKind::kBuffer, PassKind::kBuffer, PassKind::kCubeMap,
+                                       PassKind::kImage};
+  const FrameFootprint f = frame_footprint(320, 180, true, kinds, [](PassKind k) { return k; });
+  EXPECT_EQ(f.width, 320);
+  EXPECT_EQ(f.height, 180);
+  EXPECT_TRUE(f.float_target);
+  EXPECT_EQ(f.buffers, 2);
+  EXPECT_EQ(f.cube_buffers, 1);
+  EXPECT_FALSE(f.zero_buffer);
 }
 
 TEST(FrameMemory, AvailableMemoryIsKnownOnLinux) {

@@ -485,15 +485,8 @@ namespace {
 
 // The frame's memory as llvmpipe would need it, from the scene alone (before any context).
 FrameFootprint software_footprint(const Scene& scene, const TargetOptions& target) {
-  FrameFootprint f;
-  f.width = target.width;
-  f.height = target.height;
-  f.float_target = target.float_target;
-  for (const PassDesc& pass : scene.passes) {
-    if (pass.kind == PassKind::kBuffer) ++f.buffers;
-    if (pass.kind == PassKind::kCubeMap) ++f.cube_buffers;
-  }
-  return f;
+  return frame_footprint(target.width, target.height, target.float_target, scene.passes,
+                         [](const PassDesc& p) { return p.kind; });
 }
 
 }  // namespace

@@ -436,12 +436,9 @@ void Renderer::Impl::allocate_zero_buffer() {
 }
 
 Status Renderer::Impl::check_memory(const TargetOptions& t) const {
-  FrameFootprint f;
-  f.width = t.width;
-  f.height = t.height;
-  f.float_target = t.float_target;
+  FrameFootprint f = frame_footprint(t.width, t.height, t.float_target, passes,
+                                     [](const Pass& p) { return p.kind; });
   for (const Pass& pass : passes) {
-    if (pass.targets) ++(pass.targets->cube ? f.cube_buffers : f.buffers);
     for (int b : pass.buffer_inputs) f.zero_buffer |= b == kNoPassBuffer;
   }
   // Mesa's software rasterizers keep textures in this process; a GPU driver keeps them on the

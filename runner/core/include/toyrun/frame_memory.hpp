@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 
+#include "toyrun/prelude.hpp"  // PassKind
 #include "toyrun/result.hpp"
 
 namespace toyrun {
@@ -21,6 +22,23 @@ struct FrameFootprint {
   bool zero_buffer = false;   // a read of a buffer without a pass: RGBA32F zeros (and a host copy)
   bool software = true;       // the driver's textures live in this process's memory
 };
+
+// The footprint of a frame of this size whose passes are of these kinds (every Buffer A-D and
+// Cube A pass counted); zero_buffer and software as defaults.
+template <typename Passes, typename KindOf>
+FrameFootprint frame_footprint(int width, int height, bool float_target, const Passes& passes,
+                               KindOf kind_of) {
+  FrameFootprint f;
+  f.width = width;
+  f.height = height;
+  f.float_target = float_target;
+  for (const auto& pass : passes) {
+    const PassKind kind = kind_of(pass);
+    if (kind == PassKind::kBuffer) ++f.buffers;
+    if (kind == PassKind::kCubeMap) ++f.cube_buffers;
+  }
+  return f;
+}
 
 // Bytes: in process memory (the read-back image, the zero buffer's host copy, and with
 // `software` every texture) — the figure compared with the memory available.
