@@ -25,29 +25,12 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 // Fields of an entry; all but name and golden may also stand in "defaults".
-const std::set<std::string> kCaseFields = {"name",
-                                           "shader",
-                                           "golden",
-                                           "size",
-                                           "sizes",
-                                           "time",
-                                           "times",
-                                           "frame",
-                                           "frames",
-                                           "fps",
-                                           "mouse",
-                                           "input",
-                                           "date",
-                                           "channels",
-                                           "defines",
-                                           "backend",
-                                           "backends",
-                                           "float",
-                                           "timeout",
-                                           "allow_non_finite",
-                                           "precision",
-                                           "checks",
-                                           "comment"};
+const std::set<std::string> kCaseFields = {"name",      "shader",   "golden",  "size",
+                                           "sizes",     "time",     "times",   "frame",
+                                           "frames",    "fps",      "mouse",   "input",
+                                           "date",      "channels", "defines", "backend",
+                                           "backends",  "float",    "timeout", "allow_non_finite",
+                                           "precision", "checks",   "comment"};
 const std::set<std::string> kTopFields = {"golden_dir", "defaults", "cases",
                                           "flaky",      "skip",     "comment"};
 const std::set<std::string> kFlakyFields = {"case", "reason", "retries", "comment"};
@@ -196,11 +179,19 @@ std::optional<FieldError> parse_common(const json& e, const fs::path& dir, Golde
     if (!m) return FieldError{"mouse", m.error().message};
     c.spec.mouse = *m;
   }
-  if (e.contains("input")) {  // an input timeline (input_timeline.hpp), inline
-    if (!e["input"].is_object()) return FieldError{"input", "expected {\"events\": [...]}"};
-    auto t = parse_input_timeline(e["input"].dump(), "input");
-    if (!t) return FieldError{"input", t.error().message.substr(std::string("input: ").size())};
-    c.spec.input = std::move(t).value();
+  if (e.contains("input")) {       // an input timeline (input_timeline.hpp), inline or a file
+    if (e["input"].is_string()) {  // a path relative to the manifest (what view --record writes)
+      auto t =
+          load_input_timeline((dir / e["input"].get<std::string>()).lexically_normal().string());
+      if (!t) return FieldError{"input", t.error().message};
+      c.spec.input = std::move(t).value();
+    } else if (e["input"].is_object()) {
+      auto t = parse_input_timeline(e["input"].dump(), "input");
+      if (!t) return FieldError{"input", t.error().message.substr(std::string("input: ").size())};
+      c.spec.input = std::move(t).value();
+    } else {
+      return FieldError{"input", "expected {\"events\": [...]} or the path of such a file"};
+    }
   }
   if (e.contains("date")) {
     if (!e["date"].is_string()) return FieldError{"date", "expected \"YYYY-MM-DD[THH:MM:SS]\""};

@@ -1,7 +1,10 @@
 #include "toyrun/harness/golden_manifest.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <filesystem>
+#include <fstream>
 #include <limits>
 #include <set>
 
@@ -77,6 +80,35 @@ TEST(GoldenManifest, InputTimelineGivesTheCasesMouseAndKeys) {
   EXPECT_NE(m.cases[1].error.find("field 'input'"), std::string::npos) << m.cases[1].error;
   EXPECT_NE(m.cases[1].error.find("events[0].y: expected a number of pixels"), std::string::npos)
       << m.cases[1].error;
+}
+
+// "input" may name a timeline file (what `view --record` writes), relative to the manifest.
+TEST(GoldenManifest, InputTimelineFromAFileBesideTheManifest) {
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) /
+                                    ("toyrun_manifest_input_" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir / "inputs");
+  std::ofstream(dir / "inputs" / "drag.json")
+      << R"({"events": [{"frame": 1, "mouse": "down", "x": 4, "y": 5},
+                        {"frame": 2, "mouse": "move", "x": 6, "y": 7}]})";
+  auto m = parse_manifest(R"({"defaults": {"checks": [{"metric": "rmse", "max": 0.1}]}, "cases": [
+      {"name": "drag", "shader": "d.glsl", "frame": 3, "input": "inputs/drag.json"},
+      {"name": "missing", "shader": "d.glsl", "input": "inputs/none.json"},
+      {"name": "number", "shader": "d.glsl", "input": 7}]})",
+                          (dir / "m.golden.json").string());
+  ASSERT_TRUE(m.ok()) << m.error().message;
+  ASSERT_EQ(m->cases.size(), 3u);
+  ASSERT_TRUE(m->cases[0].error.empty()) << m->cases[0].error;
+  const FrameInput in = frame_input(m->cases[0].spec, std::nullopt);  // dragged to (6, 7)
+  EXPECT_EQ(in.mouse.x, 6);
+  EXPECT_EQ(in.mouse.y, 7);
+  EXPECT_EQ(in.mouse.z, 4);
+  EXPECT_NE(m->cases[1].error.find("field 'input'"), std::string::npos) << m->cases[1].error;
+  EXPECT_NE(m->cases[1].error.find((dir / "inputs" / "none.json").string()), std::string::npos)
+      << m->cases[1].error;
+  EXPECT_NE(m->cases[2].error.find("expected {\"events\": [...]} or the path of such a file"),
+            std::string::npos)
+      << m->cases[2].error;
+  std::filesystem::remove_all(dir);
 }
 
 TEST(GoldenManifest, BadEntryBecomesAnErroredCaseNamingFileCaseAndField) {
