@@ -234,7 +234,7 @@ int run_contact_sheet(const RenderFlags& f) {
   auto job = make_job(one);
   if (!job) return report_error(job.error(), f.json);
   const std::string& path = f.contact_sheet;
-  if (path.size() < 4 || path.compare(path.size() - 4, 4, ".png") != 0) {
+  if (!path.ends_with(".png")) {
     return report_error(make_error(ErrorKind::kUsage, "--contact-sheet " + path +
                                                           ": a contact sheet is written as .png"),
                         f.json);

@@ -161,7 +161,7 @@ Result<ContactSheetStats> render_contact_sheet(const RenderSpec& spec_in, const 
   if (spec_in.target.float_target) {
     return make_error(ErrorKind::kUsage, "a contact sheet is a PNG (RGBA8): no --float");
   }
-  if (path.size() < 4 || path.compare(path.size() - 4, 4, ".png") != 0) {
+  if (!path.ends_with(".png")) {
     return make_error(ErrorKind::kUsage, path + ": a contact sheet is written as .png");
   }
   RenderSpec spec = spec_in;

@@ -226,7 +226,7 @@ Result<PassPlan> plan_passes(const Scene& scene, const RenderJob& job) {
   }
   if (job.pointcloud.empty()) return plan;
   const std::string& ply = job.pointcloud;
-  if (ply.size() < 4 || ply.compare(ply.size() - 4, 4, ".ply") != 0) {
+  if (!ply.ends_with(".ply")) {
     return make_error(ErrorKind::kUsage, "--pointcloud " + ply + ": the cloud is written as .ply");
   }
   if (sequence) {
