@@ -4,8 +4,10 @@
 # clang, its runtime libraries (libclang-rt: ASan, UBSan, libFuzzer; only recommended by clang)
 # and llvm-14 (llvm-symbolizer) are for scripts/sanitize.sh and scripts/fuzz-smoke.sh.
 # python3-yaml: tests/ci parses the CI examples of docs/ci.md.
-# chromium, Node.js and npm (then `npm ci` in tests/review: playwright-core) are for the review
-# page's browser test (tests/review, label browser).
+# chromium, Node.js and npm (then `npm ci` in scripts/webgl: playwright-core and pngjs) are for
+# the browser tests (label browser): the review page's (tests/review) and the live cross-check
+# with the WebGL2 reference (webgl/browser_live). Debian 12's own nodejs (18.20) is enough: the
+# package accepts Node.js 18.19 and later (scripts/ci/node-oldest.sh checks it).
 set -euo pipefail
 pkgs=(
   cmake g++ make pkg-config git
@@ -44,10 +46,12 @@ if ! command -v npm >/dev/null 2>&1; then
   "${sudo_cmd[@]}" apt-get update -q
   DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends nodejs npm
 fi
-# The review page test's node package (playwright-core, pinned by its package-lock.json; it
-# drives the system's chromium and downloads no browser).
-review=$(cd "$(dirname "${BASH_SOURCE[0]}")/../tests/review" && pwd)
-if [ ! -d "$review/node_modules/playwright-core" ]; then
-  echo "install-deps: npm ci in tests/review"
-  (cd "$review" && npm ci --no-audit --no-fund)
+# toyrun's one browser package (playwright-core and pngjs, pinned by its package-lock.json; it
+# drives the system's chromium and downloads no browser), for the review page test and the
+# WebGL2 reference. Installed again when the lock file is newer than what is installed.
+browser=$(cd "$(dirname "${BASH_SOURCE[0]}")/webgl" && pwd)
+if [ ! -d "$browser/node_modules/playwright-core" ] ||
+   [ "$browser/package-lock.json" -nt "$browser/node_modules/.package-lock.json" ]; then
+  echo "install-deps: npm ci in scripts/webgl"
+  (cd "$browser" && npm ci --no-audit --no-fund)
 fi

@@ -10,7 +10,12 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { pathToFileURL } from 'node:url';
 import zlib from 'node:zlib';
-import { chromium } from 'playwright-core';
+import { createRequire } from 'node:module';
+
+// playwright-core comes from toyrun's one browser package, scripts/webgl (npm ci there; the
+// scripts/install-deps.sh does it).
+const { chromium } = createRequire(new URL('../../scripts/webgl/package.json', import.meta.url))(
+  'playwright-core');
 
 const [toyrun, workArg] = process.argv.slice(2);
 if (!toyrun || !workArg) {

@@ -5,7 +5,12 @@
 //   node tests/review/page_timing.mjs PAGE_DIR [RUNS]
 import path from 'node:path';
 import { pathToFileURL } from 'node:url';
-import { chromium } from 'playwright-core';
+import { createRequire } from 'node:module';
+
+// playwright-core comes from toyrun's one browser package, scripts/webgl (npm ci there; the
+// scripts/install-deps.sh does it).
+const { chromium } = createRequire(new URL('../../scripts/webgl/package.json', import.meta.url))(
+  'playwright-core');
 
 const [dir, runsArg] = process.argv.slice(2);
 const runs = Number(runsArg || 5);

@@ -10,10 +10,10 @@ root=$(cd "$here/../.." && pwd)
 out=${1:-$root/build/artifacts/webgl-live}
 chromium=${TOYRUN_CHROMIUM:-/usr/bin/chromium}
 skip() { echo "SKIPPED: $* (the committed references are used without a browser)"; exit 77; }
-command -v node >/dev/null 2>&1 || skip "node is not installed (Node.js 20 or later)"
+command -v node >/dev/null 2>&1 || skip "node is not installed (Node.js 18.19 or later: apt-get install nodejs npm)"
 [ -x "$chromium" ] || skip "no Chromium at $chromium (apt-get install chromium, or set TOYRUN_CHROMIUM)"
 [ -d "$root/scripts/webgl/node_modules/playwright-core" ] ||
-  skip "scripts/webgl/node_modules is missing (cd scripts/webgl && npm ci)"
+  skip "scripts/webgl/node_modules is missing (cd scripts/webgl && npm ci; scripts/install-deps.sh does it)"
 filters=()
 if [ -z "${TOYRUN_WEBGL_LIVE_ALL:-}" ]; then
   for c in uniforms/fragcoord time/f37 mouse/held date/leap_day texture/linear_repeat \
