@@ -24,7 +24,7 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
 # Debian's OpenImageIO CMake config names a missing /usr/include/opencv4; pkg-config works.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
-# FFmpeg for video output (runner/core/video_plugin, dlopened like OpenImageIO).
+# FFmpeg for video output (runner/media/video_plugin, dlopened like OpenImageIO).
 pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
 find_package(glslang CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
@@ -43,10 +43,11 @@ else()
   set(toyrun_werror_default OFF)
 endif()
 option(TOYRUN_WERROR "Treat compiler warnings as errors" ${toyrun_werror_default})
+# The default build prints no warning. GCC 12 reports a false -Wrestrict (GCC bug 105329) on
+# `"literal" + std::string&&` inlined at -O2 (libstdc++ implements it as an insert at 0): append
+# to the string instead (`s += ...`, `std::to_string(n).insert(0, 1, 'f')`), as the code does.
 if(TOYRUN_WERROR)
-  # GCC 12 reports -Wrestrict on std::string concatenation inlined at -O2 and above, a false
-  # positive in libstdc++ (GCC bug 105329): it stays a warning.
-  add_compile_options(-Werror -Wno-error=restrict)
+  add_compile_options(-Werror)
 endif()
 include(${PROJECT_SOURCE_DIR}/cmake/ToyrunSanitize.cmake)
 
@@ -57,12 +58,7 @@ if(TOYRUN_BUILD_TESTS)
   include(ToyrunTesting)
 endif()
 
-add_subdirectory(runner/core)
-add_subdirectory(runner/harness)
-add_subdirectory(runner/cli)
-if(TOYRUN_BUILD_VIEWER)
-  add_subdirectory(runner/viewer)
-endif()
+add_subdirectory(runner)
 if(TOYRUN_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

@@ -137,7 +137,8 @@ TEST(InfoSkip, KnobsAreListedWithTheirDefaults) {
 
 TEST(InfoSkip, StaticSequenceIsDrawnOnceWithUnchangedBytes) {
   TempDir tmp;
-  std::string shader = "'" + source_path("shaders/soft_shadow.glsl") + "'";
+  std::string shader = "'";
+  shader += source_path("shaders/soft_shadow.glsl") + "'";
   CommandResult seq = run_toyrun(
       "render " + shader + " -o f%02d.png --size 64x36 --frames 0:59 --json", tmp.path());
   ASSERT_EQ(seq.exit_code, 0) << seq.err;

@@ -57,7 +57,7 @@ TEST(ContactSheetCli, GridOfFramesEachEqualToItsSingleRender) {
   EXPECT_EQ(sheet.height, 2 * (8 + kGlyphHeight + 4));
   const int frames[] = {0, 5, 10, 15, 20};
   for (int k = 0; k < 5; ++k) {
-    const std::string name = "f" + std::to_string(frames[k]) + ".png";
+    const std::string name = std::to_string(frames[k]).insert(0, 1, 'f') + ".png";
     CommandResult one =
         run_toyrun("render t.glsl -o " + name + " --size 16x8 --frame " + std::to_string(frames[k]),
                    tmp.path());
@@ -90,7 +90,7 @@ TEST(ContactSheetCli, BufferHistoryRunsBetweenTiles) {
   Image sheet = read_png(tmp.file("s.png"));
   const int frames[] = {3, 6, 9, 12};
   for (int k = 0; k < 4; ++k) {
-    const std::string name = "f" + std::to_string(frames[k]) + ".png";
+    const std::string name = std::to_string(frames[k]).insert(0, 1, 'f') + ".png";
     CommandResult one = run_toyrun(
         "render image.glsl -o " + name + " --size 8x4 --frame " + std::to_string(frames[k]),
         tmp.path());

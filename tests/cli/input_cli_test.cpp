@@ -51,7 +51,7 @@ TEST(InputCli, TimelineGivesIMouseAndKeyboardPerFrame) {
       {15, 22, -10, -20, 0, 0, 10},   // A up, still toggled
   };
   for (int f = 0; f < 5; ++f) {
-    auto img = read_image(tmp.file("f" + std::to_string(f) + ".png"));
+    auto img = read_image(tmp.file(std::to_string(f).insert(0, 1, 'f') + ".png"));
     ASSERT_TRUE(img.ok()) << img.error().format();
     const uint8_t* p = img->row(0);
     const Want& w = want[f];

@@ -4,11 +4,11 @@
 # Time-boxed runs: scripts/fuzz-smoke.sh. CTest (label fuzz) runs every target once over its
 # seeds and regressions, so a fixed crash stays fixed in the sanitizer build.
 set(toyrun_fuzz_targets
-  fuzz_source:toyrun_core
+  fuzz_source:toyrun_glsl
   fuzz_manifest:toyrun_harness
-  fuzz_scene_json:toyrun_core
+  fuzz_scene_json:toyrun_scene
   fuzz_check:toyrun_harness
-  fuzz_png:toyrun_core)
+  fuzz_png:toyrun_image)
 
 foreach(entry IN LISTS toyrun_fuzz_targets)
   string(REPLACE ":" ";" parts ${entry})

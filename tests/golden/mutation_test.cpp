@@ -200,7 +200,8 @@ TEST(GoldenMutations, NoticeableChangesFailAndUnchangedCopiesPass) {
         char buf[96];
         std::snprintf(
             buf, sizeof buf, " %s%s=%s", k["metric"].get<std::string>().c_str(),
-            k["metric"] == "fraction_over" ? ("@" + metric_text(k, "threshold")).c_str() : "",
+            k["metric"] == "fraction_over" ? metric_text(k, "threshold").insert(0, 1, '@').c_str()
+                                           : "",
             k["value"].is_string() ? k["value"].get<std::string>().c_str()
                                    : std::to_string(k["value"].get<double>()).c_str());
         checks += buf;
@@ -327,7 +328,7 @@ TEST(GoldenMutations, LectureScenesNoticeableChangesFailAndControlsPass) {
   for (size_t i = 0; i < all.size(); ++i) {
     ASSERT_TRUE(by_name.count(all[i].golden_case)) << all[i].golden_case;
     json entry = by_name[all[i].golden_case];
-    entry["name"] = "m" + std::to_string(i) + "_" + all[i].golden_case;
+    entry["name"] = std::to_string(i).insert(0, 1, 'm') + "_" + all[i].golden_case;
     if (!all[i].define.empty()) entry["defines"] = with_define(entry["defines"], all[i].define);
     cases.push_back(entry);
   }

@@ -8,7 +8,7 @@
 
 #include "channel_loader.hpp"
 #include "gl_api.hpp"
-#include "mipmap.hpp"
+#include "toyrun/mipmap.hpp"
 #include "toyrun/prelude.hpp"
 #include "toyrun/renderer.hpp"
 

@@ -2,7 +2,7 @@
 // textures, cube maps, other shader files as buffers, "self") and `#include`, or a shadertoy.com
 // JSON export (Common, Buffers A-D, Cube A, Image; media beside the JSON). The result is a plain
 // object the page renderer (page/renderer.js) draws. The rules mirror toyrun's loaders
-// (runner/core/src/source.cpp, scene.cpp, scene_json.cpp, channel.cpp) so that both sides draw
+// (runner/glsl/src/source.cpp, scene.cpp, scene_json.cpp, channel.cpp) so that both sides draw
 // the same scene from the same file.
 import fs from 'node:fs';
 import path from 'node:path';
@@ -368,7 +368,7 @@ export function loadScene(file, overrides = []) {
   return scene;
 }
 
-// ---- timing, mouse and date, as toyrun computes them (runner/core/src/uniforms.cpp) ----
+// ---- timing, mouse and date, as toyrun computes them (runner/scene/src/uniforms.cpp) ----
 const f32 = Math.fround;
 
 export function parseMouse(text) {

@@ -1,0 +1,78 @@
+#include "toyrun/mipmap.hpp"
+#include "renderer_impl.hpp"
+
+namespace toyrun {
+namespace {
+
+std::string texture_key(const ChannelSpec& spec) {
+  Sampler s = spec.sampler();
+  return std::string(to_string(spec.type)) + "|" + spec.source + "|" + to_string(s.filter) + "|" +
+         to_string(s.wrap) + "|" + (s.vflip ? "flip" : "noflip");
+}
+
+}  // namespace
+
+std::shared_ptr<Texture> Renderer::Impl::upload(const ChannelData& data, const Sampler& sampler) {
+  auto t = std::make_shared<Texture>();
+  t->handle = make_texture(gl);
+  bool cube = data.type == ChannelType::kCubeMap;
+  t->target = cube ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_2D;
+  gl.BindTexture(t->target, t->handle.get());
+  for (size_t f = 0; f < data.faces.size(); ++f) {
+    Image img = data.faces[f];  // copy: a flip must not change the cached decode
+    if (sampler.vflip) img.flip_vertically();
+    GLenum face = cube ? GL_TEXTURE_CUBE_MAP_POSITIVE_X + static_cast<GLenum>(f) : GL_TEXTURE_2D;
+    bool is_float = img.format == PixelFormat::kRGBA32F;
+    auto upload_level = [&](GLint level, const Image& l) {
+      gl.TexImage2D(face, level, is_float ? GL_RGBA16F : GL_RGBA8, l.width, l.height, 0, GL_RGBA,
+                    is_float ? GL_FLOAT : GL_UNSIGNED_BYTE, l.bytes.data());
+    };
+    upload_level(0, img);
+    if (sampler.filter == Filter::kMipmap) {
+      GLint level = 1;
+      for (const Image& l : build_mip_chain(img)) upload_level(level++, l);
+    }
+  }
+  GLint min = sampler.filter == Filter::kNearest  ? GL_NEAREST
+              : sampler.filter == Filter::kLinear ? GL_LINEAR
+                                                  : GL_LINEAR_MIPMAP_LINEAR;
+  GLint mag = sampler.filter == Filter::kNearest ? GL_NEAREST : GL_LINEAR;
+  GLint wrap = sampler.wrap == Wrap::kRepeat ? GL_REPEAT : GL_CLAMP_TO_EDGE;
+  gl.TexParameteri(t->target, GL_TEXTURE_MIN_FILTER, min);
+  gl.TexParameteri(t->target, GL_TEXTURE_MAG_FILTER, mag);
+  gl.TexParameteri(t->target, GL_TEXTURE_WRAP_S, wrap);
+  gl.TexParameteri(t->target, GL_TEXTURE_WRAP_T, wrap);
+  if (cube) gl.TexParameteri(t->target, GL_TEXTURE_WRAP_R, wrap);
+  t->resolution = channel_resolution(data.type, data.faces[0].width, data.faces[0].height);
+  return t;
+}
+
+Result<std::shared_ptr<Texture>> Renderer::Impl::texture_for(const ChannelSpec& spec) {
+  if (spec.type == ChannelType::kKeyboard) {
+    if (!keyboard) {
+      keyboard = std::make_shared<Texture>();
+      keyboard->handle = make_texture(gl);
+      gl.BindTexture(GL_TEXTURE_2D, keyboard->handle.get());
+      std::vector<uint8_t> zeros(256 * 3, 0);
+      gl.TexImage2D(GL_TEXTURE_2D, 0, GL_R8, 256, 3, 0, GL_RED, GL_UNSIGNED_BYTE, zeros.data());
+      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+      keyboard->resolution = channel_resolution(ChannelType::kKeyboard, 256, 3);
+    }
+    return keyboard;
+  }
+  std::string key = texture_key(spec);
+  if (auto it = textures.find(key); it != textures.end()) return it->second;
+  auto data = load_channel_data(spec);
+  if (!data) return std::move(data).error();
+  if (Status s = check_channel_size(*data, spec, max_texture_size, max_cube_map_size); !s) {
+    return std::move(s).error();
+  }
+  auto t = upload(*data, spec.sampler());
+  textures.emplace(key, t);
+  return t;
+}
+
+}  // namespace toyrun

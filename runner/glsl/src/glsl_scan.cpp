@@ -1,0 +1,612 @@
+#include "toyrun/glsl_scan.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <set>
+#include <unordered_map>
+
+namespace toyrun::glsl {
+namespace {
+
+constexpr std::array<std::string_view, 37> kBuiltinTypes = {
+    "void", "bool", "int", "uint", "float", "vec2", "vec3", "vec4", "bvec2", "bvec3", "bvec4",
+    "ivec2", "ivec3", "ivec4", "uvec2", "uvec3", "uvec4", "mat2", "mat3", "mat4", "mat2x2",
+    "mat2x3", "mat2x4", "mat3x2", "mat3x3", "mat3x4", "mat4x2", "mat4x3", "mat4x4",
+    // opaque, kept apart below
+    "sampler2D", "sampler3D", "samplerCube", "sampler2DShadow", "samplerCubeShadow",
+    "sampler2DArray", "sampler2DArrayShadow", "isampler2D"};
+
+constexpr std::array<std::string_view, 8> kMoreOpaque = {
+    "isampler3D", "isamplerCube", "isampler2DArray", "usampler2D",
+    "usampler3D", "usamplerCube", "usampler2DArray", "samplerExternalOES"};
+
+constexpr std::array<std::string_view, 60> kOtherKeywords = {
+    "const",     "uniform",       "layout",   "centroid",  "flat",       "smooth",
+    "break",     "continue",      "do",       "for",       "while",      "switch",
+    "case",      "default",       "if",       "else",      "in",         "out",
+    "inout",     "true",          "false",    "invariant", "discard",    "return",
+    "lowp",      "mediump",       "highp",    "precision", "struct",     "attribute",
+    "varying",   "coherent",      "volatile", "restrict",  "readonly",   "writeonly",
+    "resource",  "noperspective", "patch",    "sample",    "subroutine", "common",
+    "partition", "active",        "asm",      "class",     "union",      "enum",
+    "typedef",   "template",      "this",     "goto",      "inline",     "noinline",
+    "public",    "static",        "extern",   "external",  "interface",  "buffer"};
+
+bool is_ident_start(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
+bool is_ident_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+bool is_digit(char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; }
+
+// The length of the token starting at `pos` (a non-space character).
+size_t lex_length(std::string_view s, size_t pos, TokenKind* kind) {
+  const char c = s[pos];
+  size_t end = pos + 1;
+  if (is_ident_start(c)) {
+    while (end < s.size() && is_ident_char(s[end])) ++end;
+    *kind = TokenKind::kIdentifier;
+    return end - pos;
+  }
+  if (is_digit(c) || (c == '.' && pos + 1 < s.size() && is_digit(s[pos + 1]))) {
+    const bool hex = c == '0' && end < s.size() && (s[end] == 'x' || s[end] == 'X');
+    while (end < s.size()) {
+      char d = s[end];
+      if (is_ident_char(d) || d == '.') {
+        ++end;
+      } else if ((d == '+' || d == '-') && !hex && (s[end - 1] == 'e' || s[end - 1] == 'E')) {
+        ++end;
+      } else {
+        break;
+      }
+    }
+    *kind = TokenKind::kNumber;
+    return end - pos;
+  }
+  *kind = TokenKind::kPunct;
+  const char n = pos + 1 < s.size() ? s[pos + 1] : '\0';
+  switch (c) {
+    case '<':
+    case '>':  // << <<= <= >> >>= >=
+      if (n == c) return pos + 2 < s.size() && s[pos + 2] == '=' ? 3 : 2;
+      return n == '=' ? 2 : 1;
+    case '+':
+    case '-':
+    case '&':
+    case '|':
+    case '^':  // ++ += -- -= && &= || |= ^^ ^=
+      return n == c || n == '=' ? 2 : 1;
+    case '*':
+    case '/':
+    case '%':
+    case '!':
+    case '=':
+      return n == '=' ? 2 : 1;
+    case '#':
+      return n == '#' ? 2 : 1;
+    default:
+      return 1;
+  }
+}
+
+// --- #if expressions --------------------------------------------------------------------------
+
+struct CondToken {
+  std::string text;
+  bool number = false;
+};
+
+class Evaluator {
+ public:
+  Evaluator(const std::map<std::string, int, std::less<>>& defined,
+            const std::vector<MacroDef>& macros, std::string_view text, int line)
+      : defined_(defined), macros_(macros), text_(text), line_(line) {}
+
+  std::optional<long long> evaluate(const std::vector<Token>& tokens) {
+    std::vector<std::string> in;
+    in.reserve(tokens.size());
+    for (const Token& t : tokens) in.emplace_back(token_text(text_, t));
+    // `defined X` and `defined ( X )` first: their operand is not expanded.
+    std::vector<std::string> resolved;
+    for (size_t i = 0; i < in.size(); ++i) {
+      if (in[i] != "defined") {
+        resolved.push_back(in[i]);
+        continue;
+      }
+      std::string name;
+      if (i + 1 < in.size() && in[i + 1] == "(") {
+        if (i + 3 >= in.size() || in[i + 3] != ")") return fail();
+        name = in[i + 2];
+        i += 3;
+      } else {
+        if (i + 1 >= in.size()) return fail();
+        name = in[i + 1];
+        i += 1;
+      }
+      resolved.push_back(is_defined(name) ? "1" : "0");
+    }
+    std::vector<std::string> expanded;
+    if (!expand(resolved, {}, 0, expanded)) return fail();
+    tokens_ = std::move(expanded);
+    pos_ = 0;
+    auto v = parse_binary(0);
+    if (!v || pos_ != tokens_.size()) return fail();
+    return v;
+  }
+
+ private:
+  bool is_defined(const std::string& name) const {
+    if (defined_.count(name)) return true;
+    return name == "GL_ES" || name == "__VERSION__" || name == "GL_FRAGMENT_PRECISION_HIGH" ||
+           name == "__LINE__" || name == "__FILE__";
+  }
+
+  const MacroDef* find(const std::string& name) const {
+    auto it = defined_.find(name);
+    return it == defined_.end() ? nullptr : &macros_[it->second];
+  }
+
+  bool expand(const std::vector<std::string>& in, std::set<std::string> hide, int depth,
+              std::vector<std::string>& out) {
+    if (depth > 64) return false;
+    for (size_t i = 0; i < in.size(); ++i) {
+      const std::string& t = in[i];
+      const MacroDef* m = hide.count(t) ? nullptr : find(t);
+      if (m == nullptr) {
+        if (!hide.count(t) && !defined_.count(t)) {
+          if (t == "GL_ES" || t == "GL_FRAGMENT_PRECISION_HIGH") {
+            out.emplace_back("1");
+            continue;
+          }
+          if (t == "__VERSION__") {
+            out.emplace_back("300");
+            continue;
+          }
+          if (t == "__LINE__") {
+            out.emplace_back(std::to_string(line_));
+            continue;
+          }
+          if (t == "__FILE__") {
+            out.emplace_back("0");
+            continue;
+          }
+        }
+        out.push_back(t);
+        continue;
+      }
+      std::vector<std::string> body;
+      for (const Token& b : m->body) body.emplace_back(token_text(text_, b));
+      std::vector<std::string> replaced;
+      if (m->function_like) {
+        if (i + 1 >= in.size() || in[i + 1] != "(") {
+          out.push_back(t);  // a function-like macro's name alone is not expanded
+          continue;
+        }
+        std::vector<std::vector<std::string>> args(1);
+        int nest = 0;
+        size_t j = i + 2;
+        for (; j < in.size(); ++j) {
+          if (in[j] == "(") ++nest;
+          if (in[j] == ")") {
+            if (nest == 0) break;
+            --nest;
+          }
+          if (in[j] == "," && nest == 0) {
+            args.emplace_back();
+            continue;
+          }
+          args.back().push_back(in[j]);
+        }
+        if (j >= in.size()) return false;
+        if (m->params.empty() && args.size() == 1 && args[0].empty()) args.clear();
+        if (args.size() != m->params.size()) return false;
+        std::vector<std::vector<std::string>> expanded_args;
+        for (const auto& a : args) {
+          std::vector<std::string> e;
+          if (!expand(a, hide, depth + 1, e)) return false;
+          expanded_args.push_back(std::move(e));
+        }
+        for (const std::string& b : body) {
+          auto p = std::find(m->params.begin(), m->params.end(), b);
+          if (p == m->params.end()) {
+            replaced.push_back(b);
+          } else {
+            const auto& a = expanded_args[p - m->params.begin()];
+            replaced.insert(replaced.end(), a.begin(), a.end());
+          }
+        }
+        i = j;
+      } else {
+        replaced = std::move(body);
+      }
+      std::set<std::string> inner = hide;
+      inner.insert(t);
+      if (!expand(replaced, inner, depth + 1, out)) return false;
+    }
+    return true;
+  }
+
+  std::optional<long long> fail() { return std::nullopt; }
+
+  bool at(std::string_view s) const { return pos_ < tokens_.size() && tokens_[pos_] == s; }
+
+  std::optional<long long> parse_primary() {
+    if (pos_ >= tokens_.size()) return std::nullopt;
+    const std::string t = tokens_[pos_++];
+    if (t == "(") {
+      auto v = parse_binary(0);
+      if (!v || !at(")")) return std::nullopt;
+      ++pos_;
+      return v;
+    }
+    if (t == "-" || t == "+" || t == "!" || t == "~") {
+      auto v = parse_primary();
+      if (!v) return std::nullopt;
+      if (t == "-") return -*v;
+      if (t == "!") return *v == 0 ? 1 : 0;
+      if (t == "~") return ~*v;
+      return v;
+    }
+    if (is_digit(t[0])) {
+      std::string digits = t;
+      while (!digits.empty() && (digits.back() == 'u' || digits.back() == 'U')) digits.pop_back();
+      int base = 10;
+      size_t start = 0;
+      if (digits.size() > 1 && digits[0] == '0' && (digits[1] == 'x' || digits[1] == 'X')) {
+        base = 16;
+        start = 2;
+      } else if (digits.size() > 1 && digits[0] == '0') {
+        base = 8;
+        start = 1;
+      }
+      long long v = 0;
+      if (start >= digits.size()) return base == 8 ? std::optional<long long>(0) : std::nullopt;
+      for (size_t k = start; k < digits.size(); ++k) {
+        char c = static_cast<char>(std::tolower(static_cast<unsigned char>(digits[k])));
+        int d = is_digit(c) ? c - '0' : (c >= 'a' && c <= 'f') ? c - 'a' + 10 : 99;
+        if (d >= base) return std::nullopt;
+        v = v * base + d;
+      }
+      return v;
+    }
+    if (is_ident_start(t[0])) return 0;  // an undefined name counts as 0
+    return std::nullopt;
+  }
+
+  static int precedence(std::string_view op) {
+    static const std::map<std::string_view, int> kOps = {
+        {"||", 1}, {"&&", 2}, {"|", 3}, {"^", 4},  {"&", 5},  {"==", 6},
+        {"!=", 6}, {"<", 7},  {">", 7}, {"<=", 7}, {">=", 7}, {"<<", 8},
+        {">>", 8}, {"+", 9},  {"-", 9}, {"*", 10}, {"/", 10}, {"%", 10}};
+    auto it = kOps.find(op);
+    return it == kOps.end() ? -1 : it->second;
+  }
+
+  std::optional<long long> parse_binary(int min_prec) {
+    auto lhs = parse_primary();
+    if (!lhs) return std::nullopt;
+    while (pos_ < tokens_.size()) {
+      const std::string op = tokens_[pos_];
+      int prec = precedence(op);
+      if (prec < 0 || prec < min_prec) break;
+      ++pos_;
+      auto rhs = parse_binary(prec + 1);
+      if (!rhs) return std::nullopt;
+      long long a = *lhs, b = *rhs;
+      if (op == "||")
+        lhs = (a || b) ? 1 : 0;
+      else if (op == "&&")
+        lhs = (a && b) ? 1 : 0;
+      else if (op == "|")
+        lhs = a | b;
+      else if (op == "^")
+        lhs = a ^ b;
+      else if (op == "&")
+        lhs = a & b;
+      else if (op == "==")
+        lhs = a == b;
+      else if (op == "!=")
+        lhs = a != b;
+      else if (op == "<")
+        lhs = a < b;
+      else if (op == ">")
+        lhs = a > b;
+      else if (op == "<=")
+        lhs = a <= b;
+      else if (op == ">=")
+        lhs = a >= b;
+      else if (op == "<<")
+        lhs = (b < 0 || b > 62) ? 0 : a << b;
+      else if (op == ">>")
+        lhs = (b < 0 || b > 62) ? 0 : a >> b;
+      else if (op == "+")
+        lhs = a + b;
+      else if (op == "-")
+        lhs = a - b;
+      else if (op == "*")
+        lhs = a * b;
+      else if (b == 0)
+        return std::nullopt;
+      else if (op == "/")
+        lhs = a / b;
+      else
+        lhs = a % b;
+    }
+    return lhs;
+  }
+
+  const std::map<std::string, int, std::less<>>& defined_;
+  const std::vector<MacroDef>& macros_;
+  std::string_view text_;
+  int line_;
+  std::vector<std::string> tokens_;
+  size_t pos_ = 0;
+};
+
+// --- the scanner --------------------------------------------------------------------------------
+
+class Scanner {
+ public:
+  explicit Scanner(std::string_view text) : s_(text) {}
+
+  Scan run() {
+    bool line_start = true;
+    while (pos_ < s_.size()) {
+      const char c = s_[pos_];
+      if (c == '\n') {
+        new_line(pos_ + 1);
+        ++pos_;
+        line_start = true;
+        continue;
+      }
+      if (skip_space_or_comment()) continue;
+      if (c == '#' && line_start) {
+        directive();
+        line_start = true;
+        continue;
+      }
+      line_start = false;
+      Token t = lex();
+      t.active = active();
+      if (t.kind == TokenKind::kIdentifier) t.macro = lookup(token_text(s_, t));
+      out_.tokens.push_back(t);
+    }
+    for (MacroDef& m : out_.macros) {
+      std::set<std::string> seen;
+      m.unbalanced_braces = unbalanced(m, seen);
+    }
+    return std::move(out_);
+  }
+
+ private:
+  struct Conditional {
+    bool parent_active;
+    bool taken;   // a branch of this #if was taken
+    bool active;  // the current branch
+  };
+
+  bool active() const { return conds_.empty() || conds_.back().active; }
+
+  int lookup(std::string_view name) const {
+    auto it = defined_.find(name);
+    return it == defined_.end() ? -1 : it->second;
+  }
+
+  void new_line(size_t start) {
+    ++line_;
+    line_begin_ = start;
+  }
+
+  // Whitespace other than a newline, a backslash-newline, or a comment. Returns whether it
+  // skipped anything.
+  bool skip_space_or_comment() {
+    const char c = s_[pos_];
+    if (c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v') {
+      ++pos_;
+      return true;
+    }
+    if (c == '\\' && pos_ + 1 < s_.size() &&
+        (s_[pos_ + 1] == '\n' ||
+         (s_[pos_ + 1] == '\r' && pos_ + 2 < s_.size() && s_[pos_ + 2] == '\n'))) {
+      pos_ += s_[pos_ + 1] == '\n' ? 2 : 3;
+      new_line(pos_);
+      return true;
+    }
+    if (c == '/' && pos_ + 1 < s_.size() && s_[pos_ + 1] == '/') {
+      while (pos_ < s_.size() && s_[pos_] != '\n') ++pos_;
+      return true;
+    }
+    if (c == '/' && pos_ + 1 < s_.size() && s_[pos_ + 1] == '*') {
+      pos_ += 2;
+      while (pos_ < s_.size() &&
+             !(s_[pos_] == '*' && pos_ + 1 < s_.size() && s_[pos_ + 1] == '/')) {
+        if (s_[pos_] == '\n') new_line(pos_ + 1);
+        ++pos_;
+      }
+      pos_ = std::min(s_.size(), pos_ + 2);
+      return true;
+    }
+    return false;
+  }
+
+  Token lex() {
+    Token t;
+    t.offset = pos_;
+    t.line = line_;
+    t.column = static_cast<int>(pos_ - line_begin_) + 1;
+    t.length = lex_length(s_, pos_, &t.kind);
+    pos_ += t.length;
+    return t;
+  }
+
+  void directive() {
+    Directive d;
+    d.offset = pos_;
+    d.line = line_;
+    d.active = active();
+    ++pos_;  // '#'
+    std::vector<Token> tokens;
+    while (pos_ < s_.size() && s_[pos_] != '\n') {
+      if (skip_space_or_comment()) continue;
+      tokens.push_back(lex());
+    }
+    if (!tokens.empty()) d.name = std::string(token_text(s_, tokens[0]));
+    out_.directives.push_back(d);
+    std::vector<Token> rest(tokens.begin() + (tokens.empty() ? 0 : 1), tokens.end());
+    const std::string& n = d.name;
+    if (n == "if" || n == "ifdef" || n == "ifndef") {
+      if (!active()) {
+        conds_.push_back({false, true, false});
+        return;
+      }
+      bool value = false;
+      if (n == "if") {
+        value = condition(rest);
+      } else if (rest.empty()) {
+        fail("#" + n + " without a name");
+      } else {
+        bool defined = lookup(token_text(s_, rest[0])) >= 0 || predefined(rest[0]);
+        value = n == "ifdef" ? defined : !defined;
+      }
+      conds_.push_back({true, value, value});
+    } else if (n == "elif") {
+      if (conds_.empty()) return fail("#elif without #if");
+      Conditional& c = conds_.back();
+      if (c.parent_active && !c.taken) {
+        c.active = condition(rest);
+        c.taken = c.active;
+      } else {
+        c.active = false;
+      }
+    } else if (n == "else") {
+      if (conds_.empty()) return fail("#else without #if");
+      Conditional& c = conds_.back();
+      c.active = c.parent_active && !c.taken;
+      c.taken = true;
+    } else if (n == "endif") {
+      if (conds_.empty()) return fail("#endif without #if");
+      conds_.pop_back();
+    } else if (n == "define" && active() && !rest.empty()) {
+      define(rest);
+    } else if (n == "undef" && active() && !rest.empty()) {
+      auto it = defined_.find(token_text(s_, rest[0]));
+      if (it != defined_.end()) defined_.erase(it);
+    }
+  }
+
+  bool predefined(const Token& t) const {
+    std::string_view n = token_text(s_, t);
+    return n == "GL_ES" || n == "__VERSION__" || n == "GL_FRAGMENT_PRECISION_HIGH" ||
+           n == "__LINE__" || n == "__FILE__";
+  }
+
+  void define(const std::vector<Token>& rest) {
+    MacroDef m;
+    m.name = std::string(token_text(s_, rest[0]));
+    size_t i = 1;
+    // Function-like when '(' follows the name with no space.
+    if (rest.size() > 1 && token_text(s_, rest[1]) == "(" &&
+        rest[1].offset == rest[0].offset + rest[0].length) {
+      m.function_like = true;
+      for (i = 2; i < rest.size() && token_text(s_, rest[i]) != ")"; ++i) {
+        if (token_text(s_, rest[i]) != ",") m.params.emplace_back(token_text(s_, rest[i]));
+      }
+      ++i;
+    }
+    for (; i < rest.size(); ++i) {
+      Token b = rest[i];
+      if (b.kind == TokenKind::kIdentifier) b.macro = lookup(token_text(s_, b));
+      m.body.push_back(b);
+    }
+    out_.macros.push_back(std::move(m));
+    defined_[out_.macros.back().name] = static_cast<int>(out_.macros.size() - 1);
+  }
+
+  bool condition(const std::vector<Token>& tokens) {
+    Evaluator e(defined_, out_.macros, s_, line_);
+    auto v = e.evaluate(tokens);
+    if (!v) {
+      fail("line " + std::to_string(line_) + ": cannot evaluate the #if condition");
+      return false;
+    }
+    return *v != 0;
+  }
+
+  void fail(const std::string& why) {
+    if (out_.conditionals_ok) out_.problem = why;
+    out_.conditionals_ok = false;
+  }
+
+  // Whether the macro's replacement has unbalanced braces, or names a macro (defined anywhere)
+  // that has.
+  bool unbalanced(const MacroDef& m, std::set<std::string>& seen) const {
+    if (!seen.insert(m.name).second) return false;
+    int depth = 0;
+    for (const Token& b : m.body) {
+      std::string_view t = token_text(s_, b);
+      depth += t == "{" ? 1 : t == "}" ? -1 : 0;
+      if (b.kind != TokenKind::kIdentifier) continue;
+      for (const MacroDef& other : out_.macros) {
+        if (other.name == t && unbalanced(other, seen)) return true;
+      }
+    }
+    return depth != 0;
+  }
+
+  std::string_view s_;
+  size_t pos_ = 0;
+  int line_ = 1;
+  size_t line_begin_ = 0;
+  std::vector<Conditional> conds_;
+  std::map<std::string, int, std::less<>> defined_;
+  Scan out_;
+};
+
+}  // namespace
+
+Scan scan(std::string_view text) { return Scanner(text).run(); }
+
+bool declares_function(std::string_view text, std::string_view return_type, std::string_view name) {
+  const Scan s = scan(text);
+  const std::vector<Token>& t = s.tokens;
+  for (size_t i = 0; i + 2 < t.size(); ++i) {
+    if (t[i].active && token_text(text, t[i]) == return_type &&
+        token_text(text, t[i + 1]) == name && token_text(text, t[i + 2]) == "(") {
+      return true;
+    }
+  }
+  return false;
+}
+
+namespace {
+
+enum WordClass : unsigned char { kType = 1, kOpaque = 2, kKeyword = 4 };
+
+const std::unordered_map<std::string_view, unsigned char>& words() {
+  static const auto* table = [] {
+    auto* t = new std::unordered_map<std::string_view, unsigned char>();
+    for (std::string_view w : kBuiltinTypes) (*t)[w] |= kType | kKeyword;
+    for (std::string_view w : kMoreOpaque) (*t)[w] |= kType | kKeyword;
+    for (std::string_view w : kOtherKeywords) (*t)[w] |= kKeyword;
+    for (auto& [w, c] : *t) {
+      if (w.find("sampler") != std::string_view::npos) c |= kOpaque;
+    }
+    t->erase(std::string_view());
+    return t;
+  }();
+  return *table;
+}
+
+unsigned char word_class(std::string_view word) {
+  auto it = words().find(word);
+  return it == words().end() ? 0 : it->second;
+}
+
+}  // namespace
+
+bool is_builtin_type(std::string_view word) { return word_class(word) & kType; }
+bool is_opaque_type(std::string_view word) { return word_class(word) & kOpaque; }
+bool is_keyword(std::string_view word) { return word_class(word) & kKeyword; }
+
+}  // namespace toyrun::glsl

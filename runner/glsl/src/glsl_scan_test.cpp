@@ -1,0 +1,91 @@
+#include "toyrun/glsl_scan.hpp"
+
+#include <gtest/gtest.h>
+
+namespace toyrun::glsl {
+namespace {
+
+// The active tokens, space separated.
+std::string active(std::string_view text) {
+  Scan s = scan(text);
+  EXPECT_TRUE(s.conditionals_ok) << s.problem;
+  std::string out;
+  for (const Token& t : s.tokens) {
+    if (!t.active) continue;
+    if (!out.empty()) out += ' ';
+    out += token_text(text, t);
+  }
+  return out;
+}
+
+TEST(GlslScan, TokensAndPositions) {
+  const std::string text = "float x=1.5e-3;\n\tx <<= 2; // c\n/* a\nb */ y++;";
+  Scan s = scan(text);
+  ASSERT_EQ(s.tokens.size(), 12u);
+  EXPECT_EQ(token_text(text, s.tokens[3]), "1.5e-3");
+  EXPECT_EQ(token_text(text, s.tokens[6]), "<<=");
+  EXPECT_EQ(s.tokens[5].line, 2);
+  EXPECT_EQ(s.tokens[5].column, 2);  // after a tab: columns count bytes
+  EXPECT_EQ(token_text(text, s.tokens[9]), "y");
+  EXPECT_EQ(s.tokens[9].line, 4);
+  EXPECT_EQ(s.tokens[9].column, 6);
+  EXPECT_EQ(token_text(text, s.tokens[10]), "++");
+}
+
+TEST(GlslScan, Conditionals) {
+  EXPECT_EQ(active("#define A 2\n#if A > 1\nx\n#elif 1\ny\n#else\nz\n#endif\nw"), "x w");
+  EXPECT_EQ(active("#ifdef B\nx\n#elif defined(GL_ES) && __VERSION__ >= 300\ny\n#endif"), "y");
+  EXPECT_EQ(active("#ifndef B\n#if 0\nx\n#else\ny\n#endif\n#else\nz\n#endif"), "y");
+  EXPECT_EQ(active("#if 0\n#if 1\nx\n#endif\n#else\nz\n#endif"), "z");
+  EXPECT_EQ(active("#define F(a, b) ((a) * (b) + 1)\n#if F(2, 3) == 7 && !defined(Q)\nx\n#endif"),
+            "x");
+  EXPECT_EQ(active("#define A B\n#define B 3\n#if A == 3 && (0x10 >> 4) == 1 && -1 < 0\nx\n#endif"),
+            "x");
+  EXPECT_EQ(active("#define A 1\n#undef A\n#ifdef A\nx\n#endif\ny"), "y");
+  EXPECT_EQ(active("#if UNDEFINED_NAME\nx\n#endif\ny"), "y");
+  EXPECT_EQ(active("#define M \\\n  1\n#if M\nx\n#endif"), "x");
+}
+
+TEST(GlslScan, UnreadableConditionIsReported) {
+  Scan s = scan("#if 1 +\nx\n#endif\n");
+  EXPECT_FALSE(s.conditionals_ok);
+  EXPECT_NE(s.problem.find("line 1"), std::string::npos);
+}
+
+TEST(GlslScan, Macros) {
+  const std::string text = "#define V vec3\n#define F(x) { x\n#define G(x) F(x) }\nV a;\n";
+  Scan s = scan(text);
+  ASSERT_EQ(s.macros.size(), 3u);
+  EXPECT_FALSE(s.macros[0].function_like);
+  EXPECT_TRUE(s.macros[1].function_like);
+  EXPECT_EQ(s.macros[1].params, std::vector<std::string>{"x"});
+  EXPECT_FALSE(s.macros[0].unbalanced_braces);
+  EXPECT_TRUE(s.macros[1].unbalanced_braces);
+  EXPECT_TRUE(s.macros[2].unbalanced_braces);  // through F
+  ASSERT_FALSE(s.tokens.empty());
+  EXPECT_EQ(s.tokens[0].macro, 0);  // V
+  EXPECT_EQ(s.tokens[1].macro, -1);
+}
+
+TEST(GlslScan, DeclaresFunction) {
+  EXPECT_TRUE(declares_function("void mainCubemap (out vec4 c, in vec2 f, in vec3 o, in vec3 d) {}",
+                                "void", "mainCubemap"));
+  EXPECT_TRUE(declares_function("vec2 mainSound(int s, float t);", "vec2", "mainSound"));
+  EXPECT_FALSE(declares_function("// void mainCubemap(\nvoid mainImage(out vec4 c, vec2 f) {}",
+                                 "void", "mainCubemap"));
+  EXPECT_FALSE(declares_function("#if 0\nvoid mainCubemap(\n#endif\n", "void", "mainCubemap"));
+  EXPECT_FALSE(declares_function("float mainCubemap(", "void", "mainCubemap"));
+  EXPECT_FALSE(declares_function("void mainCubemapX(", "void", "mainCubemap"));
+}
+
+TEST(GlslScan, Words) {
+  EXPECT_TRUE(is_builtin_type("mat2x3"));
+  EXPECT_TRUE(is_opaque_type("usampler2DArray"));
+  EXPECT_FALSE(is_opaque_type("vec3"));
+  EXPECT_TRUE(is_keyword("return"));
+  EXPECT_FALSE(is_keyword("fragColor"));
+  EXPECT_FALSE(is_keyword(""));
+}
+
+}  // namespace
+}  // namespace toyrun::glsl
