@@ -13,7 +13,7 @@ if [ ! -x "$chromium" ]; then
   echo "regen-refs: no Chromium at $chromium (apt-get install chromium, or set TOYRUN_CHROMIUM)" >&2
   exit 77
 fi
-command -v node >/dev/null || { echo "regen-refs: node (20 or later) is needed" >&2; exit 77; }
+command -v node >/dev/null || { echo "regen-refs: node (18.19 or later) is needed" >&2; exit 77; }
 if [ ! -d "$here/node_modules/playwright-core" ] || [ "$here/package-lock.json" -nt "$here/node_modules" ]; then
   (cd "$here" && npm ci --no-audit --no-fund)
 fi

@@ -150,6 +150,36 @@ TEST(BatchCli, OutputNameProblemsStopTheBatchBeforeItRenders) {
 }
 
 // --stats reports the first frame's draw, the driver's compile inside it included.
+// Every shader of a batch starts from what a fresh process gives: a shader that discards
+// pixels shows zeros there, never the picture of the shader rendered before it in the same
+// worker. Rendered in both orders, each output has the bytes of its own single render.
+TEST(BatchCli, EachShaderStartsFromClearedTargetsInEitherOrder) {
+  TempDir tmp;
+  tmp.write("red.glsl", "void mainImage(out vec4 c, in vec2 f) { c = vec4(1, 0, 0, 1); }\n");
+  tmp.write("holes.glsl",
+            "void mainImage(out vec4 c, in vec2 f) {\n"
+            "  if (int(f.x) % 2 == 0) discard;\n"
+            "  c = vec4(0, 0, 1, 1);\n"
+            "}\n");
+  for (const char* name : {"red", "holes"}) {
+    CommandResult one = run_toyrun(std::string("render ") + name + ".glsl -o single_" + name +
+                                       ".png --size 8x4",
+                                   tmp.path());
+    ASSERT_EQ(one.exit_code, 0) << one.err;
+  }
+  for (const char* order : {"red.glsl holes.glsl", "holes.glsl red.glsl"}) {
+    std::filesystem::remove_all(tmp.file("out"));
+    CommandResult r = run_toyrun(std::string("render ") + order + " -o out/%s.png --size 8x4 --jobs 1",
+                                 tmp.path());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    for (const char* name : {"red", "holes"}) {
+      EXPECT_EQ(read_file(tmp.file(std::string("out/") + name + ".png")),
+                read_file(tmp.file(std::string("single_") + name + ".png")))
+          << name << " rendered in the batch '" << order << "' differs from its single render";
+    }
+  }
+}
+
 TEST(RenderStatsCli, FirstDrawIsReported) {
   TempDir tmp;
   tmp.write("anim.glsl",

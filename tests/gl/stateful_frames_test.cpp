@@ -81,6 +81,47 @@ TEST_P(StatefulFrames, BuffersWithoutFeedbackNeedNoWarmUp) {
   EXPECT_NEAR(img->at(0, 0, 0), 10.0f / 255.0f, 1e-6f);
 }
 
+// A buffer pass that discards keeps what its render target held: with the site's ping-pong,
+// the texture written two frames before (zeros until then). Buffer A writes red at frame 0 and
+// discards afterwards: frame 2 writes into frame 0's texture and shows red, frames 1 and 3
+// black (as WebGL2 draws it), so a render of frame N runs the frames before it.
+TEST_P(StatefulFrames, ADiscardingBufferKeepsTheTextureOfTwoFramesBefore) {
+  tmp_.write("a.glsl",
+             "void mainImage(out vec4 c, in vec2 f) {\n"
+             "  if (iFrame > 0) discard;\n"
+             "  c = vec4(1, 0, 0, 1);\n"
+             "}\n");
+  tmp_.write("image.glsl", kShowA);
+  for (int frame : {0, 1, 2, 3}) {
+    RenderSpec spec;
+    spec.frame = frame;
+    int simulated = -1;
+    auto img = render(spec, &simulated);
+    ASSERT_TRUE(img.ok()) << img.error().format();
+    EXPECT_EQ(simulated, frame);
+    EXPECT_EQ(img->at(0, 0, 0), frame % 2 == 0 ? 1.0f : 0.0f) << "frame " << frame;
+  }
+}
+
+// A buffer that discards but reads nothing that changes is drawn once: the cleared target
+// where it discards, every frame, with nothing to simulate.
+TEST_P(StatefulFrames, ADiscardingBufferDrawnOnceNeedsNoWarmUp) {
+  tmp_.write("a.glsl",
+             "void mainImage(out vec4 c, in vec2 f) {\n"
+             "  if (f.x < 1.0) discard;\n"
+             "  c = vec4(1, 0, 0, 1);\n"
+             "}\n");
+  tmp_.write("image.glsl", kShowA);
+  RenderSpec spec;
+  spec.frame = 5;
+  int simulated = -1;
+  auto img = render(spec, &simulated);
+  ASSERT_TRUE(img.ok()) << img.error().format();
+  EXPECT_EQ(simulated, 0);
+  EXPECT_EQ(img->at(0, 0, 0), 0.0f);
+  EXPECT_EQ(img->at(1, 0, 0), 1.0f);
+}
+
 INSTANTIATE_TEST_SUITE_P(Backends, StatefulFrames,
                          ::testing::Values(Backend::kEgl, Backend::kOsmesa),
                          [](const auto& info) { return std::string(to_string(info.param)); });

@@ -200,6 +200,8 @@ ShaderUsage scene_usage(const std::vector<Pass>& passes) {
       const int read = passes[p].buffer_inputs[i];
       if (read >= static_cast<int>(p) && u.channels[i]) usage.feedback = true;
     }
+    // Where a buffer drawn every frame discards, its target keeps frame N-2's texture.
+    if (passes[p].kind != PassKind::kImage && !passes[p].once && u.discards) usage.feedback = true;
   }
   return usage;
 }
@@ -313,6 +315,9 @@ Result<CompileReport> Renderer::load(const Scene& scene, double timeout_s) {
   if (m.have_target) {
     if (Status s = m.check_memory(m.target); !s) return std::move(s).error();
     if (Status s = m.allocate_buffers(); !s) return std::move(s).error();
+    // A new scene starts from a cleared picture, as in a fresh process: where its Image pass
+    // discards, the scene loaded before it must not show through (a batch's next shader).
+    m.clear_image_target();
   }
   const PassDesc& image = scene.passes.back();
   m.label = image.source.files.empty() ? image.name : image.source.files[0];
@@ -362,7 +367,14 @@ Status Renderer::set_target(const TargetOptions& target) {
   }
   m.target = target;
   m.have_target = true;
+  m.clear_image_target();  // TexImage2D without data leaves the contents undefined
   return m.allocate_buffers();
+}
+
+void Renderer::Impl::clear_image_target() {
+  gl.BindFramebuffer(GL_FRAMEBUFFER, fbo.get());
+  gl.ClearColor(0, 0, 0, 0);
+  gl.Clear(GL_COLOR_BUFFER_BIT);
 }
 
 void Renderer::Impl::bind_inputs(Pass& pass) {

@@ -7,6 +7,7 @@
 #include "renderer_impl.hpp"
 #include "toyrun/compile_pipeline.hpp"
 #include "toyrun/diagnostics.hpp"
+#include "toyrun/glsl_scan.hpp"
 #include "toyrun/validate.hpp"
 #include "toyrun/webgl_semantics.hpp"
 
@@ -231,6 +232,7 @@ Result<std::shared_ptr<Program>> Renderer::Impl::compile(const PassDesc& pass, c
   append_accepted_warnings(std::move(front), std::move(driver), program->warnings);
 
   reflect(*program);
+  program->usage.discards = glsl::uses_word(wrapped.text, "discard");
   evict_unused_programs();
   programs[key] = {program, ++program_clock};
   return program;

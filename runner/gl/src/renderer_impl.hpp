@@ -118,6 +118,7 @@ struct Renderer::Impl {
 
   Status init();
   Status allocate_buffers();  // (re)creates and clears every buffer pass's targets
+  void clear_image_target();  // zeros in the Image pass's target
   // check_frame_memory for `t` and the loaded passes, before anything of that size is made.
   Status check_memory(const TargetOptions& t) const;
   void allocate_zero_buffer();

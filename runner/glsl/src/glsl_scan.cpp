@@ -579,6 +579,22 @@ bool declares_function(std::string_view text, std::string_view return_type, std:
   return false;
 }
 
+bool uses_word(std::string_view text, std::string_view word) {
+  const Scan s = scan(text);
+  auto is_word = [&](const Token& t) {
+    return t.kind == TokenKind::kIdentifier && token_text(text, t) == word;
+  };
+  for (const Token& t : s.tokens) {
+    if (t.active && is_word(t)) return true;
+  }
+  for (const MacroDef& m : s.macros) {
+    for (const Token& t : m.body) {
+      if (is_word(t)) return true;
+    }
+  }
+  return false;
+}
+
 namespace {
 
 enum WordClass : unsigned char { kType = 1, kOpaque = 2, kKeyword = 4 };

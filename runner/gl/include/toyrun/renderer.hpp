@@ -33,7 +33,10 @@ struct ShaderUsage {
   bool stateful = false;  // buffer passes carry state from frame to frame
   // A pass reads itself or a later pass (last frame's output): frame N depends on frames 0..N-1,
   // so a render of frame N must run the frames before it.
+  // Also a buffer pass drawn every frame that can `discard`: where it discards, its target keeps
+  // what it held, the texture written two frames before (the site's ping-pong).
   bool feedback = false;
+  bool discards = false;  // the pass's code can `discard`
   // The image can change between two frames of the same size.
   bool animated() const {
     return time || time_delta || frame || frame_rate || mouse || date || channel_time || stateful;

@@ -62,6 +62,11 @@ inline std::string_view token_text(std::string_view text, const Token& t) {
 // (void mainCubemap) or a Sound pass (vec2 mainSound).
 bool declares_function(std::string_view text, std::string_view return_type, std::string_view name);
 
+// Whether code the compiler sees uses `word` (an identifier or keyword token outside comments
+// and inactive #if branches, or in the replacement list of a macro defined there): whether a
+// pass can `discard`, for example.
+bool uses_word(std::string_view text, std::string_view word);
+
 // GLSL ES 3.00 keywords that name a type: float, vec3, mat2x3, sampler2D, ...
 bool is_builtin_type(std::string_view word);
 // Opaque types (samplers): their precision is left alone by the rewrite.
