@@ -40,6 +40,8 @@ add_subdirectory(render)
 add_library(toyrun_core INTERFACE)
 add_library(toyrun::core ALIAS toyrun_core)
 target_link_libraries(toyrun_core INTERFACE toyrun_render toyrun_compare)
+set_target_properties(toyrun_core PROPERTIES EXPORT_NAME core)
+install(TARGETS toyrun_core EXPORT toyrunTargets)
 
 if(TOYRUN_BUILD_TESTS)
   target_link_libraries(core_tests PRIVATE toyrun_core PkgConfig::SPNG GTest::gtest
@@ -56,6 +58,8 @@ add_subdirectory(bench)
 add_library(toyrun_harness INTERFACE)
 add_library(toyrun::harness ALIAS toyrun_harness)
 target_link_libraries(toyrun_harness INTERFACE toyrun_bench)
+set_target_properties(toyrun_harness PROPERTIES EXPORT_NAME harness)
+install(TARGETS toyrun_harness EXPORT toyrunTargets)
 
 if(TOYRUN_BUILD_TESTS)
   target_link_libraries(harness_tests PRIVATE toyrun_harness GTest::gtest GTest::gtest_main
@@ -69,3 +73,19 @@ add_subdirectory(cli)
 if(TOYRUN_BUILD_VIEWER)
   add_subdirectory(viewer)
 endif()
+
+# The CMake package (find_package(toyrun): toyrun::core, toyrun::harness and each library) and
+# the pkg-config file (toyrun.pc: the core), for programs that link an installed toyrun.
+include(CMakePackageConfigHelpers)
+set(toyrun_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/toyrun)
+install(EXPORT toyrunTargets NAMESPACE toyrun:: DESTINATION ${toyrun_cmake_dir} COMPONENT dev)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/toyrunConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/toyrunConfig.cmake INSTALL_DESTINATION ${toyrun_cmake_dir})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/toyrunConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/toyrunConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/toyrunConfigVersion.cmake
+        DESTINATION ${toyrun_cmake_dir} COMPONENT dev)
+configure_file(${PROJECT_SOURCE_DIR}/cmake/toyrun.pc.in ${CMAKE_CURRENT_BINARY_DIR}/toyrun.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/toyrun.pc
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig COMPONENT dev)

@@ -25,6 +25,7 @@
 
 #include "oiio_plugin_abi.h"
 #include "toyrun/input_file.hpp"
+#include "toyrun/plugin.hpp"
 
 namespace toyrun {
 namespace {
@@ -381,53 +382,29 @@ OiioPlugin& plugin_state() {
   return plugin;
 }
 
-std::string exe_dir() {
-  char buffer[4096];
-  ssize_t n = readlink("/proc/self/exe", buffer, sizeof buffer - 1);
-  if (n <= 0) return "";
-  std::string exe(buffer, static_cast<size_t>(n));
-  size_t slash = exe.find_last_of('/');
-  return slash == std::string::npos ? "" : exe.substr(0, slash);
-}
-
-std::vector<std::string> plugin_candidates() {
-  if (const char* env = std::getenv("TOYRUN_OIIO_PLUGIN"); env != nullptr && *env != '\0') {
-    return {env};
-  }
-  std::string dir = exe_dir();
-  if (dir.empty()) return {};
-  return {dir + "/" + kPluginFileName, dir + "/../lib/toyrun/" + kPluginFileName};
-}
-
 // Fills `plugin` from the first candidate that opens; returns an empty string or the reason.
 std::string open_plugin(OiioPlugin& plugin) {
-  std::string tried;
-  for (const std::string& candidate : plugin_candidates()) {
-    void* handle = dlopen(candidate.c_str(), RTLD_NOW | RTLD_LOCAL);
-    if (handle == nullptr) {
-      const char* why = dlerror();
-      tried += "\n  " + candidate + ": " + (why != nullptr ? why : "cannot open");
-      continue;
-    }
-    auto version =
-        reinterpret_cast<ToyrunOiioAbiVersionFn>(dlsym(handle, "toyrun_oiio_abi_version"));
-    plugin.read = reinterpret_cast<ToyrunOiioReadFn>(dlsym(handle, "toyrun_oiio_read"));
-    plugin.write = reinterpret_cast<ToyrunOiioWriteFn>(dlsym(handle, "toyrun_oiio_write"));
-    plugin.free = reinterpret_cast<ToyrunOiioFreeFn>(dlsym(handle, "toyrun_oiio_free"));
-    if (version == nullptr || plugin.read == nullptr || plugin.write == nullptr ||
-        plugin.free == nullptr) {
-      tried += "\n  " + candidate + ": missing toyrun_oiio_* symbols";
-    } else if (int v = version(); v != TOYRUN_OIIO_ABI_VERSION) {
-      tried += "\n  " + candidate + ": plugin ABI version " + std::to_string(v) + ", expected " +
-               std::to_string(TOYRUN_OIIO_ABI_VERSION);
-    } else {
-      return "";  // the handle stays open for the life of the process
-    }
-    dlclose(handle);
-  }
-  if (tried.empty()) tried = "\n  (no candidate path: /proc/self/exe is unreadable)";
-  return std::string("the OpenImageIO plugin ") + kPluginFileName +
-         " could not be loaded (set TOYRUN_OIIO_PLUGIN to its path); tried:" + tried;
+  std::string error;
+  toyrun::open_plugin({"the OpenImageIO plugin", kPluginFileName, "TOYRUN_OIIO_PLUGIN"},
+              [&plugin](void* handle) -> std::string {
+                auto version = reinterpret_cast<ToyrunOiioAbiVersionFn>(
+                    dlsym(handle, "toyrun_oiio_abi_version"));
+                plugin.read = reinterpret_cast<ToyrunOiioReadFn>(dlsym(handle, "toyrun_oiio_read"));
+                plugin.write =
+                    reinterpret_cast<ToyrunOiioWriteFn>(dlsym(handle, "toyrun_oiio_write"));
+                plugin.free = reinterpret_cast<ToyrunOiioFreeFn>(dlsym(handle, "toyrun_oiio_free"));
+                if (version == nullptr || plugin.read == nullptr || plugin.write == nullptr ||
+                    plugin.free == nullptr) {
+                  return "missing toyrun_oiio_* symbols";
+                }
+                if (int v = version(); v != TOYRUN_OIIO_ABI_VERSION) {
+                  return "plugin ABI version " + std::to_string(v) + ", expected " +
+                         std::to_string(TOYRUN_OIIO_ABI_VERSION);
+                }
+                return "";
+              },
+              error);
+  return error;
 }
 
 Result<const OiioPlugin*> load_plugin() {

@@ -11,6 +11,7 @@
 #include <mutex>
 #include <numeric>
 
+#include "toyrun/plugin.hpp"
 #include "video_plugin_abi.h"
 
 namespace toyrun {
@@ -34,46 +35,28 @@ VideoPlugin& plugin_state() {
   return plugin;
 }
 
-std::vector<std::string> candidates() {
-  if (const char* env = std::getenv("TOYRUN_VIDEO_PLUGIN"); env != nullptr && *env != '\0') {
-    return {env};
-  }
-  char buffer[4096];
-  ssize_t n = readlink("/proc/self/exe", buffer, sizeof buffer - 1);
-  if (n <= 0) return {};
-  std::string dir =
-      std::filesystem::path(std::string(buffer, static_cast<size_t>(n))).parent_path().string();
-  return {dir + "/" + kVideoPluginFileName, dir + "/../lib/toyrun/" + kVideoPluginFileName};
-}
-
 std::string open_plugin(VideoPlugin& p) {
-  std::string tried;
-  for (const std::string& c : candidates()) {
-    void* h = dlopen(c.c_str(), RTLD_NOW | RTLD_LOCAL);
-    if (h == nullptr) {
-      const char* why = dlerror();
-      tried += "\n  " + c + ": " + (why != nullptr ? why : "cannot open");
-      continue;
-    }
-    auto version = reinterpret_cast<ToyrunVideoAbiVersionFn>(dlsym(h, "toyrun_video_abi_version"));
-    p.open = reinterpret_cast<ToyrunVideoOpenFn>(dlsym(h, "toyrun_video_open"));
-    p.write = reinterpret_cast<ToyrunVideoWriteFn>(dlsym(h, "toyrun_video_write"));
-    p.close = reinterpret_cast<ToyrunVideoCloseFn>(dlsym(h, "toyrun_video_close"));
-    p.decode = reinterpret_cast<ToyrunVideoDecodeFn>(dlsym(h, "toyrun_video_decode"));
-    p.free = reinterpret_cast<ToyrunVideoFreeFn>(dlsym(h, "toyrun_video_free"));
-    if (!version || !p.open || !p.write || !p.close || !p.decode || !p.free) {
-      tried += "\n  " + c + ": missing toyrun_video_* symbols";
-    } else if (int v = version(); v != TOYRUN_VIDEO_ABI_VERSION) {
-      tried += "\n  " + c + ": plugin ABI version " + std::to_string(v) + ", expected " +
-               std::to_string(TOYRUN_VIDEO_ABI_VERSION);
-    } else {
-      return "";
-    }
-    dlclose(h);
-  }
-  if (tried.empty()) tried = "\n  (no candidate path: /proc/self/exe is unreadable)";
-  return std::string("the video plugin ") + kVideoPluginFileName +
-         " could not be loaded (set TOYRUN_VIDEO_PLUGIN to its path); tried:" + tried;
+  std::string error;
+  toyrun::open_plugin({"the video plugin", kVideoPluginFileName, "TOYRUN_VIDEO_PLUGIN"},
+              [&p](void* h) -> std::string {
+                auto version =
+                    reinterpret_cast<ToyrunVideoAbiVersionFn>(dlsym(h, "toyrun_video_abi_version"));
+                p.open = reinterpret_cast<ToyrunVideoOpenFn>(dlsym(h, "toyrun_video_open"));
+                p.write = reinterpret_cast<ToyrunVideoWriteFn>(dlsym(h, "toyrun_video_write"));
+                p.close = reinterpret_cast<ToyrunVideoCloseFn>(dlsym(h, "toyrun_video_close"));
+                p.decode = reinterpret_cast<ToyrunVideoDecodeFn>(dlsym(h, "toyrun_video_decode"));
+                p.free = reinterpret_cast<ToyrunVideoFreeFn>(dlsym(h, "toyrun_video_free"));
+                if (!version || !p.open || !p.write || !p.close || !p.decode || !p.free) {
+                  return "missing toyrun_video_* symbols";
+                }
+                if (int v = version(); v != TOYRUN_VIDEO_ABI_VERSION) {
+                  return "plugin ABI version " + std::to_string(v) + ", expected " +
+                         std::to_string(TOYRUN_VIDEO_ABI_VERSION);
+                }
+                return "";
+              },
+              error);
+  return error;
 }
 
 Result<const VideoPlugin*> load_plugin() {

@@ -1,0 +1,47 @@
+# install/consumer: `cmake --install` of the build into WORK/prefix, then the consumer project
+# (consumer/) configured against that prefix alone, built and run; its output must be the pixel
+# it renders. Also checks the pkg-config file names the installed libraries.
+#   cmake -DBUILD_DIR=... -DWORK=... -DSOURCE=... -P run.cmake
+file(REMOVE_RECURSE ${WORK})
+set(prefix ${WORK}/prefix)
+function(run)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "failed (${rc}): ${ARGN}\n${out}\n${err}")
+  endif()
+  set(out "${out}" PARENT_SCOPE)
+endfunction()
+run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
+foreach(f bin/toyrun include/toyrun/session.hpp include/toyrun/harness/golden.hpp
+          lib/cmake/toyrun/toyrunConfig.cmake lib/pkgconfig/toyrun.pc)
+  if(NOT EXISTS ${prefix}/${f})
+    message(FATAL_ERROR "the install lacks ${f}")
+  endif()
+endforeach()
+file(GLOB plugins ${prefix}/lib/toyrun/libtoyrun_*.so)
+list(LENGTH plugins n)
+if(NOT n EQUAL 2)
+  message(FATAL_ERROR "expected the two plugins in lib/toyrun, found: ${plugins}")
+endif()
+run(${CMAKE_COMMAND} -S ${SOURCE}/tests/install/consumer -B ${WORK}/consumer
+    -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release)
+run(${CMAKE_COMMAND} --build ${WORK}/consumer -j2)
+run(${WORK}/consumer/consumer)
+if(NOT out STREQUAL "0.25 0.5 0.75 1\n")
+  message(FATAL_ERROR "the consumer printed '${out}', expected '0.25 0.5 0.75 1'")
+endif()
+# pkg-config: the core's flags, from the installed file alone.
+set(ENV{PKG_CONFIG_PATH} ${prefix}/lib/pkgconfig)
+run(pkg-config --cflags --libs toyrun)
+string(REGEX MATCH "-I([^ \n]+)" include_flag "${out}")
+if(NOT EXISTS "${CMAKE_MATCH_1}/toyrun/session.hpp" OR NOT out MATCHES "-ltoyrun_render")
+  message(FATAL_ERROR "pkg-config --cflags --libs toyrun does not name the install: ${out}")
+endif()
+# ... and they are enough to build and link the same program without CMake.
+separate_arguments(pc_flags UNIX_COMMAND "${out}")
+run(c++ -O1 ${SOURCE}/tests/install/consumer/main.cpp ${pc_flags} -o ${WORK}/consumer_pc)
+run(${WORK}/consumer_pc)
+if(NOT out STREQUAL "0.25 0.5 0.75 1\n")
+  message(FATAL_ERROR "the pkg-config build printed '${out}', expected '0.25 0.5 0.75 1'")
+endif()
+message(STATUS "install/consumer: the installed core rendered 0.25 0.5 0.75 1 (CMake package and pkg-config)")
