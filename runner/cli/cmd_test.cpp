@@ -176,6 +176,16 @@ int run(const TestFlags& f) {
     return static_cast<int>(ExitCode::kUsage);
   }
   if (Status s = plan_cases_compile(f, cases); !s) return report_error(s.error(), false);
+  // Two updates of one golden folder run one after the other (held until this run returns).
+  std::vector<FolderLock> update_locks;
+  if (f.update) {
+    auto locks = lock_golden_folders(cases, [](const std::string& folder) {
+      std::cerr << "toyrun: waiting for another toyrun test --update of " << terminal_safe(folder)
+                << "\n";
+    });
+    if (!locks) return report_error(locks.error(), false);
+    update_locks = std::move(*locks);
+  }
   SuiteOptions options;
   options.update = f.update;
   options.add_baseline = f.add_baseline;

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "toyrun/folder_lock.hpp"
 #include "toyrun/harness/golden_baselines.hpp"
 #include "toyrun/harness/golden_check.hpp"
 #include "toyrun/harness/golden_manifest.hpp"
@@ -101,6 +102,13 @@ struct SuiteReport {
   // skipped cases do not fail the run).
   int exit_code() const;
 };
+
+// Before an update: the lock of every golden folder the cases write (created if missing), taken
+// in a fixed order, so that two updates of one folder run one after the other (the second
+// waits; `on_wait` is told the folder first). Hold the result until the run has finished.
+Result<std::vector<FolderLock>> lock_golden_folders(
+    const std::vector<GoldenCase>& cases,
+    const std::function<void(const std::string& folder)>& on_wait = {});
 
 // Renders every case through the caller's sessions (one per backend, opened on first use).
 SuiteReport run_golden_suite(SessionPool& sessions, const std::vector<GoldenCase>& cases,
