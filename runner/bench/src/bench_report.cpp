@@ -1,8 +1,11 @@
 // bench's CSV and JSON reports.
+#include <climits>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "toyrun/harness/bench.hpp"
@@ -28,6 +31,147 @@ std::string num(double v) {
 // JSON has no infinity: PSNR of identical images is written as null.
 nlohmann::json finite_or_null(double v) {
   return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
+
+// bench_json's fields read back with their types checked: a field of another type throws
+// FieldError naming it ("points[1].frame_ms.median is a string, not a number"); one that is
+// absent is an error unless the reader gives a default.
+struct FieldError {
+  std::string message;
+};
+
+const char* json_kind(const nlohmann::json& v) {
+  if (v.is_number()) return "a number";
+  if (v.is_string()) return "a string";
+  if (v.is_boolean()) return "a boolean";
+  if (v.is_array()) return "an array";
+  if (v.is_object()) return "an object";
+  return "null";
+}
+
+class Fields {
+ public:
+  Fields(const nlohmann::json& j, std::string where) : j_(j), where_(std::move(where)) {}
+
+  size_t size() const { return j_.size(); }
+  bool has(const char* key) const { return j_.contains(key) && !j_[key].is_null(); }
+  std::string text(const char* key, std::optional<std::string> fallback = {}) const {
+    const nlohmann::json* v = find(key, fallback.has_value());
+    if (!v) return *fallback;
+    check(v->is_string(), key, *v, "a string");
+    return v->get<std::string>();
+  }
+  // JSON has no infinity: bench_json writes a non-finite figure as null, read back as +Inf.
+  double number(const char* key, std::optional<double> fallback = {}) const {
+    const nlohmann::json* v = find(key, fallback.has_value());
+    if (!v) return *fallback;
+    if (v->is_null()) return std::numeric_limits<double>::infinity();
+    check(v->is_number(), key, *v, "a number");
+    return v->get<double>();
+  }
+  // Checked first: get<int>() casts 1e300 or 2^40 without a word.
+  int integer(const char* key, std::optional<int> fallback = {}) const {
+    const nlohmann::json* v = find(key, fallback.has_value());
+    return v ? integer_value(*v, name(key)) : *fallback;
+  }
+  int integer_at(size_t index) const { return integer_value(j_.at(index), name(index)); }
+  bool boolean(const char* key, bool fallback) const {
+    const nlohmann::json* v = find(key, true);
+    if (!v) return fallback;
+    check(v->is_boolean(), key, *v, "true or false");
+    return v->get<bool>();
+  }
+  Fields object(const char* key) const {
+    const nlohmann::json& v = *find(key, false);
+    check(v.is_object(), key, v, "an object");
+    return Fields(v, name(key));
+  }
+  Fields object_at(size_t index) const {
+    const nlohmann::json& v = j_.at(index);
+    if (!v.is_object()) wrong(name(index), v, "an object");
+    return Fields(v, name(index));
+  }
+  Fields list(const char* key) const {
+    const nlohmann::json& v = *find(key, false);
+    check(v.is_array(), key, v, "an array");
+    return Fields(v, name(key));
+  }
+  std::vector<std::string> texts(const char* key) const {
+    const Fields l = list(key);
+    std::vector<std::string> out;
+    for (size_t i = 0; i < l.size(); ++i) {
+      const nlohmann::json& v = l.j_.at(i);
+      if (!v.is_string()) wrong(l.name(i), v, "a string");
+      out.push_back(v.get<std::string>());
+    }
+    return out;
+  }
+  // {"NAME": "VALUE", ...}; absent: none.
+  std::vector<Define> defines(const char* key) const {
+    std::vector<Define> out;
+    if (!j_.contains(key)) return out;
+    const Fields d = object(key);
+    for (const auto& [define, value] : d.j_.items()) {
+      if (!value.is_string()) wrong(d.name(define.c_str()), value, "a string");
+      out.push_back({define, value.get<std::string>()});
+    }
+    return out;
+  }
+
+ private:
+  std::string name(const char* key) const { return where_.empty() ? key : where_ + "." + key; }
+  std::string name(size_t index) const { return where_ + "[" + std::to_string(index) + "]"; }
+  const nlohmann::json* find(const char* key, bool optional) const {
+    const auto it = j_.find(key);
+    if (it != j_.end()) return &*it;
+    if (!optional) throw FieldError{"no '" + name(key) + "' field"};
+    return nullptr;
+  }
+  void check(bool ok, const char* key, const nlohmann::json& v, const char* expected) const {
+    if (!ok) wrong(name(key), v, expected);
+  }
+  [[noreturn]] static void wrong(const std::string& field, const nlohmann::json& v,
+                                 const char* expected) {
+    throw FieldError{field + " is " + json_kind(v) + ", not " + expected};
+  }
+  static int integer_value(const nlohmann::json& v, const std::string& field) {
+    const bool ok = v.is_number_unsigned() ? v.get<uint64_t>() <= INT_MAX
+                    : v.is_number_integer()
+                        ? v.get<int64_t>() >= INT_MIN && v.get<int64_t>() <= INT_MAX
+                        : false;
+    if (!ok) {
+      throw FieldError{field + " is " + (v.is_number() ? v.dump() : json_kind(v)) +
+                       ", not an integer"};
+    }
+    return v.get<int>();
+  }
+
+  const nlohmann::json& j_;
+  std::string where_;
+};
+
+BenchPoint read_point(const Fields& q) {
+  BenchPoint p;
+  p.label = q.text("label");
+  p.config.defines = q.defines("defines");
+  p.config.width = q.integer("width");
+  p.config.height = q.integer("height");
+  p.config.supersample = q.integer("supersample", 1);
+  p.compile_ms = q.number("compile_ms", 0.0);
+  p.first_frame_ms = q.number("first_frame_ms", 0.0);
+  const Fields t = q.object("frame_ms");
+  p.frame_ms.median = t.number("median");
+  p.frame_ms.p10 = t.number("p10", p.frame_ms.median);
+  p.frame_ms.p90 = t.number("p90", p.frame_ms.median);
+  p.frame_ms.repeats = t.integer("repeats", 0);
+  const Fields e = q.object("error");
+  p.error.rmse = e.number("rmse");
+  p.error.max_abs = e.number("max_abs");
+  p.error.ssim = e.number("ssim");
+  p.error.fraction_over = e.number("fraction_over");
+  if (e.has("flip")) p.error.flip = e.number("flip");  // null: not measured
+  p.pareto = q.boolean("pareto", false);
+  return p;
 }
 
 }  // namespace
@@ -125,69 +269,29 @@ Result<BenchResult> bench_from_json(const std::string& text, const std::string& 
     }
   }
   BenchResult r;
-  std::string field;
   try {
-    field = "shader";
-    r.shader = j["shader"].get<std::string>();
-    field = "device";
-    if (j.contains("device")) r.device.renderer = j["device"].value("renderer", "");
-    field = "metric";
-    auto metric = parse_error_metric(j["metric"].get<std::string>());
+    const Fields top(j, "");
+    r.shader = top.text("shader");
+    if (j.contains("device")) r.device.renderer = top.object("device").text("renderer", "");
+    auto metric = parse_error_metric(top.text("metric"));
     if (!metric) return make_error(ErrorKind::kInput, path + ": metric: " + metric.error().message);
     r.metric = *metric;
-    field = "threshold";
-    r.threshold = j.value("threshold", 1.0 / 255.0);
-    field = "reference";
-    r.reference_label = j.value("reference", "");
-    field = "reference_file";
-    r.reference_file = j["reference_file"].get<std::string>();
-    field = "reference_defines";
-    const nlohmann::json reference_defines = j.value("reference_defines", nlohmann::json::object());
-    for (const auto& [name, value] : reference_defines.items()) {
-      r.reference_defines.push_back({name, value.get<std::string>()});
-    }
-    field = "reference_supersample";
-    r.reference_supersample = j.value("reference_supersample", 1);
-    field = "reference_frame_ms";
-    r.reference_frame_ms = j.value("reference_frame_ms", 0.0);
-    field = "all_passes";
-    r.all_passes = j.value("all_passes", false);
-    field = "size";
-    r.size = {j["size"].at(0).get<int>(), j["size"].at(1).get<int>()};
-    field = "axes";
-    if (j.contains("axes")) r.axes = j["axes"].get<std::vector<std::string>>();
-    const nlohmann::json& points = j["points"];
-    if (!points.is_array()) return make_error(ErrorKind::kInput, path + ": points: not an array");
-    for (size_t i = 0; i < points.size(); ++i) {
-      field = "points[" + std::to_string(i) + "]";
-      const nlohmann::json& q = points[i];
-      BenchPoint p;
-      p.label = q.at("label").get<std::string>();
-      const nlohmann::json defines = q.value("defines", nlohmann::json::object());
-      for (const auto& [name, value] : defines.items()) {
-        p.config.defines.push_back({name, value.get<std::string>()});
-      }
-      p.config.width = q.at("width").get<int>();
-      p.config.height = q.at("height").get<int>();
-      p.config.supersample = q.value("supersample", 1);
-      p.compile_ms = q.value("compile_ms", 0.0);
-      p.first_frame_ms = q.value("first_frame_ms", 0.0);
-      const nlohmann::json& t = q.at("frame_ms");
-      p.frame_ms.median = t.at("median").get<double>();
-      p.frame_ms.p10 = t.value("p10", p.frame_ms.median);
-      p.frame_ms.p90 = t.value("p90", p.frame_ms.median);
-      p.frame_ms.repeats = t.value("repeats", 0);
-      const nlohmann::json& e = q.at("error");
-      p.error.rmse = e.at("rmse").get<double>();
-      p.error.max_abs = e.at("max_abs").get<double>();
-      p.error.ssim = e.at("ssim").get<double>();
-      p.error.fraction_over = e.at("fraction_over").get<double>();
-      if (e.contains("flip") && e["flip"].is_number()) p.error.flip = e["flip"].get<double>();
-      p.pareto = q.value("pareto", false);
-      r.points.push_back(std::move(p));
-    }
-  } catch (const nlohmann::json::exception& ex) {
-    return make_error(ErrorKind::kInput, path + ": " + field + ": " + ex.what());
+    r.threshold = top.number("threshold", 1.0 / 255.0);
+    r.reference_label = top.text("reference", "");
+    r.reference_file = top.text("reference_file");
+    r.reference_defines = top.defines("reference_defines");
+    r.reference_supersample = top.integer("reference_supersample", 1);
+    r.reference_frame_ms = top.number("reference_frame_ms", 0.0);
+    r.all_passes = top.boolean("all_passes", false);
+    const Fields size = top.list("size");
+    if (size.size() != 2)
+      throw FieldError{"size: " + std::to_string(size.size()) + " values, not 2"};
+    r.size = {size.integer_at(0), size.integer_at(1)};
+    if (j.contains("axes")) r.axes = top.texts("axes");
+    const Fields points = top.list("points");
+    for (size_t i = 0; i < points.size(); ++i) r.points.push_back(read_point(points.object_at(i)));
+  } catch (const FieldError& e) {
+    return make_error(ErrorKind::kInput, path + ": " + e.message);
   }
   return r;
 }

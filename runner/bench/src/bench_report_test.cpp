@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "toyrun/harness/bench.hpp"
@@ -161,7 +162,45 @@ TEST(BenchReport, JsonThatIsNoBenchReportIsAnInputError) {
   j["points"][1]["frame_ms"]["median"] = "fast";
   auto typed = bench_from_json(j.dump(), "t.json");
   ASSERT_FALSE(typed.ok());
-  EXPECT_EQ(typed.error().message.rfind("t.json: points[1]: ", 0), 0u) << typed.error().message;
+  EXPECT_EQ(typed.error().kind, ErrorKind::kInput);
+  EXPECT_EQ(typed.error().message, "t.json: points[1].frame_ms.median is a string, not a number");
+}
+
+// Each field of another type is named; an integer field holding a float is one (get<int>()
+// would cast 1e300 unchecked); null is what bench_json writes for an infinite figure.
+TEST(BenchReport, FieldsOfAnotherTypeAreNamed) {
+  const nlohmann::json good = nlohmann::json::parse(bench_json(sample_result()));
+  auto with = [&](const std::string& pointer, const nlohmann::json& value) {
+    nlohmann::json j = good;
+    j[nlohmann::json::json_pointer(pointer)] = value;
+    auto r = bench_from_json(j.dump(), "b.json");
+    return r.ok() ? std::string("read") : r.error().message;
+  };
+  EXPECT_EQ(with("/shader", 3), "b.json: shader is a number, not a string");
+  EXPECT_EQ(with("/device", "egl"), "b.json: device is a string, not an object");
+  EXPECT_EQ(with("/size", "8x8"), "b.json: size is a string, not an array");
+  EXPECT_EQ(with("/size", nlohmann::json::array({8})), "b.json: size: 1 values, not 2");
+  EXPECT_EQ(with("/size/0", 1e300), "b.json: size[0] is 1e+300, not an integer");
+  EXPECT_EQ(with("/reference_supersample", 2.5),
+            "b.json: reference_supersample is 2.5, not an integer");
+  EXPECT_EQ(with("/reference_defines", nlohmann::json({{"N", 4}})),
+            "b.json: reference_defines.N is a number, not a string");
+  EXPECT_EQ(with("/all_passes", "yes"), "b.json: all_passes is a string, not true or false");
+  EXPECT_EQ(with("/axes", nlohmann::json::array({1})), "b.json: axes[0] is a number, not a string");
+  EXPECT_EQ(with("/points", nlohmann::json::object()), "b.json: points is an object, not an array");
+  EXPECT_EQ(with("/points/0", 5), "b.json: points[0] is a number, not an object");
+  EXPECT_EQ(with("/points/0/width", 4294967296.0),
+            "b.json: points[0].width is 4294967296.0, not an integer");
+  EXPECT_EQ(with("/points/0/error", nullptr), "b.json: points[0].error is null, not an object");
+  nlohmann::json no_label = good;
+  no_label["points"][0].erase("label");
+  EXPECT_EQ(bench_from_json(no_label.dump(), "b.json").error().message,
+            "b.json: no 'points[0].label' field");
+  nlohmann::json infinite = good;  // an rmse of +Inf (a NaN pixel against a number)
+  infinite["points"][0]["error"]["rmse"] = std::numeric_limits<double>::infinity();
+  auto inf = bench_from_json(infinite.dump(), "b.json");
+  ASSERT_TRUE(inf.ok()) << inf.error().message;
+  EXPECT_TRUE(std::isinf(inf->points[0].error.rmse));
 }
 
 // Two techniques against one reference: one front over both, each named in the legend.

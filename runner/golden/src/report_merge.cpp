@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <unordered_map>
 
+#include "report_fields.hpp"
 #include "toyrun/input_file.hpp"
 
 #ifndef TOYRUN_VERSION
@@ -78,6 +79,7 @@ Result<Parsed> parse_report(const ReportInput& in, std::vector<CaseReport>& case
                        "not a toyrun test report (expected an object with toyrun_version, "
                        "summary and a \"cases\" list, as `toyrun test --json` writes)");
   }
+  if (Status s = check_report_fields(d, in.path); !s) return std::move(s).error();
   if (d.contains("shard")) {
     const json& s = d["shard"];
     const bool ok = s.is_object() && s.contains("index") && s["index"].is_number_integer() &&
@@ -90,10 +92,18 @@ Result<Parsed> parse_report(const ReportInput& in, std::vector<CaseReport>& case
     p.has_shard = true;
     p.shard.index = s["index"].get<int>();
     p.shard.count = s["count"].get<int>();
-    if (s.contains("suite_cases") && s["suite_cases"].is_number_unsigned()) {
+    if (s.contains("suite_cases")) {
+      if (!s["suite_cases"].is_number_unsigned()) {
+        return input_error(in.path, "\"shard\": \"suite_cases\" is " + json_kind(s["suite_cases"]) +
+                                        ", not a case count");
+      }
       p.shard.suite_cases = s["suite_cases"].get<size_t>();
     }
-    if (s.contains("suite_id") && s["suite_id"].is_string()) {
+    if (s.contains("suite_id")) {
+      if (!s["suite_id"].is_string()) {
+        return input_error(
+            in.path, "\"shard\": \"suite_id\" is " + json_kind(s["suite_id"]) + ", not a string");
+      }
       p.shard.suite_id = s["suite_id"].get<std::string>();
     }
   }
@@ -111,6 +121,11 @@ Result<Parsed> parse_report(const ReportInput& in, std::vector<CaseReport>& case
       return input_error(in.path, where + " (" + c["name"].get<std::string>() + "): result " +
                                       result.error().message +
                                       " (expected pass, fail, error or updated)");
+    }
+    if (Status s = check_case_fields(
+            c, in.path + ": " + where + " (" + c["name"].get<std::string>() + ")");
+        !s) {
+      return std::move(s).error();
     }
     CaseReport r;
     r.name = c["name"].get<std::string>();

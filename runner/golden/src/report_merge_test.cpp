@@ -210,6 +210,58 @@ TEST(ReportMerge, AFileThatIsNotAReportIsAnError) {
       << m.error().message;
 }
 
+// A field of another type than toyrun test writes is an input error naming the file and the
+// field, never an exception (a string "exit_code" used to abort the merge).
+TEST(ReportMerge, FieldsOfAnotherTypeAreErrorsNamingTheField) {
+  const auto names = suite_names(4);
+  auto with = [&](const std::string& pointer, const json& value) {
+    ReportInput r = shard_report(names, 1, 1, {names[0]});
+    json j = json::parse(r.text);
+    j[json::json_pointer(pointer)] = value;
+    r.text = j.dump();
+    return merge_error({r});
+  };
+  EXPECT_EQ(with("/exit_code", "1"),
+            "shard1.json: \"exit_code\" is a string, not an exit code 0-255");
+  EXPECT_EQ(with("/exit_code", nullptr),
+            "shard1.json: \"exit_code\" is null, not an exit code 0-255");
+  EXPECT_EQ(with("/exit_code", json::array({1})),
+            "shard1.json: \"exit_code\" is an array, not an exit code 0-255");
+  EXPECT_EQ(with("/exit_code", json::object()),
+            "shard1.json: \"exit_code\" is an object, not an exit code 0-255");
+  EXPECT_EQ(with("/exit_code", 1.5), "shard1.json: \"exit_code\" is 1.5, not an exit code 0-255");
+  EXPECT_EQ(with("/exit_code", 256), "shard1.json: \"exit_code\" is 256, not an exit code 0-255");
+  EXPECT_EQ(with("/exit_code", -1), "shard1.json: \"exit_code\" is -1, not an exit code 0-255");
+  EXPECT_EQ(with("/summary", json::array()), "shard1.json: \"summary\" is an array, not an object");
+  EXPECT_EQ(with("/summary/wall_ms", "fast"),
+            "shard1.json: \"summary\": \"wall_ms\" is a string, not a number");
+  EXPECT_EQ(with("/manifest_errors", "none"),
+            "shard1.json: \"manifest_errors\" is a string, not an array");
+  EXPECT_EQ(with("/manifest_errors", json::array({"a", 2})),
+            "shard1.json: \"manifest_errors\"[1] is 2, not a string");
+  EXPECT_EQ(with("/devices", json::array()), "shard1.json: \"devices\" is an array, not an object");
+  EXPECT_EQ(with("/shard/suite_cases", "4"),
+            "shard1.json: \"shard\": \"suite_cases\" is a string, not a case count");
+  EXPECT_EQ(with("/shard/suite_id", 7), "shard1.json: \"shard\": \"suite_id\" is 7, not a string");
+  const std::string c0 = "shard1.json: case 0 (" + names[0] + "): ";
+  EXPECT_EQ(with("/cases/0/time_ms", "5"), c0 + "\"time_ms\" is a string, not a number");
+  EXPECT_EQ(with("/cases/0/messages", "failed"), c0 + "\"messages\" is a string, not an array");
+  EXPECT_EQ(with("/cases/0/messages/0", json::object()),
+            c0 + "\"messages\"[0] is an object, not a string");
+  EXPECT_EQ(with("/cases/0/backend", nullptr), c0 + "\"backend\" is null, not a string");
+  EXPECT_EQ(with("/cases/0/checks", json::array({1})), c0 + "\"checks\"[0] is 1, not an object");
+  EXPECT_EQ(with("/cases/0/checks", json::array({{{"ok", "yes"}}})),
+            c0 + "\"checks\"[0]: \"ok\" is a string, not true or false");
+  EXPECT_EQ(with("/cases/0/artifacts_relative", json({{"actual", 5}})),
+            c0 + "\"artifacts_relative\"[\"actual\"] is 5, not a string");
+  // What the writer itself writes for NaN and Inf stays readable: null times, "inf" figures.
+  EXPECT_EQ(with("/cases/0/time_ms", nullptr), "merged");
+  EXPECT_EQ(with("/cases/0/checks", json::array({{{"value", "inf"}, {"max", 0.01}}})), "merged");
+  EXPECT_EQ(
+      with("/cases/0/checks", json::array({{{"value", "big"}}})),
+      c0 + "\"checks\"[0]: \"value\" is a string, not a number, \"inf\", \"-inf\" or \"nan\"");
+}
+
 TEST(ReportMerge, TheTestReportSaysWhichShardItIs) {
   SuiteReport r;
   r.shard = ShardInfo{2, 4, 54, "00000000000000ab"};

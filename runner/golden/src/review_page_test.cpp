@@ -181,17 +181,36 @@ TEST(ReviewPage, BadReportsNameTheFileAndField) {
   ASSERT_FALSE(no_result.ok());
   EXPECT_EQ(no_result.error().message, "r.json: cases[0].result: expected a string");
   EXPECT_EQ(no_result.error().kind, ErrorKind::kInput);
-  // Fields of another type are shown as unknown, not thrown.
+  // Fields of another type than toyrun test writes are errors naming the field (they were
+  // shown as unknown before; the merge of the same reports refused them).
+  auto field_error = [](const std::string& entry) {
+    auto r = review_from_report_json(
+        R"({"cases": [{"name": "a", "result": "fail", )" + entry + "}]}", "r.json");
+    return r.ok() ? std::string("read") : r.error().message;
+  };
+  EXPECT_EQ(field_error(R"("time_ms": "x")"),
+            "r.json: cases[0]: \"time_ms\" is a string, not a number");
+  EXPECT_EQ(field_error(R"("messages": [1])"),
+            "r.json: cases[0]: \"messages\"[0] is 1, not a string");
+  EXPECT_EQ(field_error(R"("checks": [{"metric": 3}])"),
+            "r.json: cases[0]: \"checks\"[0]: \"metric\" is 3, not a string");
+  EXPECT_EQ(field_error(R"("artifacts": [2])"),
+            "r.json: cases[0]: \"artifacts\"[0] is 2, not a string");
+  EXPECT_EQ(field_error(R"("artifacts_relative": {"actual": 5})"),
+            "r.json: cases[0]: \"artifacts_relative\"[\"actual\"] is 5, not a string");
+  EXPECT_EQ(field_error(R"("manifest": 7)"), "r.json: cases[0]: \"manifest\" is 7, not a string");
+  auto top = review_from_report_json(R"({"cases": [], "summary": {"wall_ms": [1]}})", "r.json");
+  ASSERT_FALSE(top.ok());
+  EXPECT_EQ(top.error().message, "r.json: \"summary\": \"wall_ms\" is an array, not a number");
+  EXPECT_EQ(top.error().kind, ErrorKind::kInput);
+  // A figure the run could not compute is null (NaN) and shows as unknown.
   auto odd = review_from_report_json(
-      R"({"cases": [{"name": "a", "result": "fail", "time_ms": "x", "messages": [1],
-          "checks": [{"metric": 3, "ok": "yes", "value": null, "max": {}}],
-          "artifacts": [2], "artifacts_relative": {"actual": 5}, "manifest": 7}]})",
+      R"({"cases": [{"name": "a", "result": "fail",
+          "checks": [{"metric": "rmse", "ok": false, "value": null, "max": 0.01}]}]})",
       "r.json");
   ASSERT_TRUE(odd.ok()) << odd.error().message;
-  EXPECT_EQ(odd->cases[0].checks.at(0).text, "? ? > max ?");
+  EXPECT_EQ(odd->cases[0].checks.at(0).text, "rmse ? > max 0.01");
   EXPECT_FALSE(odd->cases[0].checks.at(0).ok);
-  EXPECT_FALSE(odd->cases[0].actual.present());
-  EXPECT_TRUE(odd->cases[0].update_command.empty());
 }
 
 TEST(ReviewPage, Base64) {
