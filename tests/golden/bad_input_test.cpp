@@ -107,6 +107,47 @@ TEST(GoldenCli, BadInputIsReportedAndTheRunContinues) {
   EXPECT_EQ(only_a.exit_code, 1) << only_a.err;
 }
 
+// A float golden with allow_non_finite holds the render's NaN and Inf; the next run of the same
+// shader passes against it (it failed with max_abs inf and ssim 0), and compare of the file with
+// itself says equal.
+TEST(GoldenCli, AFloatGoldenWithNonFiniteValuesPassesTheNextRun) {
+  TempDir tmp;
+  tmp.write("nf.glsl", R"(void mainImage(out vec4 c, in vec2 p) {
+  float z = p.x * 0.0;
+  c = p.x < 4.0 ? vec4(z / z) : p.x < 8.0 ? vec4(1.0 / z) : p.x < 12.0 ? vec4(-1.0 / z)
+                                                                        : vec4(0.25);
+})");
+  json c = entry("nf", "nf.glsl");
+  c["float"] = true;
+  c["allow_non_finite"] = true;
+  c["checks"] = {{{"metric", "max_abs"}, {"max", 0.0}},
+                 {{"metric", "ssim"}, {"min", 0.99}},
+                 {{"metric", "fraction_over"}, {"max", 0.0}}};
+  tmp.write("m.golden.json", json({{"golden_dir", "golden"}, {"cases", {c}}}).dump());
+  CommandResult update = run_toyrun("test m.golden.json --update", tmp.path());
+  ASSERT_EQ(update.exit_code, 0) << update.err;
+  CommandResult again = run_toyrun("test m.golden.json --json r.json", tmp.path());
+  EXPECT_EQ(again.exit_code, 0) << again.err;
+  const json report = json::parse(read_file(tmp.file("r.json")));
+  EXPECT_EQ(report["cases"][0]["result"], "pass") << report.dump(2);
+  EXPECT_EQ(report["cases"][0]["metrics"]["max_abs"], 0.0);
+  EXPECT_EQ(report["cases"][0]["metrics"]["rmse"], 0.0);
+  EXPECT_EQ(report["cases"][0]["metrics"]["ssim"], 1.0);
+  CommandResult cmp = run_toyrun(
+      "compare golden/nf/16x8/t0.exr golden/nf/16x8/t0.exr --json --flip --check 'max_abs<=0'",
+      tmp.path());
+  EXPECT_EQ(cmp.exit_code, 0) << cmp.err;
+  const json out = json::parse(cmp.out, nullptr, false);
+  ASSERT_FALSE(out.is_discarded()) << cmp.out;
+  EXPECT_EQ(out["actual"]["nan"], 96);  // R, G and B of 4 columns x 8 rows (alpha is 1)
+  EXPECT_EQ(out["metrics"]["max_abs"], 0.0);
+  EXPECT_EQ(out["metrics"]["rmse"], 0.0);
+  EXPECT_EQ(out["metrics"]["psnr"], "inf");
+  EXPECT_EQ(out["metrics"]["ssim"], 1.0);
+  EXPECT_EQ(out["metrics"]["fraction_over"], 0.0);
+  EXPECT_EQ(out["metrics"]["flip"]["mean"], 0.0);
+}
+
 TEST(GoldenCli, FailingChecksWriteHeatmapAndGoldenArtifacts) {
   TempDir tmp;
   tmp.write("s.glsl", kGradient);

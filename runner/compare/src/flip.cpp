@@ -206,15 +206,21 @@ double hyab(const std::array<double, 3>& p, const std::array<double, 3>& q) {
 
 // What one image contributes: its filtered colours (Hunt L*a*b*) and feature strengths.
 struct Prepared {
-  Plane l, a, b;          // Hunt-adjusted L*a*b* of the CSF-filtered image
-  Plane edge, point;      // feature strengths of Y / Yn
-  std::vector<bool> bad;  // a non-finite R, G or B
+  Plane l, a, b;      // Hunt-adjusted L*a*b* of the CSF-filtered image
+  Plane edge, point;  // feature strengths of Y / Yn
+  // Per pixel, the classes of R, G and B, two bits each: 0 a number, 1 NaN, 2 +Inf, 3 -Inf.
+  std::vector<uint8_t> classes;
 };
+
+uint8_t value_class(double v) {
+  if (std::isfinite(v)) return 0;
+  return std::isnan(v) ? 1 : v > 0 ? 2 : 3;
+}
 
 Prepared prepare(const Image& image, double ppd) {
   const int w = image.width, h = image.height;
   Prepared out;
-  out.bad.assign(static_cast<size_t>(w) * h, false);
+  out.classes.assign(static_cast<size_t>(w) * h, 0);
   // Y', Cx, Cz become the Hunt L*a*b* planes in place; `achromatic` is Y / Yn.
   out.l = Plane(w, h), out.a = Plane(w, h), out.b = Plane(w, h);
   Plane achromatic(w, h);
@@ -233,7 +239,7 @@ Prepared prepare(const Image& image, double ppd) {
           continue;
         }
         const double v = rowf[x * 4 + c];
-        if (!std::isfinite(v)) out.bad[i] = true;
+        out.classes[i] |= static_cast<uint8_t>(value_class(v) << (2 * c));
         lin[c] = std::isfinite(v) ? srgb_to_linear(std::clamp(v, 0.0, 1.0)) : 0.0;
       }
       double n[3];  // X/Xn, Y/Yn, Z/Zn
@@ -325,7 +331,7 @@ Result<FlipResult> compute_flip(const Image& test, const Image& reference,
   double total = 0;
   for (size_t i = 0; i < n; ++i) {
     double e = 1.0;
-    if (!t.bad[i] && !r.bad[i]) {
+    if (t.classes[i] == r.classes[i]) {  // non-finite values that match count as equal (0)
       const double de =
           std::pow(hyab({t.l.v[i], t.a.v[i], t.b.v[i]}, {r.l.v[i], r.a.v[i], r.b.v[i]}), kQc);
       const double colour =

@@ -223,6 +223,27 @@ TEST(Flip, NonFinitePixelsAreFullErrors) {
   for (float e : f->error) EXPECT_TRUE(std::isfinite(e));
 }
 
+// NaN against NaN and +Inf against +Inf match (error 0 where nothing else differs); +Inf
+// against -Inf or NaN against +Inf do not (error 1).
+TEST(Flip, NonFiniteValuesOfOneClassMatch) {
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const float inf = std::numeric_limits<float>::infinity();
+  Image a = flat(12, 12, 0.5f, 0.5f, 0.5f);
+  set_pixel(a, 3, 4, nan, inf, 0.5f);
+  set_pixel(a, 8, 8, 0.5f, 0.5f, -inf);
+  auto same = compute_flip(a, a);
+  ASSERT_TRUE(same.ok());
+  EXPECT_EQ(same->mean, 0.0);
+  Image b = a;
+  set_pixel(b, 3, 4, inf, inf, 0.5f);
+  set_pixel(b, 8, 8, 0.5f, 0.5f, inf);
+  auto other = compute_flip(a, b);
+  ASSERT_TRUE(other.ok());
+  EXPECT_EQ(other->error[4 * 12 + 3], 1.0f);
+  EXPECT_EQ(other->error[8 * 12 + 8], 1.0f);
+  EXPECT_EQ(other->error[0], 0.0f);
+}
+
 TEST(Flip, RejectsMismatchedSizesAndBadPixelsPerDegree) {
   auto sizes = compute_flip(flat(4, 4, 0, 0, 0), flat(4, 5, 0, 0, 0));
   ASSERT_FALSE(sizes.ok());

@@ -5,8 +5,12 @@
 // - stddev is the population standard deviation (divided by N).
 // - NonFinite counts channel values (a pixel with NaN in R and G counts 2), and first_x/first_y
 //   is the first pixel in row order (top row first) with any non-finite channel.
-// - In a comparison, two equal values (also +Inf vs +Inf) differ by 0; any other pair with a NaN
-//   or an Inf differs by +Inf, so max_abs and rmse are +Inf, psnr -Inf and ssim 0.
+// - In a comparison, values differ by value_difference (metrics.hpp): non-finite values of one
+//   class at the same pixel and channel (NaN and NaN, +Inf and +Inf, -Inf and -Inf) match and
+//   differ by 0; any other pair with a NaN or an Inf differs by +Inf, so max_abs and rmse are +Inf,
+//   psnr -Inf, fraction_over counts the pixel, ssim is 0 (where it is in R, G or B) and mean_diff
+//   and stddev_diff of that channel are +Inf. Matching values enter SSIM's luma as 0 in both
+//   images; the statistics behind mean_diff leave them out (compute_stats).
 // - SSIM (Wang, Bovik, Sheikh, Simoncelli 2004) is computed on the luma Y = 0.299R + 0.587G +
 //   0.114B with an 11x11 Gaussian window (sigma 1.5), K1 = 0.01, K2 = 0.03, L = 1, over the
 //   *valid* region only (window centres at least 5 px from the border, as in the reference
@@ -210,6 +214,13 @@ double mean_ssim(const std::vector<float>& a, const std::vector<float>& b, int w
   return total / (static_cast<double>(out_w) * out_h);
 }
 
+// SSIM's luma of one pixel; a non-finite channel counts as 0 (where it matches the other
+// image's, the two lumas stay equal; where it does not, SSIM is 0 anyway).
+inline float luma(const double* rgb) {
+  auto v = [rgb](int c) { return std::isfinite(rgb[c]) ? static_cast<float>(rgb[c]) : 0.0f; };
+  return kLumaR * v(0) + kLumaG * v(1) + kLumaB * v(2);
+}
+
 }  // namespace
 
 ImageStats compute_stats(const Image& image) {
@@ -245,6 +256,7 @@ Result<Comparison> compare_images(const Image& actual, const Image& golden,
   std::vector<double> ra(static_cast<size_t>(width) * 4), rg(ra.size());
   std::vector<float> luma_a(static_cast<size_t>(width) * height), luma_g(luma_a.size());
   bool luma_finite = true;
+  std::array<bool, 4> mismatch{};  // a channel with non-finite values of different classes
   double sum_sq = 0;
   uint64_t over = 0;
   for (int y = 0; y < height; ++y) {
@@ -263,22 +275,21 @@ Result<Comparison> compare_images(const Image& actual, const Image& golden,
         if (both_8bit) {
           d = std::abs(ba[x * 4 + c] - bg[x * 4 + c]) / 255.0;  // exact: 1 level == 1/255
         } else {
-          d = a[c] == g[c] ? 0.0 : std::fabs(a[c] - g[c]);
-          if (std::isnan(d)) d = kInf;
+          d = value_difference(a[c], g[c]);
+          if (d == kInf) mismatch[c] = true;
         }
         sum_sq += d * d;
         pixel_max = std::max(pixel_max, d);
       }
+      if (!both_8bit && channels == 3 && value_difference(a[3], g[3]) == kInf) mismatch[3] = true;
       if (pixel_max > result.max_abs) {
         result.max_abs = pixel_max;
         result.worst_x = x;
         result.worst_y = y;
       }
       if (pixel_max > options.threshold) ++over;
-      la[x] = kLumaR * static_cast<float>(a[0]) + kLumaG * static_cast<float>(a[1]) +
-              kLumaB * static_cast<float>(a[2]);
-      lg[x] = kLumaR * static_cast<float>(g[0]) + kLumaG * static_cast<float>(g[1]) +
-              kLumaB * static_cast<float>(g[2]);
+      la[x] = luma(a);
+      lg[x] = luma(g);
       if (!both_8bit && !(std::isfinite(la[x]) && std::isfinite(lg[x]))) luma_finite = false;
     }
   }
@@ -286,12 +297,13 @@ Result<Comparison> compare_images(const Image& actual, const Image& golden,
   result.rmse = std::sqrt(sum_sq / (pixels * channels));
   result.psnr = result.rmse == 0 ? kInf : -20.0 * std::log10(result.rmse);
   result.fraction_over = over / pixels;
-  result.ssim = luma_finite ? mean_ssim(luma_a, luma_g, width, height) : 0.0;
+  const bool rgb_match = !mismatch[0] && !mismatch[1] && !mismatch[2];
+  result.ssim = luma_finite && rgb_match ? mean_ssim(luma_a, luma_g, width, height) : 0.0;
 
   const ImageStats sa = compute_stats(actual), sg = compute_stats(golden);
   for (int c = 0; c < 4; ++c) {
-    result.mean_diff[c] = sa.channels[c].mean - sg.channels[c].mean;
-    result.stddev_diff[c] = sa.channels[c].stddev - sg.channels[c].stddev;
+    result.mean_diff[c] = mismatch[c] ? kInf : sa.channels[c].mean - sg.channels[c].mean;
+    result.stddev_diff[c] = mismatch[c] ? kInf : sa.channels[c].stddev - sg.channels[c].stddev;
   }
   if (options.flip) {
     FlipOptions fo;
@@ -305,7 +317,8 @@ Result<Comparison> compare_images(const Image& actual, const Image& golden,
 
 Image difference_heatmap(const Image& actual, const Image& golden, double scale) {
   // Over the common area; the difference is the max over R, G and B. Black -> red -> yellow ->
-  // white as |diff| / scale goes 0 -> 1/3 -> 2/3 -> 1 (NaN and Inf are white).
+  // white as |diff| / scale goes 0 -> 1/3 -> 2/3 -> 1 (non-finite values: black where they
+  // match, white where they do not).
   const int width = std::min(actual.width, golden.width);
   const int height = std::min(actual.height, golden.height);
   Image out = Image::make(width, height, PixelFormat::kRGBA8);
@@ -317,10 +330,7 @@ Image difference_heatmap(const Image& actual, const Image& golden, double scale)
     for (int x = 0; x < width; ++x, o += 4) {
       double d = 0;
       for (int c = 0; c < 3; ++c) {
-        const double a = actual.at(x, y, c), g = golden.at(x, y, c);
-        double dc = a == g ? 0.0 : std::fabs(a - g);
-        if (!std::isfinite(dc)) dc = kInf;
-        d = std::max(d, dc);
+        d = std::max(d, value_difference(actual.at(x, y, c), golden.at(x, y, c)));
       }
       const double t = std::min(1.0, d * inv_scale) * 3.0;  // 0..3; 0 * inf stays 0 below
       const double tt = d == 0 ? 0.0 : t;

@@ -179,6 +179,97 @@ TEST(Compare, NonFiniteValuesAreInfinitelyDifferent) {
   EXPECT_EQ(ci->max_abs, 0.0);
 }
 
+TEST(Compare, ValueDifferenceMatchesNonFiniteValuesOfOneClass) {
+  const double nan = std::nan(""), inf = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(value_difference(0.25, 0.75), 0.5);
+  EXPECT_EQ(value_difference(nan, nan), 0.0);
+  EXPECT_EQ(value_difference(inf, inf), 0.0);
+  EXPECT_EQ(value_difference(-inf, -inf), 0.0);
+  for (auto [a, b] : {std::pair{nan, 0.5},
+                      {0.5, nan},
+                      {inf, -inf},
+                      {-inf, inf},
+                      {nan, inf},
+                      {-inf, nan},
+                      {inf, 1.0},
+                      {0.0, -inf}}) {
+    EXPECT_EQ(value_difference(a, b), inf) << a << " vs " << b;
+  }
+}
+
+// An image with NaN, +Inf and -Inf (what an allow_non_finite golden holds) against itself: every
+// metric says equal. It used to be max_abs inf, rmse inf, ssim 0.
+TEST(Compare, MatchingNonFiniteValuesAreEqual) {
+  const float nan = std::nanf(""), inf = std::numeric_limits<float>::infinity();
+  Image image = Image::make(16, 16, PixelFormat::kRGBA32F);
+  for (size_t i = 0; i < 16 * 16 * 4; ++i) image.floats()[i] = (i % 7) / 7.0f;
+  image.floats()[(2 * 16 + 3) * 4 + 0] = nan;
+  image.floats()[(2 * 16 + 3) * 4 + 1] = inf;
+  image.floats()[(9 * 16 + 12) * 4 + 2] = -inf;
+  image.floats()[(9 * 16 + 13) * 4 + 3] = nan;  // alpha
+  for (bool alpha : {false, true}) {
+    CompareOptions o;
+    o.include_alpha = alpha;
+    o.flip = true;
+    Result<Comparison> c = compare_images(image, image, o);
+    ASSERT_TRUE(c.ok());
+    EXPECT_EQ(c->max_abs, 0.0);
+    EXPECT_EQ(c->rmse, 0.0);
+    EXPECT_EQ(c->psnr, std::numeric_limits<double>::infinity());
+    EXPECT_NEAR(c->ssim, 1.0, 1e-6);
+    EXPECT_EQ(c->fraction_over, 0.0);
+    EXPECT_EQ(c->mean_diff, (std::array<double, 4>{}));
+    EXPECT_EQ(c->stddev_diff, (std::array<double, 4>{}));
+    EXPECT_EQ(c->flip, 0.0);
+  }
+  Image heat = difference_heatmap(image, image);
+  for (size_t i = 0; i < heat.bytes.size(); ++i) ASSERT_EQ(heat.bytes[i], i % 4 == 3 ? 255 : 0);
+}
+
+// One value of another class is the largest difference: +Inf in max_abs and rmse, the pixel
+// over any threshold, ssim 0 (R, G, B), that channel's mean_diff and stddev_diff +Inf.
+TEST(Compare, NonFiniteValuesOfAnotherClassAreTheLargestDifference) {
+  const float nan = std::nanf(""), inf = std::numeric_limits<float>::infinity();
+  const double dinf = std::numeric_limits<double>::infinity();
+  Image golden = constant_float(4, 4, 0.5f, 0.5f, 0.5f);
+  golden.floats()[5 * 4 + 0] = inf;
+  golden.floats()[6 * 4 + 1] = nan;
+  struct Pair {
+    int pixel, channel;
+    float value;
+  };
+  for (Pair p :
+       {Pair{5, 0, -inf}, {5, 0, nan}, {5, 0, 0.5f}, {6, 1, inf}, {6, 1, 0.5f}, {7, 2, nan}}) {
+    Image actual = golden;
+    actual.floats()[p.pixel * 4 + p.channel] = p.value;
+    CompareOptions o;
+    o.threshold = 1e300;
+    Result<Comparison> c = compare_images(actual, golden, o);
+    ASSERT_TRUE(c.ok());
+    EXPECT_EQ(c->max_abs, dinf) << p.pixel << " " << p.value;
+    EXPECT_EQ(c->rmse, dinf);
+    EXPECT_EQ(c->worst_x, p.pixel % 4);
+    EXPECT_EQ(c->fraction_over, 1 / 16.0);
+    EXPECT_EQ(c->ssim, 0.0);
+    EXPECT_EQ(c->mean_diff[p.channel], dinf);
+    EXPECT_EQ(c->stddev_diff[p.channel], dinf);
+    EXPECT_EQ(c->mean_diff[3], 0.0);
+  }
+  // Alpha only counts where it is compared, but its mean_diff says so either way.
+  Image actual = golden;
+  actual.floats()[3] = nan;
+  Result<Comparison> c = compare_images(actual, golden);
+  ASSERT_TRUE(c.ok());
+  EXPECT_EQ(c->max_abs, 0.0);
+  EXPECT_EQ(c->mean_diff[3], dinf);
+  CompareOptions with_alpha;
+  with_alpha.include_alpha = true;
+  EXPECT_EQ(compare_images(actual, golden, with_alpha)->max_abs, dinf);
+  Image heat = difference_heatmap(golden, constant_float(4, 4, 0.5f, 0.5f, 0.5f));
+  EXPECT_EQ(heat.bytes[5 * 4], 255);  // +Inf against 0.5: white
+  EXPECT_EQ(heat.bytes[0], 0);        // 0.5 against 0.5: black
+}
+
 TEST(Compare, SizeMismatchIsAnInputError) {
   Result<Comparison> c = compare_images(Image::make(4, 3, PixelFormat::kRGBA8),
                                         Image::make(3, 4, PixelFormat::kRGBA8));

@@ -259,9 +259,8 @@ double fraction_over(const Image& actual, const Image& golden, double threshold,
   for (int y = 0; y < actual.height; ++y) {
     for (int x = 0; x < actual.width; ++x) {
       for (int c = first; c <= last; ++c) {
-        const float a = actual.at(x, y, c), g = golden.at(x, y, c);
-        // Equal values (Inf == Inf too) do not differ; NaN against anything does.
-        if (a != g && !(std::abs(static_cast<double>(a) - g) <= threshold)) {
+        // Non-finite values of one class match; other classes differ by +Inf (metrics.hpp).
+        if (value_difference(actual.at(x, y, c), golden.at(x, y, c)) > threshold) {
           ++over;
           break;
         }

@@ -149,5 +149,34 @@ TEST(GoldenCheck, BudgetAndNaN) {
   EXPECT_EQ(fraction_over(actual, golden, 0.5, CheckChannel::kAll), 1.0);
 }
 
+// A float golden written with allow_non_finite holds the render's NaN and Inf: the same render
+// passes every check against it (it failed max_abs, rmse and ssim before), another class fails.
+TEST(GoldenCheck, NonFiniteValuesThatMatchPassEveryCheck) {
+  Image golden = Image::make(4, 4, PixelFormat::kRGBA32F);
+  for (size_t i = 0; i < 4 * 4 * 4; ++i) golden.floats()[i] = 0.25f;
+  golden.floats()[0] = std::numeric_limits<float>::quiet_NaN();
+  golden.floats()[5 * 4 + 1] = std::numeric_limits<float>::infinity();
+  golden.floats()[9 * 4 + 2] = -std::numeric_limits<float>::infinity();
+  std::vector<Check> checks;
+  for (const char* spec :
+       {"max_abs<=0", "rmse<=0", "ssim>=0.999", "psnr>=100", "fraction_over@0<=0",
+        "fraction_over.g@0<=0", "mean_diff<=0", "stddev_diff.b<=0", "max_abs.r<=0", "flip<=0"}) {
+    auto c = parse_check_spec(spec);
+    ASSERT_TRUE(c.ok()) << c.error().message;
+    checks.push_back(*c);
+  }
+  auto same = evaluate_checks(golden, golden, checks);
+  ASSERT_TRUE(same.ok());
+  for (const CheckOutcome& o : *same) EXPECT_TRUE(o.ok) << o.message();
+  Image actual = golden;
+  actual.floats()[5 * 4 + 1] = -std::numeric_limits<float>::infinity();  // +Inf was golden
+  auto other = evaluate_checks(actual, golden, checks);
+  ASSERT_TRUE(other.ok());
+  for (const CheckOutcome& o : *other) {
+    const bool blind = o.check.channel == CheckChannel::kR || o.check.channel == CheckChannel::kB;
+    EXPECT_EQ(o.ok, blind) << o.message();  // only the checks of another channel pass
+  }
+}
+
 }  // namespace
 }  // namespace toyrun

@@ -38,14 +38,17 @@ struct FlipResult {
   std::vector<float> error;  // width * height, row major, y = 0 the top row, each in [0, 1]
   double mean = 0;           // plain mean of `error` (0 for an empty image)
   // With FlipOptions::keep_terms (else empty): the remapped colour difference and the feature
-  // difference dF per pixel, error = colour^(1 - dF) (1 at a non-finite pixel, both terms 1).
+  // difference dF per pixel, error = colour^(1 - dF) (1 at a pixel whose non-finite values do
+  // not match, both terms 1).
   std::vector<float> colour, feature;
 };
 
 // The FLIP error of `test` against `reference` (same size: ErrorKind::kInput otherwise, naming
 // both sizes; a bad pixels_per_degree: ErrorKind::kUsage naming it). RGB is read as sRGB-encoded
-// values; float images are clamped to [0, 1] (LDR-FLIP). A pixel with a non-finite R, G or B in
-// either image gets error 1 and counts as 0 in its neighbours' filters. Alpha is ignored.
+// values; float images are clamped to [0, 1] (LDR-FLIP). A non-finite R, G or B counts as 0 in
+// the filters; where it matches the other image's (the same class: NaN and NaN, +Inf and +Inf,
+// -Inf and -Inf; value_difference in metrics.hpp) the pixel is compared as usual, else its error
+// is 1. Alpha is ignored.
 Result<FlipResult> compute_flip(const Image& test, const Image& reference,
                                 const FlipOptions& options = {});
 

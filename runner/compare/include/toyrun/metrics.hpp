@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -33,6 +34,16 @@ struct ImageStats {
 
 // One pass over the pixels. Non-finite values are counted and left out of the other figures.
 ImageStats compute_stats(const Image& image);
+
+// The difference of two channel values, as every metric counts it: |a - b| between numbers; 0
+// between two non-finite values of one class (NaN and NaN, +Inf and +Inf, -Inf and -Inf), which
+// match; +Inf where the classes differ (NaN or an Inf against a number, NaN against an Inf, +Inf
+// against -Inf): the largest difference, over every threshold.
+inline double value_difference(double a, double b) {
+  if (std::isfinite(a) && std::isfinite(b)) return std::fabs(a - b);
+  const bool same_class = std::isnan(a) ? std::isnan(b) : a == b;
+  return same_class ? 0.0 : HUGE_VAL;
+}
 
 struct CompareOptions {
   double threshold = 1.0 / 255.0;  // a pixel "differs" when any RGB channel differs by more
