@@ -25,7 +25,7 @@ struct TestFlags {
   double chaos_perturb = 1e-6;
   bool add_baseline = false;  // --add-baseline (with --update)
   int retries = 0;            // --retries
-  int shard_count = 0;  // --shard-count, for --shard auto
+  int shard_count = 0;        // --shard-count, for --shard auto
 };
 
 struct PartialRun {
@@ -171,9 +171,18 @@ int run(const TestFlags& f) {
     for (const GoldenCase& c : cases) std::cout << terminal_safe(c.name) << "\n";
     return suite.manifest_errors.empty() ? 0 : static_cast<int>(ExitCode::kInput);
   }
+  // A shard the hash gives none of the suite's cases (any shard can be one, not only K past the
+  // case count) passes with empty reports, so that report merge finds every shard's.
+  const bool empty_shard = selection.shard_count > 1 && !suite_names.empty();
   if (cases.empty() && suite.manifest_errors.empty()) {
-    std::cerr << "toyrun: no case matches the selection\n";
-    return static_cast<int>(ExitCode::kUsage);
+    if (!empty_shard) {
+      std::cerr << "toyrun: no case matches the selection\n";
+      return static_cast<int>(ExitCode::kUsage);
+    }
+    if (!f.quiet) {
+      std::cerr << "toyrun: shard " << selection.shard_index << "/" << selection.shard_count
+                << " holds none of the suite's " << suite_names.size() << " cases\n";
+    }
   }
   if (Status s = plan_cases_compile(f, cases); !s) return report_error(s.error(), false);
   SuiteOptions options;

@@ -60,7 +60,8 @@ set_tests_properties(golden/softpipe_800x450 PROPERTIES LABELS "golden;gl" TIMEO
                      ENVIRONMENT "GALLIUM_DRIVER=softpipe")
 
 add_executable(golden_tests bad_input_test.cpp baselines_test.cpp chaos_check_test.cpp
-                            isolation_test.cpp mutation_test.cpp review_cli_test.cpp)
+                            isolation_test.cpp mutation_test.cpp review_cli_test.cpp
+                            select_cli_test.cpp)
 target_link_libraries(golden_tests PRIVATE test_support GTest::gtest_main)
 add_dependencies(golden_tests toyrun)
 toyrun_discover_tests(golden_tests LABELS golden gl TIMEOUT 300)
