@@ -249,7 +249,8 @@ void register_test(CLI::App& app, int& exit_code) {
   cmd->add_option("--case", flags->cases, "Run the case with exactly this name (repeatable)");
   cmd->add_option("--shard", flags->shard,
                   "Run the K-th of N stable parts (K/N, by a hash of the case name); auto: K and "
-                  "N from the CI's variables (GitLab, Kubernetes, Slurm; docs/ci.md)");
+                  "N from the CI's variables (GitLab, Kubernetes, Slurm; docs/ci.md)")
+      ->check(not_empty("K/N or auto"));
   cmd->add_option("--shard-count", flags->shard_count,
                   "N of --shard auto where the CI gives only the index (a Kubernetes Indexed "
                   "Job's completions)")

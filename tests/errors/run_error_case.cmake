@@ -1,6 +1,7 @@
 # One exact-text error case: runs `toyrun ARGS` in tests/errors/cases and compares its stderr
 # with cases/NAME.expect byte for byte and its exit code with the manifest's.
 # -DTOYRUN=... -DCASES=<tests/errors> -DNAME=... -DWORK=<scratch folder>
+cmake_policy(SET CMP0007 NEW)  # lists keep empty elements: an empty argument
 file(READ "${CASES}/cases.json" doc)
 string(JSON n LENGTH "${doc}" cases)
 math(EXPR last "${n} - 1")
@@ -36,8 +37,15 @@ separate_arguments(argv UNIX_COMMAND "${args}")
 list(TRANSFORM argv REPLACE "^out\\.png$" "${WORK}/${NAME}.png")
 list(TRANSFORM argv REPLACE "^out\\.json$" "${WORK}/${NAME}.json")
 file(MAKE_DIRECTORY "${WORK}")
-execute_process(COMMAND ${env_prefix} "${TOYRUN}" ${argv} WORKING_DIRECTORY "${CASES}/cases"
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+# The command spelled out quoted, so that an empty argument ('' in args: --shard '') is passed
+# (an unquoted ${argv} drops empty elements).
+set(command "")
+foreach(a IN LISTS env_prefix ITEMS "${TOYRUN}" LISTS argv)
+  string(REGEX REPLACE "([\\\"$])" "\\\\\\1" a "${a}")
+  string(APPEND command " \"${a}\"")
+endforeach()
+cmake_language(EVAL CODE "execute_process(COMMAND ${command} WORKING_DIRECTORY \"${CASES}/cases\"
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)")
 # Paths the CLI made absolute (channel files) read as relative to cases/, on any machine.
 string(REPLACE "${CASES}/cases/" "" err "${err}")
 file(READ "${CASES}/cases/${NAME}.expect" expected)
