@@ -116,6 +116,19 @@ void print_case(const CaseReport& c, bool quiet) {
   }
 }
 
+// --list: the selected names. An entry that could not be read is listed and reported, and fails
+// the command with the code a run would give it (after an unusable manifest's).
+int list_cases(const std::vector<GoldenCase>& cases, const SuiteReport& suite) {
+  int code = suite.manifest_errors.empty() ? 0 : static_cast<int>(ExitCode::kInput);
+  for (const GoldenCase& c : cases) {
+    std::cout << terminal_safe(c.name) << "\n";
+    if (c.error.empty()) continue;
+    std::cerr << "toyrun: " << terminal_safe(c.error) << "\n";
+    if (code == 0) code = static_cast<int>(ExitCode::kTestFailed);
+  }
+  return code;
+}
+
 int run(const TestFlags& f) {
   if (f.add_baseline && !f.update) {
     std::cerr << "toyrun: --add-baseline adds an accepted baseline while writing goldens: give "
@@ -167,10 +180,7 @@ int run(const TestFlags& f) {
   }
   suite.shard = ShardInfo{selection.shard_index, selection.shard_count, suite_names.size(),
                           suite_id(suite_names)};
-  if (f.list) {
-    for (const GoldenCase& c : cases) std::cout << terminal_safe(c.name) << "\n";
-    return suite.manifest_errors.empty() ? 0 : static_cast<int>(ExitCode::kInput);
-  }
+  if (f.list) return list_cases(cases, suite);
   // A shard the hash gives none of the suite's cases (any shard can be one, not only K past the
   // case count) passes with empty reports, so that report merge finds every shard's.
   const bool empty_shard = selection.shard_count > 1 && !suite_names.empty();
