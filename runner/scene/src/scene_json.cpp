@@ -326,6 +326,7 @@ class JsonLoader {
       }
       spec.source = src;
     } else if (ctype == "texture" || ctype == "cubemap") {
+      if (src.empty()) return fail(spec.origin + ": " + no_source(ctype, input));
       spec.type = ctype == "cubemap" ? ChannelType::kCubeMap : ChannelType::kTexture2D;
       auto found = find_media(src, spec.type);
       if (!found) return std::move(found).error();
@@ -343,6 +344,16 @@ class JsonLoader {
     }
     pass.channels[channel] = spec;
     return {};
+  }
+
+  // A 'texture' or 'cubemap' input without the file it reads: what is wrong with it.
+  std::string no_source(const std::string& ctype, const json& input) const {
+    std::string why = "a '" + ctype + "' input without a \"src\" (the file it reads)";
+    if (ctype == "cubemap") why += cube_seen_ ? ", and not the Cube A pass's id" : "";
+    const int b = buffer_index(input.value("id", json()));
+    if (b < 0) return why;
+    why.append("; its id ").append(std::to_string(257 + b)).append(" is ");
+    return why.append(buffer_name(b)).append("'s output, which a 'buffer' input reads");
   }
 
   Status read_sampler(const json& input, ChannelSpec& spec, PassDesc& pass) {

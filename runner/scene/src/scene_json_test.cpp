@@ -219,6 +219,33 @@ TEST_F(SceneJson, ASecondImagePassIsAnError) {
             path_ + ": renderpass[1]: a second image pass (renderpass[0] is the first)");
 }
 
+// A 'texture' or 'cubemap' input with an empty "src" said "input '' not found; put it beside
+// the JSON as  or , ...": now what is wrong, on which pass and channel.
+TEST_F(SceneJson, AMediaInputWithoutSrcSaysSo) {
+  auto cube = load(
+      pass("buffer", "A", 257) + "," +
+      pass("image", "Image", 0, R"({"channel": 2, "ctype": "cubemap", "id": 257, "src": ""})"));
+  ASSERT_FALSE(cube.ok());
+  EXPECT_EQ(cube.error().kind, ErrorKind::kInput);
+  EXPECT_EQ(cube.error().message,
+            path_ + ": " + path_ +
+                "#Image iChannel2: a 'cubemap' input without a \"src\" (the file it reads); its "
+                "id 257 is Buffer A's output, which a 'buffer' input reads");
+  auto texture = load(pass("image", "Image", 0, R"({"channel": 0, "ctype": "texture", "id": 9})"));
+  ASSERT_FALSE(texture.ok());
+  EXPECT_EQ(texture.error().message,
+            path_ + ": " + path_ +
+                "#Image iChannel0: a 'texture' input without a \"src\" (the file it reads)");
+  auto other_cube =
+      load(pass("cubemap", "Cube A", 41) + "," +
+           pass("image", "Image", 0, R"({"channel": 3, "ctype": "cubemap", "id": 40})"));
+  ASSERT_FALSE(other_cube.ok());
+  EXPECT_EQ(other_cube.error().message,
+            path_ + ": " + path_ +
+                "#Image iChannel3: a 'cubemap' input without a \"src\" (the file it reads), and "
+                "not the Cube A pass's id");
+}
+
 // `toyrun export` names toyrun's built-ins by their names (scene_export.hpp); they load back as
 // the built-in, and a wrong or unknown one is an error naming the input.
 TEST_F(SceneJson, BuiltinSourcesLoadAsTheBuiltin) {
