@@ -141,6 +141,7 @@ class JsonLoader {
     std::vector<RawPass> raw;
     std::array<int, 4> writer{-1, -1, -1, -1};
     int image = -1;
+    std::map<std::string, size_t> single;  // the Common and Sound passes: one of each
     for (size_t i = 0; i < list.size(); ++i) {
       RawPass p;
       p.index = i;
@@ -183,7 +184,12 @@ class JsonLoader {
         }
         image = static_cast<int>(i);
         p.label += " (Image)";
-      } else if (p.type != "common" && p.type != "sound") {
+      } else if (p.type == "common" || p.type == "sound") {
+        if (auto [first, fresh] = single.emplace(p.type, i); !fresh) {
+          return fail(p.label + ": a second " + p.type + " pass (renderpass[" +
+                      std::to_string(first->second) + "] is the first)");
+        }
+      } else {
         return fail(p.label + ": unknown pass type '" + p.type + "'");
       }
       for (const char* key : {"code", "name"}) {
@@ -266,11 +272,18 @@ class JsonLoader {
     pass.source = std::move(loaded).value();
     auto inputs = p.doc->find("inputs");
     if (inputs != p.doc->end() && inputs->is_array()) {
+      std::array<int, kChannelCount> first{-1, -1, -1, -1};  // the input of each channel
       for (size_t k = 0; k < inputs->size(); ++k) {
         const std::string where = p.label + ": inputs[" + std::to_string(k) + "]";
         if (Status s = add_input((*inputs)[k], where, pass, scene_index); !s) {
           return std::move(s).error();
         }
+        const int channel = (*inputs)[k]["channel"].get<int>();  // add_input checked it
+        if (first[channel] >= 0) {
+          return fail(where + ": a second input on channel " + std::to_string(channel) +
+                      " (inputs[" + std::to_string(first[channel]) + "] is the first)");
+        }
+        first[channel] = static_cast<int>(k);
       }
     }
     return pass;

@@ -219,6 +219,31 @@ TEST_F(SceneJson, ASecondImagePassIsAnError) {
             path_ + ": renderpass[1]: a second image pass (renderpass[0] is the first)");
 }
 
+// A pass of which an export has one (Common, Sound) given twice, and two inputs on one channel
+// of a pass, were taken silently (the last one won): input errors naming the pass and channel.
+TEST_F(SceneJson, ASecondCommonPassOrChannelInputIsAnError) {
+  for (const char* type : {"common", "sound"}) {
+    auto s = load(pass(type, "C", 0) + "," + pass("image", "Image", 0) + "," + pass(type, "D", 0));
+    ASSERT_FALSE(s.ok()) << type;
+    EXPECT_EQ(s.error().kind, ErrorKind::kInput);
+    EXPECT_EQ(s.error().message,
+              path_ + ": renderpass[2]: a second " + type + " pass (renderpass[0] is the first)");
+  }
+  auto twice = load(pass("buffer", "A", 257) + "," +
+                    pass("image", "Image", 0,
+                         buffer_input(1, 257) + "," + buffer_input(0, 257) + "," +
+                             R"({"channel": 1, "ctype": "keyboard"})"));
+  ASSERT_FALSE(twice.ok());
+  EXPECT_EQ(twice.error().kind, ErrorKind::kInput);
+  EXPECT_EQ(twice.error().message,
+            path_ +
+                ": renderpass[1] (Image): inputs[2]: a second input on channel 1 (inputs[0] "
+                "is the first)");
+  auto each = load(pass("buffer", "A", 257, buffer_input(0, 257)) + "," +
+                   pass("image", "Image", 0, buffer_input(0, 257)));
+  EXPECT_TRUE(each.ok()) << each.error().message;  // one channel 0 in each pass
+}
+
 // A 'texture' or 'cubemap' input with an empty "src" said "input '' not found; put it beside
 // the JSON as  or , ...": now what is wrong, on which pass and channel.
 TEST_F(SceneJson, AMediaInputWithoutSrcSaysSo) {
