@@ -6,7 +6,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 out=tests/fuzz/corpus
 rm -rf "$out"
-mkdir -p "$out"/{fuzz_source,fuzz_manifest,fuzz_scene_json,fuzz_check,fuzz_png}
+mkdir -p "$out"/{fuzz_source,fuzz_manifest,fuzz_scene_json,fuzz_check,fuzz_png,fuzz_report_merge}
 
 # A seed's name is its path with / as _ (so its origin stays visible).
 seed() {  # seed TARGET FILE...
@@ -20,6 +20,7 @@ seed fuzz_source shaders/*.glsl shaders/lib/*.glsl tests/data/source/*.glsl \
   tests/errors/cases/*.glsl
 seed fuzz_manifest tests/golden/*.golden.json
 seed fuzz_scene_json tests/webgl/probes/*.json
+seed fuzz_report_merge tests/errors/cases/report_*.json
 seed fuzz_png tests/webgl/probes/media/a/grid8.png tests/webgl/probes/media/a/blocks16.png \
   tests/webgl/probes/media/a/cube_px.png golden/semantics/texture/128x72/t0.png
 
@@ -46,5 +47,34 @@ png("gen_gray8.png", 5, 2, 8, 0, lambda y: bytes(range(y, y + 5)))
 png("gen_palette_trns.png", 4, 2, 8, 3, lambda y: bytes([0, 1, 2, 1]),
     extra=b"".join(struct.pack(">I", len(d)) + t + d + struct.pack(">I", zlib.crc32(t + d))
                    for t, d in [(b"PLTE", bytes([255, 0, 0, 0, 255, 0, 0, 0, 255])), (b"tRNS", bytes([128]))]))
+PY
+# A report with every kind of field toyrun test --json writes (a failed case's checks, metrics,
+# artifacts and update command; warnings, a baseline, the shard), as a 2-case run wrote it.
+python3 - "$out/fuzz_report_merge" <<'PY'
+import json, sys
+check = lambda metric, bound, value, ok: {"metric": metric, "channel": "all", bound[0]: bound[1],
+    "threshold": 1 / 255, "value": value, "ok": ok, "budget_used": "inf" if not ok else 0.1}
+art = ["art/g/8x8/t0/egl/" + k + ".png" for k in ("actual", "golden", "diff")]
+case = {"name": "g/8x8/t0/egl", "result": "fail", "manifest": "m.golden.json",
+        "golden": "golden/g/8x8/t0.png", "backend": "egl", "renderer": "llvmpipe",
+        "time_ms": 335.6, "reused_render": False, "messages": ["rmse 0.0566 > max 0.01"],
+        "checks": [check("rmse", ("max", 0.01), 0.0566, False), check("ssim", ("min", 0.99), 0.9998, True)],
+        "artifacts": art, "compile_ms": 11.0, "draw_ms": 41.3, "simulate_ms": 0.03,
+        "frames_simulated": 0, "warnings": ["a warning"], "attempts": 2, "retry_notes": ["attempt 1: fail"],
+        "baseline": {"file": "golden/g/8x8/t0.png", "kind": "primary"},
+        "artifacts_relative": {a.split("/")[-1][:-4]: a for a in art},
+        "update_command": "toyrun test m.golden.json --update --case g/8x8/t0/egl",
+        "metrics": {"max_abs": 0.098, "rmse": 0.0566, "psnr": "inf", "ssim": 0.9998,
+                    "fraction_over_1_255": 1.0, "mean_diff": [0, 0, 0.098, 0],
+                    "stddev_diff": [0, 0, 0, 0], "worst_pixel": [0, 0]}}
+passed = {"name": "h/8x8/t0/egl", "result": "pass", "time_ms": None, "messages": [], "checks": []}
+report = {"toyrun_version": "0.1.0", "exit_code": 1,
+          "summary": {"cases": 2, "passed": 1, "failed": 1, "errors": 0, "updated": 0, "flaky": 0,
+                      "skipped": 0, "wall_ms": 350.0},
+          "manifest_errors": ["x.golden.json: not JSON"],
+          "devices": {"egl": {"backend": "egl", "vendor": "Mesa", "renderer": "llvmpipe", "version": "4.5"}},
+          "cases": [case, passed],
+          "shard": {"index": 1, "count": 1, "suite_cases": 2, "suite_id": "15aba844bc568d40"}}
+open(f"{sys.argv[1]}/gen_full_report.json", "w").write(json.dumps(report, indent=2) + "\n")
 PY
 du -sh "$out"

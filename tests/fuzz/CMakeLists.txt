@@ -8,7 +8,8 @@ set(toyrun_fuzz_targets
   fuzz_manifest:toyrun_harness
   fuzz_scene_json:toyrun_scene
   fuzz_check:toyrun_harness
-  fuzz_png:toyrun_image)
+  fuzz_png:toyrun_image
+  fuzz_report_merge:toyrun_harness)
 
 foreach(entry IN LISTS toyrun_fuzz_targets)
   string(REPLACE ":" ";" parts ${entry})
