@@ -25,7 +25,7 @@ struct TestFlags {
   double chaos_perturb = 1e-6;
   bool add_baseline = false;  // --add-baseline (with --update)
   int retries = 0;            // --retries
-  int shard_count = 0;  // --shard-count, for --shard auto
+  int shard_count = 0;        // --shard-count, for --shard auto
 };
 
 struct PartialRun {
@@ -116,6 +116,19 @@ void print_case(const CaseReport& c, bool quiet) {
   }
 }
 
+// --list: the selected names. An entry that could not be read is listed and reported, and fails
+// the command with the code a run would give it (after an unusable manifest's).
+int list_cases(const std::vector<GoldenCase>& cases, const SuiteReport& suite) {
+  int code = suite.manifest_errors.empty() ? 0 : static_cast<int>(ExitCode::kInput);
+  for (const GoldenCase& c : cases) {
+    std::cout << terminal_safe(c.name) << "\n";
+    if (c.error.empty()) continue;
+    std::cerr << "toyrun: " << terminal_safe(c.error) << "\n";
+    if (code == 0) code = static_cast<int>(ExitCode::kTestFailed);
+  }
+  return code;
+}
+
 int run(const TestFlags& f) {
   if (f.add_baseline && !f.update) {
     std::cerr << "toyrun: --add-baseline adds an accepted baseline while writing goldens: give "
@@ -167,13 +180,19 @@ int run(const TestFlags& f) {
   }
   suite.shard = ShardInfo{selection.shard_index, selection.shard_count, suite_names.size(),
                           suite_id(suite_names)};
-  if (f.list) {
-    for (const GoldenCase& c : cases) std::cout << terminal_safe(c.name) << "\n";
-    return suite.manifest_errors.empty() ? 0 : static_cast<int>(ExitCode::kInput);
-  }
+  if (f.list) return list_cases(cases, suite);
+  // A shard the hash gives none of the suite's cases (any shard can be one, not only K past the
+  // case count) passes with empty reports, so that report merge finds every shard's.
+  const bool empty_shard = selection.shard_count > 1 && !suite_names.empty();
   if (cases.empty() && suite.manifest_errors.empty()) {
-    std::cerr << "toyrun: no case matches the selection\n";
-    return static_cast<int>(ExitCode::kUsage);
+    if (!empty_shard) {
+      std::cerr << "toyrun: no case matches the selection\n";
+      return static_cast<int>(ExitCode::kUsage);
+    }
+    if (!f.quiet) {
+      std::cerr << "toyrun: shard " << selection.shard_index << "/" << selection.shard_count
+                << " holds none of the suite's " << suite_names.size() << " cases\n";
+    }
   }
   if (Status s = plan_cases_compile(f, cases); !s) return report_error(s.error(), false);
   // Two updates of one golden folder run one after the other (held until this run returns).
@@ -250,7 +269,8 @@ void register_test(CLI::App& app, int& exit_code) {
   cmd->add_option("--case", flags->cases, "Run the case with exactly this name (repeatable)");
   cmd->add_option("--shard", flags->shard,
                   "Run the K-th of N stable parts (K/N, by a hash of the case name); auto: K and "
-                  "N from the CI's variables (GitLab, Kubernetes, Slurm; docs/ci.md)");
+                  "N from the CI's variables (GitLab, Kubernetes, Slurm; docs/ci.md)")
+      ->check(not_empty("K/N or auto"));
   cmd->add_option("--shard-count", flags->shard_count,
                   "N of --shard auto where the CI gives only the index (a Kubernetes Indexed "
                   "Job's completions)")
