@@ -6,8 +6,17 @@
 # TOYRUN_FUZZ=ON (clang only; implies TOYRUN_SANITIZE): every object also gets libFuzzer's
 #   coverage instrumentation (-fsanitize=fuzzer-no-link, harmless in the other binaries, whose
 #   sanitizer runtime provides the hooks), and tests/fuzz builds the libFuzzer targets.
-# With both off (the default) nothing here changes the build.
+# TOYRUN_TSAN=ON: ThreadSanitizer instead (scripts/ci/tsan.sh; not with the two above).
+# With all off (the default) nothing here changes the build.
 option(TOYRUN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TOYRUN_TSAN "Build with ThreadSanitizer" OFF)
+if(TOYRUN_TSAN)
+  if(TOYRUN_SANITIZE OR TOYRUN_FUZZ)
+    message(FATAL_ERROR "TOYRUN_TSAN does not combine with TOYRUN_SANITIZE or TOYRUN_FUZZ")
+  endif()
+  add_compile_options(-fsanitize=thread)
+  add_link_options(-fsanitize=thread)
+endif()
 option(TOYRUN_FUZZ "Build the libFuzzer targets in tests/fuzz (clang; implies TOYRUN_SANITIZE)" OFF)
 
 if(TOYRUN_FUZZ)
