@@ -12,6 +12,16 @@ endif()
 
 # Every binary and the OpenImageIO plugin land in one folder, so the plugin is found beside the
 # executable that opens it.
+# ccache, when installed (scripts/install-deps.sh installs it), caches every compile: a second
+# build, the sanitizer copies and a clean clone on the same machine reuse the first's objects
+# (paths are hashed relative to the source folder, so another clone's build/ hits too).
+find_program(TOYRUN_CCACHE ccache)
+if(TOYRUN_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(toyrun_launcher ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} ${TOYRUN_CCACHE})
+  set(CMAKE_C_COMPILER_LAUNCHER ${toyrun_launcher})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${toyrun_launcher})
+endif()
+
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 

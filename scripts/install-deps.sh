@@ -3,14 +3,15 @@
 # Idempotent: packages already present are left alone. Needs root (or sudo).
 # clang, its runtime libraries (libclang-rt: ASan, UBSan, libFuzzer; only recommended by clang)
 # and llvm-14 (llvm-symbolizer) are for scripts/sanitize.sh and scripts/fuzz-smoke.sh.
-# python3-yaml: tests/ci parses the CI examples of docs/ci.md.
+# python3-yaml: tests/ci parses the CI examples of docs/ci.md. ccache: every build reuses
+# the compiles of the one before (CMakeLists.txt uses it when present).
 # chromium, Node.js and npm (then `npm ci` in scripts/webgl: playwright-core and pngjs) are for
 # the browser tests (label browser): the review page's (tests/review) and the live cross-check
 # with the WebGL2 reference (webgl/browser_live). Debian 12's own nodejs (18.20) is enough: the
 # package accepts Node.js 18.19 and later (scripts/ci/node-oldest.sh checks it).
 set -euo pipefail
 pkgs=(
-  cmake g++ make pkg-config git
+  cmake g++ make pkg-config git ccache
   libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri libosmesa6-dev
   glslang-dev glslang-tools
   libopenimageio-dev

@@ -14,9 +14,7 @@ start=$(date +%s)
 # compiles a third faster, golden_runner.cpp 10.8 s against 17.3 s, but errors/lecture_typo then
 # prints another second glslang error: not yet understood, so -O1 stays.)
 # Warnings stay warnings here: clang's set differs from GCC's, which the normal build checks.
-launcher=()
-command -v ccache >/dev/null && launcher=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Sanitize "${launcher[@]}" \
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Sanitize \
   -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
   -DCMAKE_C_FLAGS="-O1 -gline-tables-only" -DCMAKE_CXX_FLAGS="-O1 -gline-tables-only" \
   -DTOYRUN_SANITIZE=ON -DTOYRUN_FUZZ=ON -DTOYRUN_WERROR=OFF \

@@ -10,9 +10,7 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 root=$PWD
 build=${1:-build-tsan}
-launcher=()
-command -v ccache >/dev/null && launcher=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Tsan "${launcher[@]}" \
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Tsan \
   -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
   -DCMAKE_C_FLAGS="-O1 -gline-tables-only" -DCMAKE_CXX_FLAGS="-O1 -gline-tables-only" \
   -DTOYRUN_TSAN=ON -DTOYRUN_WERROR=OFF -DTOYRUN_BUILD_BENCHMARKS=OFF -DTOYRUN_BUILD_VIEWER=OFF >/dev/null
