@@ -7,6 +7,7 @@
 #include "cli_common.hpp"
 #include "toyrun/flip.hpp"
 #include "toyrun/harness/golden_check.hpp"
+#include "toyrun/harness/json_number.hpp"
 #include "toyrun/harness/review_page.hpp"
 #include "toyrun/image_io.hpp"
 #include "toyrun/metrics.hpp"
@@ -22,11 +23,6 @@ struct CompareFlags {
   double ppd = kFlipDefaultPixelsPerDegree;
   bool json = false, alpha = false, flip = false;
 };
-
-nlohmann::json number(double v) {
-  if (std::isfinite(v)) return v;
-  return std::isnan(v) ? nlohmann::json("nan") : nlohmann::json(v > 0 ? "inf" : "-inf");
-}
 
 nlohmann::json stats_json(const ImageStats& s) {
   nlohmann::json channels = nlohmann::json::array();
@@ -156,22 +152,22 @@ int run(const CompareFlags& f) {
     nlohmann::json checks_json = nlohmann::json::array();
     for (const CheckOutcome& o : *outcomes) {
       checks_json.push_back(
-          {{"check", o.check.describe()}, {"value", number(o.value)}, {"ok", o.ok}});
+          {{"check", o.check.describe()}, {"value", json_number(o.value)}, {"ok", o.ok}});
     }
     nlohmann::json j = {{"ok", ok},
                         {"metrics",
-                         {{"max_abs", number(m.max_abs)},
-                          {"rmse", number(m.rmse)},
-                          {"psnr", number(m.psnr)},
-                          {"ssim", number(m.ssim)},
-                          {"fraction_over", number(m.fraction_over)},
+                         {{"max_abs", json_number(m.max_abs)},
+                          {"rmse", json_number(m.rmse)},
+                          {"psnr", json_number(m.psnr)},
+                          {"ssim", json_number(m.ssim)},
+                          {"fraction_over", json_number(m.fraction_over)},
                           {"threshold", f.threshold},
                           {"mean_diff",
-                           {number(m.mean_diff[0]), number(m.mean_diff[1]), number(m.mean_diff[2]),
-                            number(m.mean_diff[3])}},
+                           {json_number(m.mean_diff[0]), json_number(m.mean_diff[1]), json_number(m.mean_diff[2]),
+                            json_number(m.mean_diff[3])}},
                           {"stddev_diff",
-                           {number(m.stddev_diff[0]), number(m.stddev_diff[1]),
-                            number(m.stddev_diff[2]), number(m.stddev_diff[3])}},
+                           {json_number(m.stddev_diff[0]), json_number(m.stddev_diff[1]),
+                            json_number(m.stddev_diff[2]), json_number(m.stddev_diff[3])}},
                           {"worst_pixel", {m.worst_x, m.worst_y}}}},
                         {"checks", checks_json},
                         {"actual", stats_json(sa)},

@@ -1,8 +1,7 @@
 # workers: worker processes (a crashing or hanging shader is a result, not a dead run), batches
 # of shaders in one `toyrun render`, diagnostics as JSON.
 toyrun_library(workers
-  SOURCES src/batch.cpp src/diagnostics_json.cpp src/worker.cpp
-  PUBLIC toyrun_core
-  PRIVATE nlohmann_json::nlohmann_json
-  TESTS src/batch_test.cpp src/worker_test.cpp
+  SOURCES src/batch.cpp src/diagnostics_json.cpp src/json_number.cpp src/worker.cpp
+  PUBLIC toyrun_core nlohmann_json::nlohmann_json
+  TESTS src/batch_test.cpp src/json_number_test.cpp src/worker_test.cpp
   TEST_TARGET harness_tests)

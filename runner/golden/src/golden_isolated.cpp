@@ -14,6 +14,7 @@
 
 #include "toyrun/clock.hpp"
 #include "toyrun/harness/golden.hpp"
+#include "toyrun/harness/json_number.hpp"
 #include "toyrun/harness/worker.hpp"
 #include "toyrun/render_spec.hpp"
 #include "toyrun/watchdog.hpp"
@@ -23,46 +24,29 @@ namespace {
 
 using nlohmann::json;
 
-// JSON has no Inf/NaN: they travel as strings.
-json num(double v) {
-  if (std::isfinite(v)) return v;
-  if (std::isnan(v)) return "nan";
-  return v > 0 ? "inf" : "-inf";
-}
-
-double num_from(const json& j) {
-  if (j.is_number()) return j.get<double>();
-  if (j.is_string()) {
-    const std::string s = j.get<std::string>();
-    if (s == "inf") return std::numeric_limits<double>::infinity();
-    if (s == "-inf") return -std::numeric_limits<double>::infinity();
-  }
-  return std::numeric_limits<double>::quiet_NaN();
-}
-
 json comparison_json(const Comparison& m) {
   return {
-      num(m.max_abs),
-      num(m.rmse),
-      num(m.psnr),
-      num(m.ssim),
-      num(m.fraction_over),
-      {num(m.mean_diff[0]), num(m.mean_diff[1]), num(m.mean_diff[2]), num(m.mean_diff[3])},
-      {num(m.stddev_diff[0]), num(m.stddev_diff[1]), num(m.stddev_diff[2]), num(m.stddev_diff[3])},
+      json_number(m.max_abs),
+      json_number(m.rmse),
+      json_number(m.psnr),
+      json_number(m.ssim),
+      json_number(m.fraction_over),
+      {json_number(m.mean_diff[0]), json_number(m.mean_diff[1]), json_number(m.mean_diff[2]), json_number(m.mean_diff[3])},
+      {json_number(m.stddev_diff[0]), json_number(m.stddev_diff[1]), json_number(m.stddev_diff[2]), json_number(m.stddev_diff[3])},
       m.worst_x,
       m.worst_y};
 }
 
 Comparison comparison_from(const json& j) {
   Comparison m;
-  m.max_abs = num_from(j.at(0));
-  m.rmse = num_from(j.at(1));
-  m.psnr = num_from(j.at(2));
-  m.ssim = num_from(j.at(3));
-  m.fraction_over = num_from(j.at(4));
+  m.max_abs = number_from_json(j.at(0));
+  m.rmse = number_from_json(j.at(1));
+  m.psnr = number_from_json(j.at(2));
+  m.ssim = number_from_json(j.at(3));
+  m.fraction_over = number_from_json(j.at(4));
   for (size_t i = 0; i < 4; ++i) {
-    m.mean_diff[i] = num_from(j.at(5).at(i));
-    m.stddev_diff[i] = num_from(j.at(6).at(i));
+    m.mean_diff[i] = number_from_json(j.at(5).at(i));
+    m.stddev_diff[i] = number_from_json(j.at(6).at(i));
   }
   m.worst_x = j.at(7).get<int>();
   m.worst_y = j.at(8).get<int>();
@@ -135,7 +119,7 @@ std::string encode_case_answer(const CaseReport& r,
   json checks = json::array();
   for (const CheckOutcome& o : r.checks) {
     checks.push_back({static_cast<int>(o.check.metric), static_cast<int>(o.check.channel),
-                      num(o.check.bound), num(o.check.threshold), num(o.value), o.ok});
+                      json_number(o.check.bound), json_number(o.check.threshold), json_number(o.value), o.ok});
   }
   json devs = json::object();
   for (const auto& [name, d] : devices) {
@@ -185,9 +169,9 @@ std::optional<CaseReport> decode_case_answer(const std::string& line,
       CheckOutcome c;
       c.check.metric = static_cast<Metric>(o.at(0).get<int>());
       c.check.channel = static_cast<CheckChannel>(o.at(1).get<int>());
-      c.check.bound = num_from(o.at(2));
-      c.check.threshold = num_from(o.at(3));
-      c.value = num_from(o.at(4));
+      c.check.bound = number_from_json(o.at(2));
+      c.check.threshold = number_from_json(o.at(3));
+      c.value = number_from_json(o.at(4));
       c.ok = o.at(5).get<bool>();
       r.checks.push_back(c);
     }
@@ -195,10 +179,10 @@ std::optional<CaseReport> decode_case_answer(const std::string& line,
     r.warnings = j.at("warnings").get<std::vector<std::string>>();
     r.reused = j.at("reused").get<bool>();
     const json& t = j.at("times");
-    r.time_ms = num_from(t.at(0));
-    r.compile_ms = num_from(t.at(1));
-    r.simulate_ms = num_from(t.at(2));
-    r.draw_ms = num_from(t.at(3));
+    r.time_ms = number_from_json(t.at(0));
+    r.compile_ms = number_from_json(t.at(1));
+    r.simulate_ms = number_from_json(t.at(2));
+    r.draw_ms = number_from_json(t.at(3));
     r.frames_simulated = j.at("frames_simulated").get<int>();
     if (j.contains("comparison")) r.comparison = comparison_from(j.at("comparison"));
     if (j.contains("baseline_file")) r.baseline_file = j.at("baseline_file").get<std::string>();

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "toyrun/harness/golden.hpp"
+#include "toyrun/harness/json_number.hpp"
 #include "toyrun/harness/review_page.hpp"  // shell_quote
 #include "toyrun/harness/xml.hpp"
 
@@ -18,15 +19,8 @@ namespace {
 
 using nlohmann::json;
 
-// JSON has no Inf/NaN: they are written as strings.
-json number(double v) {
-  if (std::isfinite(v)) return v;
-  if (std::isnan(v)) return "nan";
-  return v > 0 ? "inf" : "-inf";
-}
-
 json four(const std::array<double, 4>& v) {
-  return json::array({number(v[0]), number(v[1]), number(v[2]), number(v[3])});
+  return json::array({json_number(v[0]), json_number(v[1]), json_number(v[2]), json_number(v[3])});
 }
 
 std::string worst_text(const CaseReport& c) {
@@ -87,11 +81,11 @@ std::string report_json(const SuiteReport& report, const std::string& report_pat
     for (const CheckOutcome& o : c.checks) {
       checks.push_back({{"metric", metric_name(o.check)},
                         {"channel", to_string(o.check.channel)},
-                        {is_lower_bound(o.check.metric) ? "min" : "max", number(o.check.bound)},
-                        {"threshold", number(o.check.threshold)},
-                        {"value", number(o.value)},
+                        {is_lower_bound(o.check.metric) ? "min" : "max", json_number(o.check.bound)},
+                        {"threshold", json_number(o.check.threshold)},
+                        {"value", json_number(o.value)},
                         {"ok", o.ok},
-                        {"budget_used", number(o.budget_used())}});
+                        {"budget_used", json_number(o.budget_used())}});
     }
     json j = {{"name", c.name},
               {"result", to_string(c.result)},
@@ -137,11 +131,11 @@ std::string report_json(const SuiteReport& report, const std::string& report_pat
     }
     if (c.comparison) {
       const Comparison& m = *c.comparison;
-      j["metrics"] = {{"max_abs", number(m.max_abs)},
-                      {"rmse", number(m.rmse)},
-                      {"psnr", number(m.psnr)},
-                      {"ssim", number(m.ssim)},
-                      {"fraction_over_1_255", number(m.fraction_over)},
+      j["metrics"] = {{"max_abs", json_number(m.max_abs)},
+                      {"rmse", json_number(m.rmse)},
+                      {"psnr", json_number(m.psnr)},
+                      {"ssim", json_number(m.ssim)},
+                      {"fraction_over_1_255", json_number(m.fraction_over)},
                       {"mean_diff", four(m.mean_diff)},
                       {"stddev_diff", four(m.stddev_diff)},
                       {"worst_pixel", {m.worst_x, m.worst_y}}};

@@ -1,0 +1,14 @@
+// Numbers in toyrun's JSON reports. JSON has no NaN or infinity: the reports of toyrun test,
+// its worker protocol and toyrun compare write them as the strings "nan", "inf" and "-inf".
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+namespace toyrun {
+
+// A finite value as a JSON number; NaN, +Inf and -Inf as "nan", "inf", "-inf".
+nlohmann::json json_number(double v);
+// The reverse: a JSON number, or one of those strings; anything else (null too) is NaN.
+double number_from_json(const nlohmann::json& j);
+
+}  // namespace toyrun
