@@ -1,72 +1,8 @@
 #include "channel_loader.hpp"
 
-#include <filesystem>
-
 #include "toyrun/image_io.hpp"
 
 namespace toyrun {
-namespace {
-
-namespace fs = std::filesystem;
-
-constexpr std::array<std::array<const char*, 6>, 6> kFaceNames = {{
-    {"px", "nx", "py", "ny", "pz", "nz"},
-    {"posx", "negx", "posy", "negy", "posz", "negz"},
-    {"right", "left", "top", "bottom", "front", "back"},
-    {"0", "1", "2", "3", "4", "5"},
-    {"e", "w", "u", "d", "n", "s"},
-    {"", "_1", "_2", "_3", "_4", "_5"},
-}};
-constexpr std::array<const char*, 8> kExtensions = {".png", ".jpg", ".jpeg", ".exr",
-                                                    ".hdr", ".tga", ".bmp",  ".tif"};
-
-bool exists(const std::string& p) {
-  std::error_code ec;
-  return fs::is_regular_file(p, ec);
-}
-
-}  // namespace
-
-Result<std::array<std::string, 6>> resolve_cube_faces(const std::string& source) {
-  std::error_code ec;
-  auto pos = source.find("{}");
-  if (pos != std::string::npos) {
-    for (const auto& names : kFaceNames) {
-      std::array<std::string, 6> faces;
-      bool all = true;
-      for (int f = 0; f < 6 && all; ++f) {
-        faces[f] = source.substr(0, pos) + names[f] + source.substr(pos + 2);
-        all = exists(faces[f]);
-      }
-      if (all) return faces;
-    }
-    return make_error(ErrorKind::kInput,
-                      "cube map '" + source +
-                          "': no complete set of six faces (tried {} = px..nz, posx..negz, "
-                          "right..back, 0..5, e/w/u/d/n/s, \"\"/_1.._5)");
-  }
-  if (fs::is_directory(source, ec)) {
-    for (const auto& names : kFaceNames) {
-      if (names[0][0] == '\0') continue;
-      for (const char* ext : kExtensions) {
-        std::array<std::string, 6> faces;
-        bool all = true;
-        for (int f = 0; f < 6 && all; ++f) {
-          faces[f] = (fs::path(source) / (std::string(names[f]) + ext)).string();
-          all = exists(faces[f]);
-        }
-        if (all) return faces;
-      }
-    }
-    return make_error(ErrorKind::kInput,
-                      "cube map folder '" + source +
-                          "': no six faces named px..nz, posx..negz, right..back, 0..5 or "
-                          "e/w/u/d/n/s with an image extension");
-  }
-  return make_error(ErrorKind::kInput, "cube map '" + source +
-                                           "': give a path with {} for the face name, or a "
-                                           "folder of six faces");
-}
 
 Result<ChannelData> load_channel_data(const ChannelSpec& spec) {
   auto with_origin = [&](Error e) {

@@ -6,11 +6,6 @@
 
 namespace toyrun {
 
-// The six face files of a cube map: a path with "{}" is tried with each naming convention
-// (px..nz, posx..negz, right..back, 0..5, e/w/u/d/n/s, and Shadertoy's "", _1.._5); a folder is
-// searched for those names with the usual image extensions. Errors name what was tried.
-Result<std::array<std::string, 6>> resolve_cube_faces(const std::string& source);
-
 Result<ChannelData> load_channel_data(const ChannelSpec& spec);
 
 // The decoded faces against the driver's limits (GL_MAX_TEXTURE_SIZE, and

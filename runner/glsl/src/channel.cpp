@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "toyrun/builtin_names.hpp"
+#include "toyrun/confine.hpp"
 
 namespace toyrun {
 namespace {
@@ -117,6 +118,24 @@ Status apply_path(std::string_view raw_path, std::optional<ChannelType> explicit
     spec.type = ChannelType::kTexture2D;
   }
   return Status::success();
+}
+
+// Cube map face names, in GL order (+x, -x, +y, -y, +z, -z), and the image extensions a face
+// folder is searched for.
+constexpr std::array<std::array<const char*, 6>, 6> kFaceNames = {{
+    {"px", "nx", "py", "ny", "pz", "nz"},
+    {"posx", "negx", "posy", "negy", "posz", "negz"},
+    {"right", "left", "top", "bottom", "front", "back"},
+    {"0", "1", "2", "3", "4", "5"},
+    {"e", "w", "u", "d", "n", "s"},
+    {"", "_1", "_2", "_3", "_4", "_5"},
+}};
+constexpr std::array<const char*, 8> kExtensions = {".png", ".jpg", ".jpeg", ".exr",
+                                                    ".hdr", ".tga", ".bmp",  ".tif"};
+
+bool is_file(const std::string& p) {
+  std::error_code ec;
+  return std::filesystem::is_regular_file(p, ec);
 }
 
 }  // namespace
@@ -289,6 +308,60 @@ Result<ChannelSpec> parse_channel_flag(const std::string& value, const std::stri
   } catch (const std::exception& e) {
     return usage(origin, e.what());
   }
+}
+
+Result<std::array<std::string, 6>> resolve_cube_faces(const std::string& source) {
+  std::error_code ec;
+  auto pos = source.find("{}");
+  if (pos != std::string::npos) {
+    for (const auto& names : kFaceNames) {
+      std::array<std::string, 6> faces;
+      bool all = true;
+      for (int f = 0; f < 6 && all; ++f) {
+        faces[f] = source.substr(0, pos) + names[f] + source.substr(pos + 2);
+        all = is_file(faces[f]);
+      }
+      if (all) return faces;
+    }
+    return make_error(ErrorKind::kInput,
+                      "cube map '" + source +
+                          "': no complete set of six faces (tried {} = px..nz, posx..negz, "
+                          "right..back, 0..5, e/w/u/d/n/s, \"\"/_1.._5)");
+  }
+  if (std::filesystem::is_directory(source, ec)) {
+    for (const auto& names : kFaceNames) {
+      if (names[0][0] == '\0') continue;
+      for (const char* ext : kExtensions) {
+        std::array<std::string, 6> faces;
+        bool all = true;
+        for (int f = 0; f < 6 && all; ++f) {
+          faces[f] = (std::filesystem::path(source) / (std::string(names[f]) + ext)).string();
+          all = is_file(faces[f]);
+        }
+        if (all) return faces;
+      }
+    }
+    return make_error(ErrorKind::kInput,
+                      "cube map folder '" + source +
+                          "': no six faces named px..nz, posx..negz, right..back, 0..5 or "
+                          "e/w/u/d/n/s with an image extension");
+  }
+  return make_error(ErrorKind::kInput, "cube map '" + source +
+                                           "': give a path with {} for the face name, or a "
+                                           "folder of six faces");
+}
+
+Status check_channel_confined(const std::string& source, ChannelType type,
+                              const std::string& base_dir,
+                              const std::vector<std::string>& media_dirs, const std::string& what) {
+  if (type == ChannelType::kCubeMap) {
+    if (Result<std::array<std::string, 6>> faces = resolve_cube_faces(source); faces) {
+      for (const std::string& face : *faces) {
+        if (Status s = check_confined(face, base_dir, media_dirs, what); !s) return s;
+      }
+    }
+  }
+  return check_confined(source, base_dir, media_dirs, what);
 }
 
 }  // namespace toyrun

@@ -152,6 +152,11 @@ class Loader {
     if (!options_.confine) return Status::success();
     return check_confined(path, root_, options_.media_dirs, what);
   }
+  Status confined_channel(const std::string& path, ChannelType type,
+                          const std::string& what) const {
+    if (!options_.confine) return Status::success();
+    return check_channel_confined(path, type, root_, options_.media_dirs, what);
+  }
 
   LoadOptions options_;
   std::string root_;  // the top-level file's folder: what its files may read without a flag
@@ -426,12 +431,6 @@ Status Loader::apply_source(const Directive& d, const Place& place) {
     if (v.compare(0, 7, "file://") == 0) path.erase(0, 7);
     if (path.empty()) return bad("empty path", "\"file://texture.png\"");
     p.source = join_relative(place.file, path);
-    if (Status s =
-            confined(p.source, "iChannel" + std::to_string(d.channel) + " \"" + d.value + "\":");
-        !s) {
-      return located_error(s.error().message, place.file, place.line, place.column,
-                           s.error().message);
-    }
     std::error_code ec;
     const bool cube = p.source.find("{}") != std::string::npos || fs::is_directory(p.source, ec);
     const std::string ext = lower(fs::path(p.source).extension().string());
@@ -439,6 +438,13 @@ Status Loader::apply_source(const Directive& d, const Place& place) {
     p.implied = cube     ? ChannelType::kCubeMap
                 : shader ? ChannelType::kBuffer  // another pass: a buffer drawn from that file
                          : ChannelType::kTexture2D;
+    // The file, or every face of a cube map: a face linked out of the folder is refused too.
+    if (Status s = confined_channel(
+            p.source, p.implied, "iChannel" + std::to_string(d.channel) + " \"" + d.value + "\":");
+        !s) {
+      return located_error(s.error().message, place.file, place.line, place.column,
+                           s.error().message);
+    }
   }
   p.source_place = place;
   return Status::success();

@@ -426,15 +426,20 @@ class JsonLoader {
       std::error_code ec;
       if (!fs::is_regular_file(candidate, ec)) continue;
       std::string found = candidate.string();
-      // "/media/a/../../x.png" must not read outside the export's folder (confine.hpp).
-      if (Status s = check_confined(found, dir_.string(), options_.media_dirs,
-                                    "media input '" + src + "':");
-          !s) {
+      // "/media/a/../../x.png" must not read outside the export's folder (confine.hpp), nor
+      // may a cube map's _1.._5 faces.
+      const std::string what = "media input '" + src + "':";
+      if (Status s = check_confined(found, dir_.string(), options_.media_dirs, what); !s) {
         return fail(s.error().message);
       }
       if (type == ChannelType::kCubeMap) {
         fs::path p(found);
-        return (p.parent_path() / (p.stem().string() + "{}" + p.extension().string())).string();
+        found = (p.parent_path() / (p.stem().string() + "{}" + p.extension().string())).string();
+        if (Status s =
+                check_channel_confined(found, type, dir_.string(), options_.media_dirs, what);
+            !s) {
+          return fail(s.error().message);
+        }
       }
       return found;
     }

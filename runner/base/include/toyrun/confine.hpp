@@ -1,8 +1,8 @@
 // Confinement: the files a shader or an export reads (#include, #iChannel "file://...", an
-// export's media) resolve inside the folders the user gave: the shader's (or export's) own
-// folder and the --media-dir folders. Explicit --channelN paths are the user's own choice and
-// are not checked. Paths are compared after std::filesystem::weakly_canonical, so ".." and
-// symbolic links count where they lead.
+// export's media, each face of a cube map: check_channel_confined in channel.hpp) resolve inside
+// the folders the user gave: the shader's (or export's) own folder and the --media-dir folders.
+// Explicit --channelN paths are the user's own choice and are not checked. Paths are compared
+// after std::filesystem::weakly_canonical, so ".." and symbolic links count where they lead.
 #pragma once
 
 #include <string>

@@ -5,6 +5,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "toyrun/result.hpp"
 
@@ -65,5 +66,19 @@ using ChannelSpecs = std::array<ChannelSpec, kChannelCount>;
 // `base_dir` resolves relative paths (the CLI passes the working directory).
 Result<ChannelSpec> parse_channel_flag(const std::string& value, const std::string& base_dir,
                                        const std::string& origin);
+
+// The six face files of a cube map, in GL order: a path with "{}" is tried with each naming
+// convention (px..nz, posx..negz, right..back, 0..5, e/w/u/d/n/s, and Shadertoy's "", _1.._5);
+// a folder is searched for those names with the usual image extensions. Errors (ErrorKind::
+// kInput) name what was tried.
+Result<std::array<std::string, 6>> resolve_cube_faces(const std::string& source);
+
+// Confinement (confine.hpp) of every file a channel reads: `source` itself and, for a cube map
+// whose faces resolve, each of its six face files (a face that is a symbolic link out of the
+// folders is refused as a 2D texture's link is). A cube map whose faces do not resolve is left
+// to the loader's own error. `what` starts the message, as for check_confined.
+Status check_channel_confined(const std::string& source, ChannelType type,
+                              const std::string& base_dir,
+                              const std::vector<std::string>& media_dirs, const std::string& what);
 
 }  // namespace toyrun
