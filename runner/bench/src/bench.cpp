@@ -86,6 +86,9 @@ Status check_options(const BenchOptions& o) {
     return usage("--reference-image and --reference-shader exclude each other");
   }
   if (o.sizes.empty()) return usage("bench: no --size");
+  for (const SweepAxis& a : o.sweeps) {
+    if (Status s = check_sweep(a); !s) return s;
+  }
   for (int ss : o.supersample) {
     if (ss < 1 || ss > 16) return usage("--supersample: factors must be 1..16");
   }

@@ -275,6 +275,9 @@ Result<StressReport> run_stress(Session& session, const Scene& scene, const Stre
   if (o.spec.target.width < 1 || o.spec.target.height < 1) {
     return make_error(ErrorKind::kUsage, "stress: the size must be at least 1x1");
   }
+  for (const SweepAxis& a : o.sweeps) {
+    if (Status s = check_sweep(a); !s) return std::move(s).error();
+  }
   Renderer& renderer = session.renderer();
   auto loaded = renderer.load(scene, o.spec.timeout_s);
   if (!loaded) return std::move(loaded).error();

@@ -31,7 +31,16 @@ Result<SweepAxis> parse_sweep(const std::string& flag) {
   for (const std::string& v : axis.values) {
     if (v.empty()) return make_error(ErrorKind::kUsage, "--sweep " + flag + ": an empty value");
   }
+  if (Status s = check_sweep(axis); !s) return std::move(s).error();
   return axis;
+}
+
+Status check_sweep(const SweepAxis& axis) {
+  for (size_t i = 0; i < axis.values.size(); ++i) {
+    const std::string what = "--sweep " + axis.name + " value " + std::to_string(i + 1);
+    if (Status s = check_define({axis.name, axis.values[i]}, what); !s) return s;
+  }
+  return Status::success();
 }
 
 std::string BenchConfig::value_of(const std::string& name) const {

@@ -15,6 +15,26 @@ TEST(ParseSweep, NameAndValues) {
   EXPECT_FALSE(parse_sweep("X=1,,2").ok());
 }
 
+// A sweep value becomes a -D value: the same check (check_define) refuses a line break, which
+// would inject a directive, and a final backslash, which would join the prelude's next line.
+TEST(ParseSweep, ValuesPassTheDefineCheck) {
+  EXPECT_EQ(parse_sweep("K=1,2\n#error x").error().message,
+            "--sweep K value 2: the value may not contain a line break (CR or LF)");
+  EXPECT_EQ(parse_sweep("K=1\r#define iTime 0.0,2").error().message,
+            "--sweep K value 1: the value may not contain a line break (CR or LF)");
+  const auto splice = parse_sweep("K=1,2\\ ");
+  ASSERT_FALSE(splice.ok());
+  EXPECT_EQ(splice.error().kind, ErrorKind::kUsage);
+  EXPECT_EQ(splice.error().message,
+            "--sweep K value 2: the value may not end in a backslash (it would join the next "
+            "line)");
+  EXPECT_TRUE(parse_sweep("K=a\\b,vec2(1\\,2)").ok());  // a backslash inside is allowed
+  // Axes made in code (bench and stress check theirs) pass the same check.
+  EXPECT_FALSE(check_sweep({"K", {"1", "2\n#error"}}));
+  EXPECT_FALSE(check_sweep({"1K", {"1"}}));
+  EXPECT_TRUE(check_sweep({"K", {"1", "2"}}));
+}
+
 TEST(ExpandConfigs, CartesianProductLastAxisFastest) {
   std::vector<SweepAxis> axes = {{"A", {"1", "2"}}, {"B", {"x", "y", "z"}}};
   auto c = expand_configs({{"A", "0"}, {"K", "7"}}, axes, {{8, 4}, {16, 8}}, {1, 2});

@@ -175,32 +175,45 @@ const char* fullscreen_vertex_shader() {
          "}\n";
 }
 
+namespace {
+
+bool is_macro_name(const std::string& name) {
+  bool valid = !name.empty() && !std::isdigit(static_cast<unsigned char>(name[0]));
+  for (char c : name) valid = valid && (std::isalnum(static_cast<unsigned char>(c)) || c == '_');
+  return valid;
+}
+
+}  // namespace
+
 Result<Define> parse_define(const std::string& flag) {
   Define d;
   auto eq = flag.find('=');
   d.name = flag.substr(0, eq);
   if (eq != std::string::npos) d.value = flag.substr(eq + 1);
-  bool valid = !d.name.empty() && !std::isdigit(static_cast<unsigned char>(d.name[0]));
-  for (char c : d.name) valid = valid && (std::isalnum(static_cast<unsigned char>(c)) || c == '_');
-  if (!valid) {
+  if (!is_macro_name(d.name)) {
     return make_error(ErrorKind::kUsage,
                       "-D " + flag + ": '" + d.name +
                           "' is not a macro name (expected -D NAME or -D NAME=VALUE)");
   }
-  // A line break (CR too: the preprocessor ends a line there) would start a directive of its
-  // own; a final backslash would splice the prelude's next line into the macro.
+  if (Status s = check_define(d, "-D " + d.name); !s) return std::move(s).error();
+  return d;
+}
+
+Status check_define(const Define& d, const std::string& what) {
+  if (!is_macro_name(d.name)) {
+    return make_error(ErrorKind::kUsage, what + ": '" + d.name + "' is not a macro name");
+  }
   if (d.value.find_first_of("\n\r") != std::string::npos) {
     return make_error(ErrorKind::kUsage,
-                      "-D " + d.name + ": the value may not contain a line break (CR or LF)");
+                      what + ": the value may not contain a line break (CR or LF)");
   }
   const size_t last = d.value.find_last_not_of(" \t\f\v");
   if (last != std::string::npos && d.value[last] == '\\') {
-    return make_error(ErrorKind::kUsage,
-                      "-D " + d.name +
-                          ": the value may not end in a backslash (it would join the "
-                          "next line)");
+    return make_error(
+        ErrorKind::kUsage,
+        what + ": the value may not end in a backslash (it would join the next line)");
   }
-  return d;
+  return Status::success();
 }
 
 }  // namespace toyrun

@@ -60,7 +60,15 @@ std::string perturbation_macros(double perturb, const std::string& user_code);
 // The vertex shader that draws the full-screen triangle (no attributes, gl_VertexID).
 const char* fullscreen_vertex_shader();
 
-// Parses "NAME=VALUE" or "NAME" (a -D flag). Names must be GLSL identifiers.
+// Parses "NAME=VALUE" or "NAME" (a -D flag). Names must be GLSL identifiers; then check_define.
 Result<Define> parse_define(const std::string& flag);
+
+// The one check of a define that becomes a `#define NAME VALUE` line of the prelude, wherever it
+// comes from (-D, a golden manifest's defines, bench --reference, bench and stress --sweep
+// values): NAME a GLSL identifier, VALUE without a line break (CR or LF: it would start a
+// directive of its own) and not ending in a backslash (it would splice the prelude's next line
+// into the macro). ErrorKind::kUsage, "WHAT: the value may not contain a line break (CR or LF)",
+// `what` naming where the define came from ("-D K", "--sweep K value 2").
+Status check_define(const Define& d, const std::string& what);
 
 }  // namespace toyrun

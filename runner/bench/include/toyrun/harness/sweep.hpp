@@ -20,7 +20,12 @@ struct SweepAxis {
   std::string name;
   std::vector<std::string> values;
 };
+// Every value checked as a -D value is (check_sweep).
 Result<SweepAxis> parse_sweep(const std::string& flag);
+// Each of the axis's values through check_define, the check every define passes (-D, manifests):
+// a line break or a final backslash is a usage error "--sweep NAME value N: ...". bench and
+// stress check their axes with it too, however they were made.
+Status check_sweep(const SweepAxis& axis);
 
 // One configuration of a bench: the defines (base defines with the sweep's values set), the
 // output size and the supersampling factor (rendered at factor x size, box-downsampled).
