@@ -89,6 +89,10 @@ Status check_options(const BenchOptions& o) {
   for (const SweepAxis& a : o.sweeps) {
     if (Status s = check_sweep(a); !s) return s;
   }
+  // Counted before the reference is rendered, and before any configuration is built.
+  if (auto n = count_configs(o.sweeps, o.sizes.size(), o.supersample.size()); !n) {
+    return std::move(n).error();
+  }
   for (int ss : o.supersample) {
     if (ss < 1 || ss > 16) return usage("--supersample: factors must be 1..16");
   }
@@ -236,8 +240,9 @@ Result<BenchResult> run_bench(Session& session, const Scene& scene, const BenchO
     if (other) s.frames_simulated += other->frames_simulated;
   }
 
-  std::vector<BenchConfig> configs =
-      expand_configs(o.spec.scene.defines, o.sweeps, o.sizes, o.supersample);
+  auto expanded = expand_configs(o.spec.scene.defines, o.sweeps, o.sizes, o.supersample);
+  if (!expanded) return std::move(expanded).error();
+  const std::vector<BenchConfig>& configs = *expanded;
   bool show_size = o.sizes.size() > 1, show_ss = o.supersample.size() > 1;
   const int n = static_cast<int>(configs.size());
   for (int i = 0; i < n; ++i) {

@@ -278,6 +278,7 @@ Result<StressReport> run_stress(Session& session, const Scene& scene, const Stre
   for (const SweepAxis& a : o.sweeps) {
     if (Status s = check_sweep(a); !s) return std::move(s).error();
   }
+  if (Status s = check_stress_sweeps(o.sweeps); !s) return std::move(s).error();
   Renderer& renderer = session.renderer();
   auto loaded = renderer.load(scene, o.spec.timeout_s);
   if (!loaded) return std::move(loaded).error();

@@ -25,34 +25,56 @@ std::string float_literal(double v) {
 
 }  // namespace
 
+namespace {
+
+// A knob's renders, one value after the other: only the images the check shows are kept (the
+// default's and the next value's, the last two), so memory does not grow with the values.
+struct KnobRenders {
+  std::vector<double> d;  // d[i]: how much the image still changes from value i to the next
+  std::vector<uint64_t> non_finite;
+  Image at_default, after_default, second_last, last;
+};
+
+Result<KnobRenders> render_knob(Ctx& ctx, const SweepAxis& axis, int def_index) {
+  const StressOptions& o = ctx.options;
+  KnobRenders r;
+  for (size_t i = 0; i < axis.values.size(); ++i) {
+    std::vector<Define> defines = o.spec.scene.defines;
+    set_define(defines, {axis.name, axis.values[i]});
+    if (Status s = load(ctx, defines); !s) return std::move(s).error();
+    auto img = render(ctx, o.spec.target.width, o.spec.target.height, ctx.input);
+    if (!img) return std::move(img).error();
+    NonFinite nf = compute_stats(*img).non_finite;
+    r.non_finite.push_back(nf.nan_count + nf.inf_count);
+    Image image = img->to_rgba8();
+    if (i > 0) {
+      auto cmp = compare_images(r.last, image);
+      if (!cmp) return std::move(cmp).error();
+      r.d.push_back(cmp->fraction_over);
+    }
+    if (static_cast<int>(i) == def_index) r.at_default = image;
+    if (static_cast<int>(i) == def_index + 1) r.after_default = image;
+    r.second_last = std::move(r.last);
+    r.last = std::move(image);
+  }
+  return r;
+}
+
+}  // namespace
+
 Result<StressCheck> check_knob(Ctx& ctx, const SweepAxis& axis, const std::string& def) {
   const StressOptions& o = ctx.options;
   const StressThresholds& t = o.thresholds;
   StressCheck c;
   c.name = "knob:" + axis.name;
-  std::vector<Image> images;
-  std::vector<uint64_t> non_finite;
-  for (const std::string& v : axis.values) {
-    std::vector<Define> defines = o.spec.scene.defines;
-    set_define(defines, {axis.name, v});
-    if (Status s = load(ctx, defines); !s) return std::move(s).error();
-    auto img = render(ctx, o.spec.target.width, o.spec.target.height, ctx.input);
-    if (!img) return std::move(img).error();
-    NonFinite nf = compute_stats(*img).non_finite;
-    non_finite.push_back(nf.nan_count + nf.inf_count);
-    images.push_back(img->to_rgba8());
-  }
-  // d[i]: how much the image still changes from value i to the next finer one.
-  std::vector<double> d;
-  for (size_t i = 0; i + 1 < images.size(); ++i) {
-    auto cmp = compare_images(images[i], images[i + 1]);
-    if (!cmp) return std::move(cmp).error();
-    d.push_back(cmp->fraction_over);
-  }
   int def_index = -1;
   for (size_t i = 0; i < axis.values.size(); ++i) {
     if (axis.values[i] == def) def_index = static_cast<int>(i);
   }
+  auto renders = render_knob(ctx, axis, def_index);
+  if (!renders) return std::move(renders).error();
+  const std::vector<double>& d = renders->d;
+  const std::vector<uint64_t>& non_finite = renders->non_finite;
   std::string converged_at, diverges_at;
   size_t best = 0;
   for (size_t i = 0; i < d.size(); ++i) {
@@ -76,7 +98,7 @@ Result<StressCheck> check_knob(Ctx& ctx, const SweepAxis& axis, const std::strin
     problems.push_back("not converged at the default " + def + " (" +
                        fmt("%.2f%%", d[def_index] * 100) + " of pixels change at " +
                        axis.values[def_index + 1] + ")");
-    c.heatmap = difference_heatmap(images[def_index], images[def_index + 1], 0.1);
+    c.heatmap = difference_heatmap(renders->at_default, renders->after_default, 0.1);
   }
   if (!diverges_at.empty()) {
     problems.push_back("stops converging at " + diverges_at + " (the change to the next value " +
@@ -88,10 +110,11 @@ Result<StressCheck> check_knob(Ctx& ctx, const SweepAxis& axis, const std::strin
       break;
     }
   }
-  if (c.heatmap.empty() && def_index >= 0 && def_index + 1 < static_cast<int>(images.size())) {
-    c.heatmap = difference_heatmap(images[def_index], images[def_index + 1], 0.1);
-  } else if (c.heatmap.empty() && images.size() > 1) {
-    c.heatmap = difference_heatmap(images[images.size() - 2], images.back(), 0.1);
+  const int count = static_cast<int>(axis.values.size());
+  if (c.heatmap.empty() && def_index >= 0 && def_index + 1 < count) {
+    c.heatmap = difference_heatmap(renders->at_default, renders->after_default, 0.1);
+  } else if (c.heatmap.empty() && count > 1) {
+    c.heatmap = difference_heatmap(renders->second_last, renders->last, 0.1);
   }
   c.figures = {{"default_index", def_index}};
   if (def_index >= 0 && def_index < static_cast<int>(d.size())) {

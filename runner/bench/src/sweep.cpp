@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <sstream>
 
 namespace toyrun {
@@ -60,11 +61,64 @@ std::string BenchConfig::label(const std::vector<std::string>& axes, bool show_s
   return s.empty() ? "default" : s;
 }
 
-std::vector<BenchConfig> expand_configs(const std::vector<Define>& base,
-                                        const std::vector<SweepAxis>& axes,
-                                        const std::vector<std::pair<int, int>>& sizes,
-                                        const std::vector<int>& supersample) {
+namespace {
+
+std::string plural(uint64_t n, const std::string& one, const std::string& many) {
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
+// "10 (A), 10 (B)".
+std::string value_counts(const std::vector<SweepAxis>& axes) {
+  std::string s;
+  for (const SweepAxis& a : axes) {
+    s += (s.empty() ? "" : ", ") + std::to_string(a.values.size()) + " (" + a.name + ")";
+  }
+  return s;
+}
+
+}  // namespace
+
+Result<uint64_t> count_configs(const std::vector<SweepAxis>& axes, size_t sizes,
+                               size_t supersample) {
+  // Saturating: 30 sweeps of 10 values overflow 64 bits.
+  uint64_t n = uint64_t{sizes} * supersample;
+  bool overflow = false;
+  for (const SweepAxis& a : axes) {
+    const uint64_t k = a.values.size();
+    if (k != 0 && n > std::numeric_limits<uint64_t>::max() / k) {
+      overflow = true;
+      n = std::numeric_limits<uint64_t>::max();
+    } else {
+      n *= k;
+    }
+  }
+  if (n <= kMaxSweepConfigs) return n;
+  std::string what = plural(sizes, "size", "sizes") + " x " +
+                     plural(supersample, "supersampling factor", "supersampling factors");
+  if (!axes.empty()) what += " x sweeps of " + value_counts(axes) + " values";
+  return make_error(ErrorKind::kUsage, "bench: " + what + " make " +
+                                           (overflow ? "more than " : "") + std::to_string(n) +
+                                           " configurations; at most " +
+                                           std::to_string(kMaxSweepConfigs) + " are run");
+}
+
+Status check_stress_sweeps(const std::vector<SweepAxis>& axes) {
+  uint64_t n = 0;
+  for (const SweepAxis& a : axes) n += a.values.size();
+  if (n <= kMaxSweepConfigs) return Status::success();
+  return make_error(ErrorKind::kUsage, "stress: sweeps of " + value_counts(axes) + " values make " +
+                                           std::to_string(n) + " renders; at most " +
+                                           std::to_string(kMaxSweepConfigs) + " are run");
+}
+
+Result<std::vector<BenchConfig>> expand_configs(const std::vector<Define>& base,
+                                                const std::vector<SweepAxis>& axes,
+                                                const std::vector<std::pair<int, int>>& sizes,
+                                                const std::vector<int>& supersample) {
+  auto count = count_configs(axes, sizes.size(), supersample.size());
+  if (!count) return std::move(count).error();
   std::vector<BenchConfig> out;
+  out.reserve(static_cast<size_t>(*count));
   for (const auto& [w, h] : sizes) {
     for (int ss : supersample) {
       std::vector<size_t> index(axes.size(), 0);

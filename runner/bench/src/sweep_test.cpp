@@ -37,7 +37,9 @@ TEST(ParseSweep, ValuesPassTheDefineCheck) {
 
 TEST(ExpandConfigs, CartesianProductLastAxisFastest) {
   std::vector<SweepAxis> axes = {{"A", {"1", "2"}}, {"B", {"x", "y", "z"}}};
-  auto c = expand_configs({{"A", "0"}, {"K", "7"}}, axes, {{8, 4}, {16, 8}}, {1, 2});
+  auto expanded = expand_configs({{"A", "0"}, {"K", "7"}}, axes, {{8, 4}, {16, 8}}, {1, 2});
+  ASSERT_TRUE(expanded.ok());
+  const std::vector<BenchConfig>& c = *expanded;
   ASSERT_EQ(c.size(), 2u * 2u * 2u * 3u);
   EXPECT_EQ(c[0].value_of("A"), "1");
   EXPECT_EQ(c[0].value_of("B"), "x");
@@ -53,8 +55,46 @@ TEST(ExpandConfigs, CartesianProductLastAxisFastest) {
 
 TEST(ExpandConfigs, NoAxesGivesOneConfigPerSizeAndFactor) {
   auto c = expand_configs({}, {}, {{8, 4}}, {1});
-  ASSERT_EQ(c.size(), 1u);
-  EXPECT_EQ(c[0].label({}, false, false), "default");
+  ASSERT_TRUE(c.ok());
+  ASSERT_EQ(c->size(), 1u);
+  EXPECT_EQ((*c)[0].label({}, false, false), "default");
+}
+
+// Ten sweeps of ten values are 10^10 configurations: counted, not built, and refused past
+// kMaxSweepConfigs with the counts named; exactly the limit is run.
+TEST(ExpandConfigs, AProductPastTheLimitIsRefusedBeforeItIsBuilt) {
+  const SweepAxis ten{"A", {"0", "1", "2", "3", "4", "5", "6", "7", "8", "9"}};
+  std::vector<SweepAxis> axes(10, ten);
+  for (size_t i = 0; i < axes.size(); ++i)
+    axes[i].name = std::string(1, static_cast<char>('A' + i));
+  auto c = expand_configs({}, axes, {{8, 4}}, {1});
+  ASSERT_FALSE(c.ok());
+  EXPECT_EQ(c.error().kind, ErrorKind::kUsage);
+  EXPECT_EQ(c.error().message,
+            "bench: 1 size x 1 supersampling factor x sweeps of 10 (A), 10 (B), 10 (C), 10 (D), "
+            "10 (E), 10 (F), 10 (G), 10 (H), 10 (I), 10 (J) values make 10000000000 "
+            "configurations; at most 10000 are run");
+  // 30 sweeps overflow 64 bits: still refused.
+  std::vector<SweepAxis> many(30, ten);
+  auto huge = count_configs(many, 1, 1);
+  ASSERT_FALSE(huge.ok());
+  EXPECT_NE(huge.error().message.find("make more than 18446744073709551615 configurations"),
+            std::string::npos)
+      << huge.error().message;
+  // 2 sizes x 2 factors x 2500 values: exactly the limit; one more value is past it.
+  SweepAxis wide{"W", {}};
+  for (int i = 0; i < 2500; ++i) wide.values.push_back(std::to_string(i));
+  EXPECT_EQ(count_configs({wide}, 2, 2).value(), kMaxSweepConfigs);
+  ASSERT_TRUE(expand_configs({}, {wide}, {{8, 4}, {4, 2}}, {1, 2}).ok());
+  wide.values.push_back("2500");
+  EXPECT_EQ(count_configs({wide}, 2, 2).error().message,
+            "bench: 2 sizes x 2 supersampling factors x sweeps of 2501 (W) values make 10004 "
+            "configurations; at most 10000 are run");
+  // stress renders one sweep at a time: their values add up.
+  EXPECT_TRUE(check_stress_sweeps({ten, ten}));
+  EXPECT_EQ(check_stress_sweeps({wide, wide, wide, wide}).error().message,
+            "stress: sweeps of 2501 (W), 2501 (W), 2501 (W), 2501 (W) values make 10004 renders; "
+            "at most 10000 are run");
 }
 
 TEST(SummarizeTimes, MedianPercentilesAndMad) {

@@ -3,6 +3,7 @@
 // downsampling of supersampled renders. All pure CPU code.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
@@ -39,12 +40,26 @@ struct BenchConfig {
   std::string value_of(const std::string& name) const;  // "" when not defined
 };
 
+// At most this many configurations in a bench (sizes x supersampling factors x each sweep's
+// values) and renders in stress's knob sweeps (each sweep's values, one sweep at a time), as a
+// golden manifest holds at most 10000 cases. Counted before any configuration is built: ten
+// sweeps of ten values are 10^10 configurations, which no memory holds.
+inline constexpr uint64_t kMaxSweepConfigs = 10000;
+
+// How many configurations expand_configs builds; past kMaxSweepConfigs a usage error naming the
+// counts: "bench: 1 size x 1 supersampling factor x sweeps of 10 (A), 10 (B), ... values make
+// 10000000000 configurations; at most 10000 are run".
+Result<uint64_t> count_configs(const std::vector<SweepAxis>& axes, size_t sizes,
+                               size_t supersample);
+// The same for stress: the values of all its sweeps together.
+Status check_stress_sweeps(const std::vector<SweepAxis>& axes);
+
 // The cartesian product: sizes outermost, then supersampling factors, then the axes in order
-// with the last axis varying fastest.
-std::vector<BenchConfig> expand_configs(const std::vector<Define>& base,
-                                        const std::vector<SweepAxis>& axes,
-                                        const std::vector<std::pair<int, int>>& sizes,
-                                        const std::vector<int>& supersample);
+// with the last axis varying fastest; count_configs's error past the limit.
+Result<std::vector<BenchConfig>> expand_configs(const std::vector<Define>& base,
+                                                const std::vector<SweepAxis>& axes,
+                                                const std::vector<std::pair<int, int>>& sizes,
+                                                const std::vector<int>& supersample);
 
 // Median and spread of repeated measurements (milliseconds).
 struct TimingStats {
