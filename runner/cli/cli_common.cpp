@@ -156,7 +156,7 @@ Result<CompileDecision> plan_opt(const std::string& value, const Workload& workl
 
 Result<OpenedSpec> open_spec(const RenderSpec& spec, const std::string& opt,
                              const Workload& workload, bool quiet) {
-  auto scene = load_scene(spec.shader, spec.scene);
+  auto scene = load_spec_scene(spec);
   if (!scene) return std::move(scene).error();
   auto decision = plan_opt(opt, workload, {&*scene}, quiet);
   if (!decision) return std::move(decision).error();

@@ -46,10 +46,11 @@ int run(ViewFlags& f) {
   viewer::ViewerOptions o = f.options;
   o.shader = f.shader;
   o.scene = *scene;
+  o.scene.load_timeout_s = f.options.timeout_s;  // a reload's includes too
   {
     // The compile plan of the first load (a reload keeps it): a heavy shader starts with loops
     // that do not unroll, so the first picture comes in seconds.
-    auto loaded = load_scene(f.shader, *scene);
+    auto loaded = load_scene(f.shader, o.scene);
     std::vector<const Scene*> scenes;
     if (loaded) scenes.push_back(&*loaded);
     Workload workload;

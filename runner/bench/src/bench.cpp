@@ -202,6 +202,7 @@ Result<BenchResult> run_bench(Session& session, const Scene& scene, const BenchO
       SceneOptions ref_options;
       ref_options.webgl = scene.webgl;
       ref_options.no_unroll = scene.no_unroll;
+      ref_options.load_timeout_s = o.spec.timeout_s;
       auto ref_scene = load_scene(o.reference_shader, ref_options);
       if (!ref_scene) return std::move(ref_scene).error();
       for (const Diagnostic& d : ref_scene->warnings) result.warnings.push_back(d);

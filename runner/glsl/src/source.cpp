@@ -10,9 +10,11 @@
 #include <string_view>
 #include <system_error>
 
+#include "source_lines.hpp"
 #include "toyrun/builtin_names.hpp"
 #include "toyrun/confine.hpp"
 #include "toyrun/input_file.hpp"
+#include "toyrun/strict_number.hpp"
 
 namespace toyrun {
 namespace fs = std::filesystem;
@@ -28,37 +30,10 @@ const SourceLocation* LineMap::lookup(int expanded_line) const {
 
 namespace {
 
+using namespace source_lines;
+
 constexpr std::string_view kChannelDirective = "#iChannel";
 constexpr std::string_view kOrigin = "toyrun";
-
-std::string lower(std::string_view text) {
-  std::string out(text);
-  std::transform(out.begin(), out.end(), out.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return out;
-}
-
-bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\f' || c == '\v'; }
-bool is_ident(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
-
-size_t skip_blanks(std::string_view line, size_t pos) {
-  while (pos < line.size() && is_blank(line[pos])) ++pos;
-  return pos;
-}
-
-// Splits on "\n", "\r\n" or a lone "\r"; a final line break does not start another line.
-std::vector<std::string_view> split_lines(std::string_view text) {
-  std::vector<std::string_view> lines;
-  size_t start = 0;
-  for (size_t i = 0; i < text.size(); ++i) {
-    if (text[i] != '\n' && text[i] != '\r') continue;
-    lines.push_back(text.substr(start, i - start));
-    if (text[i] == '\r' && i + 1 < text.size() && text[i + 1] == '\n') ++i;
-    start = i + 1;
-  }
-  if (start < text.size()) lines.push_back(text.substr(start));
-  return lines;
-}
 
 // The folder of `file` joined with `name` (unless absolute), lexically normalised.
 std::string join_relative(const std::string& file, const std::string& name) {
@@ -84,8 +59,8 @@ Result<std::string> read_text_file(const std::string& path) {
 }
 
 Error located_error(const std::string& summary, const std::string& file, int line, int column,
-                    const std::string& message) {
-  Error e = make_error(ErrorKind::kInput, summary);
+                    const std::string& message, ErrorKind kind = ErrorKind::kInput) {
+  Error e = make_error(kind, summary);
   e.diagnostics.push_back(
       Diagnostic{Severity::kError, file, line, column, message, std::string(kOrigin)});
   return e;
@@ -148,12 +123,9 @@ class Loader {
   bool in_skipped_branch() const;
   void track_conditional(std::string_view word, std::string_view rest);
 
-  Status confined(const std::string& path, const std::string& what) const {
-    if (!options_.confine) return Status::success();
-    return check_confined(path, root_, options_.media_dirs, what);
-  }
-  Status confined_channel(const std::string& path, ChannelType type,
-                          const std::string& what) const {
+  // `path`, and each face of a cube map, inside the folders allowed (confine.hpp).
+  Status confined(const std::string& path, const std::string& what,
+                  ChannelType type = ChannelType::kNone) const {
     if (!options_.confine) return Status::success();
     return check_channel_confined(path, type, root_, options_.media_dirs, what);
   }
@@ -162,6 +134,7 @@ class Loader {
   std::string root_;  // the top-level file's folder: what its files may read without a flag
   LoadedSource out_;
   uint64_t bytes_read_ = 0;  // every file so far, against input_limits().source_total
+  int includes_ = 0;         // #include expansions so far, against options_.max_includes
   struct Conditional {
     bool literal = false;  // #if 0 or #if 1: its branches are known
     bool skipped = false;  // the current branch is not compiled
@@ -201,30 +174,6 @@ void Loader::track_conditional(std::string_view word, std::string_view rest) {
   } else if (word == "endif") {
     if (!conditionals_.empty()) conditionals_.pop_back();
   }
-}
-
-// Tracks /* */ comments so that a directive written inside one is left alone.
-bool ends_in_block_comment(std::string_view line, bool in_block) {
-  for (size_t i = 0; i < line.size(); ++i) {
-    if (in_block) {
-      if (line.compare(i, 2, "*/") == 0) {
-        in_block = false;
-        ++i;
-      }
-    } else if (line.compare(i, 2, "//") == 0) {
-      return false;
-    } else if (line.compare(i, 2, "/*") == 0) {
-      in_block = true;
-      ++i;
-    }
-  }
-  return in_block;
-}
-
-// Only blanks or a // comment may follow a directive's value.
-bool only_trailing_comment(std::string_view line, size_t pos) {
-  pos = skip_blanks(line, pos);
-  return pos == line.size() || line.compare(pos, 2, "//") == 0;
 }
 
 Status Loader::load_text(std::string_view text, const std::string& file, int depth) {
@@ -323,6 +272,18 @@ Status Loader::include(std::string_view line, size_t after_word, const std::stri
     return located_error("includes nested too deeply", file, line_no, column,
                          "includes are nested deeper than " +
                              std::to_string(options_.max_include_depth) + " levels");
+  }
+  if (++includes_ > options_.max_includes) {
+    return located_error("too many includes", file, line_no, column,
+                         "more than " + std::to_string(options_.max_includes) +
+                             " #include expansions (a file included again counts again)");
+  }
+  if (options_.deadline && Clock::now() > *options_.deadline) {
+    const std::string limit = exact_number(options_.time_limit_s) + " s";
+    return located_error(
+        "the includes did not load within " + limit, file, line_no, column,
+        "#include \"" + name + "\": the includes did not load within the " + limit + " time limit",
+        ErrorKind::kTimeout);
   }
   Result<std::string> text = read_text_file(path);
   const uint64_t total_limit = input_limits().source_total;
@@ -438,9 +399,8 @@ Status Loader::apply_source(const Directive& d, const Place& place) {
     p.implied = cube     ? ChannelType::kCubeMap
                 : shader ? ChannelType::kBuffer  // another pass: a buffer drawn from that file
                          : ChannelType::kTexture2D;
-    // The file, or every face of a cube map: a face linked out of the folder is refused too.
-    if (Status s = confined_channel(
-            p.source, p.implied, "iChannel" + std::to_string(d.channel) + " \"" + d.value + "\":");
+    if (Status s = confined(
+            p.source, "iChannel" + std::to_string(d.channel) + " \"" + d.value + "\":", p.implied);
         !s) {
       return located_error(s.error().message, place.file, place.line, place.column,
                            s.error().message);

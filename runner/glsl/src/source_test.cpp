@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -429,6 +430,83 @@ TEST(SourceBounds, FilesPastTheSizeLimitAreRefused) {
   EXPECT_TRUE(load_source_from_string(text, dir + "/main.glsl").ok());
   set_input_limits(InputLimits{});
   EXPECT_FALSE(load_source(big).ok());
+  ASSERT_EQ(system(("rm -rf '" + dir + "'").c_str()), 0);
+}
+
+// A diamond (each file includes the next one twice) is 2^depth expansions of a few bytes: within
+// the size limits, but 31 levels read for about a minute. Every expansion counts against
+// kMaxIncludes; the #include that crosses it is named.
+TEST(SourceBounds, IncludeExpansionsAreCountedAndADiamondEndsAtTheLimit) {
+  const std::string dir =
+      ::testing::TempDir() + "toyrun_source_diamond_" + std::to_string(getpid());
+  ASSERT_EQ(system(("rm -rf '" + dir + "' && mkdir -p '" + dir + "'").c_str()), 0);
+  const auto write = [&](const std::string& name, const std::string& text) {
+    FILE* f = fopen((dir + "/" + name).c_str(), "wb");
+    ASSERT_NE(f, nullptr);
+    fputs(text.c_str(), f);
+    fclose(f);
+  };
+  write("leaf.glsl", "float leaf;\n");
+  std::string flat;
+  for (int i = 0; i < kMaxIncludes; ++i) flat += "#include \"leaf.glsl\"\n";
+  EXPECT_TRUE(load_source_from_string(flat, dir + "/main.glsl").ok());  // exactly the limit
+  flat += "// one more:\n#include \"leaf.glsl\"\n";
+  auto over = load_source_from_string(flat, dir + "/main.glsl");
+  ASSERT_FALSE(over.ok());
+  EXPECT_EQ(over.error().kind, ErrorKind::kInput);
+  EXPECT_EQ(over.error().message, "too many includes");
+  EXPECT_EQ(first_diag(over).file, dir + "/main.glsl");
+  EXPECT_EQ(first_diag(over).line, kMaxIncludes + 2);
+  EXPECT_EQ(first_diag(over).column, 10);
+  EXPECT_EQ(first_diag(over).message,
+            "more than 4096 #include expansions (a file included again counts again)");
+
+  for (int i = 1; i < 31; ++i) {
+    std::string line = "#include \"d";
+    line.append(std::to_string(i + 1)).append(".glsl\"\n");
+    std::string name = "d";
+    name.append(std::to_string(i)).append(".glsl");
+    write(name, line + line);
+  }
+  write("d31.glsl", "float d;\n");
+  auto diamond = load_source_from_string("#include \"d1.glsl\"\n", dir + "/main.glsl");
+  ASSERT_FALSE(diamond.ok());
+  EXPECT_EQ(diamond.error().message, "too many includes");
+  // Counted depth first (main's #include is the first, d1 .. d30's first ones the next 30, then
+  // each file finished adds its second #include and that one's subtree), the 4097th is d29's
+  // second #include.
+  EXPECT_EQ(first_diag(diamond).file, dir + "/d29.glsl");
+  EXPECT_EQ(first_diag(diamond).line, 2);
+  ASSERT_EQ(system(("rm -rf '" + dir + "'").c_str()), 0);
+}
+
+// The caller's time limit (render's --timeout) holds while includes load: past the deadline the
+// #include being read is a timeout naming its place.
+TEST(SourceBounds, IncludesStopAtTheCallersDeadline) {
+  const std::string dir =
+      ::testing::TempDir() + "toyrun_source_deadline_" + std::to_string(getpid());
+  ASSERT_EQ(system(("rm -rf '" + dir + "' && mkdir -p '" + dir + "'").c_str()), 0);
+  FILE* f = fopen((dir + "/a.glsl").c_str(), "wb");
+  ASSERT_NE(f, nullptr);
+  fputs("float a;\n", f);
+  fclose(f);
+  const std::string text = "float x;\n#include \"a.glsl\"\n";
+  LoadOptions late;
+  late.deadline = Clock::now() - std::chrono::seconds(1);
+  late.time_limit_s = 2;
+  auto r = load_source_from_string(text, dir + "/main.glsl", late);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().kind, ErrorKind::kTimeout);
+  EXPECT_EQ(r.error().message, "the includes did not load within 2 s");
+  EXPECT_EQ(first_diag(r).file, dir + "/main.glsl");
+  EXPECT_EQ(first_diag(r).line, 2);
+  EXPECT_EQ(first_diag(r).message,
+            "#include \"a.glsl\": the includes did not load within the 2 s time limit");
+  LoadOptions in_time;
+  in_time.deadline = Clock::now() + std::chrono::hours(1);
+  in_time.time_limit_s = 3600;
+  EXPECT_TRUE(load_source_from_string(text, dir + "/main.glsl", in_time).ok());
+  EXPECT_TRUE(load_source_from_string("float x;\n", dir + "/main.glsl", late).ok());  // no include
   ASSERT_EQ(system(("rm -rf '" + dir + "'").c_str()), 0);
 }
 

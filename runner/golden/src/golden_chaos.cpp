@@ -21,6 +21,7 @@ std::string fmt(const char* format, double v) {
 Result<Image> perturbed_render(Renderer& renderer, const GoldenCase& c, double perturb) {
   SceneOptions options = c.spec.scene;
   options.perturb = perturb;
+  options.load_timeout_s = c.spec.timeout_s;
   auto scene = load_scene(c.spec.shader, options);
   if (!scene) return std::move(scene).error();
   if (auto loaded = renderer.load(*scene, c.spec.timeout_s); !loaded) {

@@ -166,7 +166,7 @@ class SuiteRunner {
                    " (--require-renderer)");
       return std::nullopt;
     }
-    auto scene = load_scene(c.spec.shader, c.spec.scene);
+    auto scene = load_spec_scene(c.spec);
     if (!scene) {
       error(r, scene.error().format());
       return std::nullopt;

@@ -176,7 +176,7 @@ Result<ContactSheetStats> render_contact_sheet(const RenderSpec& spec_in, const 
   if (!layout) return std::move(layout).error();
 
   ContactSheetStats st;
-  auto scene = load_scene(spec.shader, spec.scene);
+  auto scene = load_spec_scene(spec);
   if (!scene) return std::move(scene).error();
   st.warnings = scene->warnings;
   auto session = Session::open(spec.context);

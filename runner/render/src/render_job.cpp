@@ -62,6 +62,12 @@ Result<std::pair<int, int>> parse_size(const std::string& text) {
                                            std::to_string(kMaxSizeSide));
 }
 
+Result<Scene> load_spec_scene(const RenderSpec& spec) {
+  SceneOptions options = spec.scene;
+  options.load_timeout_s = spec.timeout_s;
+  return load_scene(spec.shader, options);
+}
+
 Status check_frame_inputs(const RenderSpec& spec) {
   const auto bad = [](const std::string& what) {
     return Status(make_error(ErrorKind::kUsage, what));
@@ -496,7 +502,7 @@ Result<RenderStats> render_once(const RenderJob& job, const ProgressFn& progress
   const RenderSpec& spec = job.spec;
   if (Status s = check_frame_inputs(spec); !s) return std::move(s).error();  // before any GL
   auto t0 = Clock::now();
-  auto scene = load_scene(spec.shader, spec.scene);
+  auto scene = load_spec_scene(spec);
   if (!scene) return std::move(scene).error();
   if (auto plan = plan_passes(*scene, job); !plan) return std::move(plan).error();  // before GL
   const double load_ms = ms_since(t0);
@@ -536,7 +542,7 @@ Result<RenderStats> render_in_session(Session& session, const RenderJob& job,
   const auto t_start = Clock::now();
   const RenderSpec& spec = job.spec;
   auto t0 = Clock::now();
-  auto scene = load_scene(spec.shader, spec.scene);
+  auto scene = load_spec_scene(spec);
   if (!scene) return std::move(scene).error();
   const double load_ms = ms_since(t0);
   std::optional<CompileWeight> weight;

@@ -221,7 +221,7 @@ Result<SoundStats> render_sound_once(const RenderSpec& spec, double duration_s,
   const auto t_start = Clock::now();
   SoundStats st;
   auto t0 = Clock::now();
-  auto scene = load_scene(spec.shader, spec.scene);
+  auto scene = load_spec_scene(spec);
   if (!scene) return std::move(scene).error();
   auto sound = sound_scene(*scene, spec.shader);
   if (!sound) return std::move(sound).error();

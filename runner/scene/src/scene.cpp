@@ -1,6 +1,7 @@
 #include "toyrun/scene.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <deque>
 #include <filesystem>
 
@@ -46,10 +47,23 @@ inline constexpr int kMaxBuffers = 4;
 
 // Depth-first from the Image pass: every channel of type kBuffer names another shader file (or
 // "self"); each file becomes one buffer pass, in the order first met (Shadertoy's A, B, C, D).
+// What every file of a scene is loaded with: the confinement folders and one deadline for all.
+LoadOptions scene_load_options(const SceneOptions& options) {
+  LoadOptions load_options;
+  load_options.media_dirs = options.media_dirs;
+  if (options.load_timeout_s > 0) {
+    load_options.time_limit_s = options.load_timeout_s;
+    load_options.deadline =
+        Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                           std::chrono::duration<double>(options.load_timeout_s));
+  }
+  return load_options;
+}
+
 class PassCollector {
  public:
-  PassCollector(Scene& scene, std::vector<std::string> media_dirs)
-      : scene_(scene), options_media_dirs_(std::move(media_dirs)) {}
+  PassCollector(Scene& scene, LoadOptions load_options)
+      : scene_(scene), load_options_(std::move(load_options)) {}
 
   Status visit_channels(PassDesc& pass) {
     for (ChannelSpec& spec : pass.channels) {
@@ -77,9 +91,7 @@ class PassCollector {
     for (const PassDesc& b : buffers) {
       if (b.name == key) return {};
     }
-    LoadOptions load_options;
-    load_options.media_dirs = options_media_dirs_;
-    auto loaded = load_source(spec.source, load_options);
+    auto loaded = load_source(spec.source, load_options_);
     if (!loaded) return std::move(loaded).error();
     PassDesc pass;
     // A file that declares void mainCubemap(...) is the Cube A pass (drawn after the buffers).
@@ -106,10 +118,11 @@ class PassCollector {
   }
 
   Scene& scene_;
-  std::vector<std::string> options_media_dirs_;  // a buffer file's own reads (confine.hpp)
+  LoadOptions load_options_;  // a buffer file's own reads (confine.hpp) and the deadline
 };
 
-Result<Scene> scene_from_loaded(Result<LoadedSource> loaded, const SceneOptions& options) {
+Result<Scene> scene_from_loaded(Result<LoadedSource> loaded, const SceneOptions& options,
+                                const LoadOptions& load_options) {
   if (!loaded) return std::move(loaded).error();
   Scene scene;
   PassDesc image;
@@ -121,7 +134,7 @@ Result<Scene> scene_from_loaded(Result<LoadedSource> loaded, const SceneOptions&
     if (options.channel_overrides[i]) image.channels[i] = *options.channel_overrides[i];
   }
   scene.warnings = image.source.warnings;
-  PassCollector collector(scene, options.media_dirs);
+  PassCollector collector(scene, load_options);
   if (Status s = collector.visit_channels(image); !s) return std::move(s).error();
   // Shadertoy's order: Buffers A-D, then Cube A, then Image.
   std::stable_partition(collector.buffers.begin(), collector.buffers.end(),
@@ -141,16 +154,15 @@ Result<Scene> scene_from_loaded(Result<LoadedSource> loaded, const SceneOptions&
 Result<Scene> load_scene(const std::string& path, const SceneOptions& options) {
   std::string ext = std::filesystem::path(path).extension().string();
   if (ext == ".json") return load_shadertoy_json(path, options);
-  LoadOptions load_options;
-  load_options.media_dirs = options.media_dirs;
-  return scene_from_loaded(load_source(path, load_options), options);
+  const LoadOptions load_options = scene_load_options(options);
+  return scene_from_loaded(load_source(path, load_options), options, load_options);
 }
 
 Result<Scene> scene_from_string(const std::string& text, const std::string& virtual_path,
                                 const SceneOptions& options) {
-  LoadOptions load_options;
-  load_options.media_dirs = options.media_dirs;
-  return scene_from_loaded(load_source_from_string(text, virtual_path, load_options), options);
+  const LoadOptions load_options = scene_load_options(options);
+  return scene_from_loaded(load_source_from_string(text, virtual_path, load_options), options,
+                           load_options);
 }
 
 }  // namespace toyrun

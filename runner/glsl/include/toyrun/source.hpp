@@ -5,10 +5,12 @@
 // plus a map from each line of that text back to the file and line it came from.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "toyrun/channel.hpp"
+#include "toyrun/clock.hpp"
 #include "toyrun/result.hpp"
 
 namespace toyrun {
@@ -40,8 +42,19 @@ struct LoadedSource {
   std::vector<Diagnostic> warnings;  // e.g. an unknown ::Option
 };
 
+inline constexpr int kMaxIncludes = 4096;  // #include expansions of a shader (LoadOptions)
+
 struct LoadOptions {
   int max_include_depth = 32;
+  // Every #include read counts, a file included twice twice: a "diamond" of files that each
+  // include the next one twice is 2^depth expansions of a few bytes, within the size limits
+  // (input_limits().source_total) but minutes of reading. Past it, ErrorKind::kInput at the
+  // #include that crossed it.
+  int max_includes = kMaxIncludes;
+  // The caller's time limit (e.g. --timeout): past `deadline` the expansion stops with
+  // ErrorKind::kTimeout at the #include being read; `time_limit_s` is the limit it names.
+  std::optional<Clock::time_point> deadline;
+  double time_limit_s = 0;
   // Confinement (confine.hpp): #include and #iChannel "file://..." paths must resolve inside the
   // top-level file's folder or one of these folders (--media-dir); else ErrorKind::kInput naming
   // the path and the flag.

@@ -61,6 +61,10 @@ struct RenderSpec {
   double timeout_s = kDefaultTimeoutSeconds;
 };
 
+// load_scene(spec.shader, spec.scene) with the spec's timeout_s as the time its files (the
+// includes of every pass) may take to read (SceneOptions::load_timeout_s).
+Result<Scene> load_spec_scene(const RenderSpec& spec);
+
 // The spec's time, fps, frame, frames and timeout within the limits above (ErrorKind::kUsage
 // naming the values): a time of 1e7 s at 60 fps is frame 6e8, past kMaxFrameIndex.
 Status check_frame_inputs(const RenderSpec& spec);

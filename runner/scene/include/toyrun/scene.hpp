@@ -55,6 +55,9 @@ struct SceneOptions {
   // --media-dir: folders besides the shader's (or export's) own that its #include, #iChannel
   // files and media may come from (confine.hpp).
   std::vector<std::string> media_dirs;
+  // The time reading the scene's files may take (includes of every pass; the caller's
+  // --timeout, as render_spec's load_spec_scene passes it); 0: no limit.
+  double load_timeout_s = 0;
 };
 
 // A shader file: the Image pass, whose channels come from its directives. A channel naming

@@ -1,0 +1,2 @@
+#include "d2.glsl"
+#include "d2.glsl"

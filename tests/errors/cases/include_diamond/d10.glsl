@@ -1,0 +1,2 @@
+#include "d11.glsl"
+#include "d11.glsl"

@@ -1,0 +1,2 @@
+#include "d12.glsl"
+#include "d12.glsl"

@@ -1,0 +1,2 @@
+#include "d13.glsl"
+#include "d13.glsl"

@@ -1,0 +1,2 @@
+#include "d3.glsl"
+#include "d3.glsl"

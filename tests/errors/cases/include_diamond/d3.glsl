@@ -1,0 +1,2 @@
+#include "d4.glsl"
+#include "d4.glsl"

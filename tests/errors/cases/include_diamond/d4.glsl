@@ -1,0 +1,2 @@
+#include "d5.glsl"
+#include "d5.glsl"

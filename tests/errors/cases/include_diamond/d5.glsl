@@ -1,0 +1,2 @@
+#include "d6.glsl"
+#include "d6.glsl"

@@ -1,0 +1,2 @@
+#include "d7.glsl"
+#include "d7.glsl"

@@ -1,0 +1,2 @@
+#include "d8.glsl"
+#include "d8.glsl"

@@ -1,0 +1,2 @@
+#include "d9.glsl"
+#include "d9.glsl"

@@ -1,0 +1,2 @@
+#include "d10.glsl"
+#include "d10.glsl"
