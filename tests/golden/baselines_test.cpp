@@ -154,6 +154,41 @@ TEST(GoldenBaselines, AddBaselineReplacesThisMachinesEntryAndSkipsARenderThatPas
   EXPECT_EQ(run_toyrun("test m.golden.json", tmp.path()).exit_code, 0);
 }
 
+// A golden and its record are one unit: when the record cannot be written (here a folder holds
+// its name; a full disk fails the same way), neither is, so the next run finds the golden
+// missing instead of passing against an unrecorded one.
+TEST(GoldenUpdate, AGoldenIsNotWrittenWithoutItsRecord) {
+  TempDir tmp;
+  write_manifest(tmp);
+  tmp.write("k.glsl", shader("0.2, 0.4, 0.6"));
+  const std::string record = "golden/k/16x16/t0.json";
+  fs::create_directories(tmp.file(record));
+  json failed = run_json(tmp, "--update", 1);
+  EXPECT_EQ(failed["cases"][0]["result"], "error");
+  EXPECT_EQ(failed["cases"][0]["messages"].back(),
+            "cannot write '" + std::string(record) + "': Is a directory");
+  EXPECT_EQ(failed["summary"]["updated"], 0);
+  EXPECT_FALSE(fs::exists(tmp.file(kGolden)));
+  std::vector<std::string> left;
+  for (const auto& e : fs::directory_iterator(tmp.file("golden/k/16x16"))) {
+    left.push_back(e.path().filename().string());
+  }
+  EXPECT_EQ(left, std::vector<std::string>{"t0.json"});  // no temporary file either
+  fs::remove(tmp.file(record));
+  json next = run_json(tmp, "", 1);
+  EXPECT_EQ(next["cases"][0]["result"], "fail");
+  EXPECT_NE(next["cases"][0]["messages"][0].get<std::string>().find("missing golden"),
+            std::string::npos);
+  // An existing golden stays as it was when its record cannot be replaced.
+  ASSERT_EQ(run_toyrun("test m.golden.json --update", tmp.path()).exit_code, 0);
+  const std::string before = read_file(tmp.file(kGolden));
+  tmp.write("k.glsl", shader("0.8, 0.1, 0.3"));
+  fs::remove(tmp.file(record));
+  fs::create_directories(tmp.file(record));
+  run_json(tmp, "--update", 1);
+  EXPECT_EQ(read_file(tmp.file(kGolden)), before);
+}
+
 TEST(GoldenBaselines, AnUnusableIndexIsAnErrorNamingItsField) {
   TempDir tmp;
   write_manifest(tmp);

@@ -92,7 +92,6 @@ class SuiteRunner {
     }
     std::error_code ec;
     fs::create_directories(fs::path(c.golden_path()).parent_path(), ec);
-    if (Status s = write_image(c.golden_path(), image); !s) return s;
     nlohmann::json record = {
         {"toyrun_version", options_.version.empty() ? TOYRUN_VERSION : options_.version},
         {"written_by", "toyrun test --update"},
@@ -114,7 +113,8 @@ class SuiteRunner {
         {"mouse", {c.spec.mouse.x, c.spec.mouse.y, c.spec.mouse.z, c.spec.mouse.w}}};
     if (c.spec.time) record["time"] = *c.spec.time;
     if (c.spec.frame) record["frame"] = *c.spec.frame;
-    return write_file_atomic(c.record_path(), record.dump(2) + "\n");
+    // Both or neither: a golden without its record would pass the next run unrecorded.
+    return write_image_with_file(c.golden_path(), image, c.record_path(), record.dump(2) + "\n");
   }
 
   static bool same_pixels(const std::string& path, const Image& image) {
@@ -445,8 +445,8 @@ class SuiteRunner {
     } else {
       index->baselines.push_back(b);
     }
-    if (Status s = write_image(path, actual); !s) return error(r, s.error().format());
-    if (Status s = write_file_atomic(baseline_index_path(golden), baseline_index_json(*index));
+    if (Status s = write_image_with_file(path, actual, baseline_index_path(golden),
+                                         baseline_index_json(*index));
         !s) {
       return error(r, s.error().format());
     }

@@ -237,7 +237,8 @@ int remove_stale_temps(const std::string& dir, double min_age_s) {
 
 namespace {
 
-Status write_bytes_atomic(const std::string& path, const void* data, size_t size) {
+// `data` in a temporary file beside `path` (commit_temp renames it over `path`).
+Result<TempFile> stage_bytes(const std::string& path, const void* data, size_t size) {
   Result<TempFile> temp = create_temp_beside(path);
   if (!temp) return std::move(temp).error();
   const char* p = static_cast<const char*>(data);
@@ -258,6 +259,12 @@ Status write_bytes_atomic(const std::string& path, const void* data, size_t size
     remove_temp(*temp);
     return input_error("cannot write " + quoted(path) + ": " + errno_text(error));
   }
+  return temp;
+}
+
+Status write_bytes_atomic(const std::string& path, const void* data, size_t size) {
+  Result<TempFile> temp = stage_bytes(path, data, size);
+  if (!temp) return std::move(temp).error();
   return commit_temp(*temp, path);
 }
 
@@ -338,7 +345,7 @@ Result<Image> decode_png(const std::string& path, const std::string& file, ReadA
   return image;
 }
 
-Status write_png(const std::string& path, const Image& rgba8) {
+Result<TempFile> stage_png(const std::string& path, const Image& rgba8) {
   SpngContext ctx(spng_ctx_new(SPNG_CTX_ENCODER));
   if (!ctx) return input_error("cannot write " + quoted(path) + ": out of memory");
   spng_ihdr ihdr{};
@@ -359,9 +366,9 @@ Status write_png(const std::string& path, const Image& rgba8) {
   if (png == nullptr) {
     return input_error("cannot encode PNG " + quoted(path) + ": " + spng_strerror(r));
   }
-  Status status = write_bytes_atomic(path, png, size);
+  Result<TempFile> temp = stage_bytes(path, png, size);
   std::free(png);
-  return status;
+  return temp;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -465,7 +472,7 @@ Result<Image> read_with_plugin(const std::string& path, ReadAs as) {
   return image;
 }
 
-Status write_with_plugin(const std::string& path, const Image& image) {
+Result<TempFile> stage_with_plugin(const std::string& path, const Image& image) {
   Result<const OiioPlugin*> plugin = load_plugin();
   if (!plugin) return input_error("cannot write " + quoted(path) + ": " + plugin.error().message);
   Result<TempFile> temp = create_temp_beside(path);
@@ -479,7 +486,18 @@ Status write_with_plugin(const std::string& path, const Image& image) {
     remove_temp(*temp);
     return input_error("cannot write " + quoted(path) + ": " + take_plugin_error(**plugin, error));
   }
-  return commit_temp(*temp, path);
+  return temp;
+}
+
+// The encoded image in a temporary file beside `path`, by extension (write_image's formats).
+Result<TempFile> stage_image(const std::string& path, const Image& image) {
+  if (Status ok = check_image(path, image); !ok) return std::move(ok).error();
+  if (is_direct_format(path)) {
+    if (image.format == PixelFormat::kRGBA8) return stage_png(path, image);
+    return stage_png(path, image.to_rgba8());
+  }
+  if (Status s = check_output_path(path); !s) return std::move(s).error();
+  return stage_with_plugin(path, image);
 }
 
 }  // namespace
@@ -531,13 +549,32 @@ Result<Image> decode_png_bytes(const std::string& bytes, const std::string& name
 }
 
 Status write_image(const std::string& path, const Image& image) {
-  if (Status ok = check_image(path, image); !ok) return ok;
-  if (is_direct_format(path)) {
-    if (image.format == PixelFormat::kRGBA8) return write_png(path, image);
-    return write_png(path, image.to_rgba8());
+  Result<TempFile> temp = stage_image(path, image);
+  if (!temp) return std::move(temp).error();
+  return commit_temp(*temp, path);
+}
+
+Status write_image_with_file(const std::string& image_path, const Image& image,
+                             const std::string& file_path, const std::string& bytes) {
+  Result<TempFile> staged_image = stage_image(image_path, image);
+  if (!staged_image) return std::move(staged_image).error();
+  Result<TempFile> staged_file = stage_bytes(file_path, bytes.data(), bytes.size());
+  if (!staged_file) {
+    remove_temp(*staged_image);
+    return std::move(staged_file).error();
   }
-  if (Status s = check_output_path(path); !s) return s;
-  return write_with_plugin(path, image);
+  // The image is renamed second: a folder in its place is found before the file is replaced.
+  std::error_code ec;
+  if (std::filesystem::is_directory(image_path, ec)) {
+    remove_temp(*staged_image);
+    remove_temp(*staged_file);
+    return input_error("cannot write " + quoted(image_path) + ": it is a folder");
+  }
+  if (Status s = commit_temp(*staged_file, file_path); !s) {
+    remove_temp(*staged_image);
+    return s;
+  }
+  return commit_temp(*staged_image, image_path);
 }
 
 Status check_output_path(const std::string& path) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <spawn.h>
 #include <spng.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -11,6 +12,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -333,6 +335,43 @@ TEST_F(ImageIoTest, AtomicWriteReplacesAndLeavesNoTemporaries) {
   ASSERT_TRUE(write_file_atomic(path("empty.txt"), "").ok());
   EXPECT_EQ(fs::file_size(path("empty.txt")), 0u);
   EXPECT_EQ(entries(), (std::vector<std::string>{"empty.txt", "out.txt"}));
+}
+
+// A golden and its record: both or neither. RLIMIT_FSIZE makes the record's write fail as a
+// full disk does (EFBIG for ENOSPC) after the image was written; then a folder in the image's
+// place. Neither old file changes, no temporary is left.
+TEST_F(ImageIoTest, AnImageAndItsFileAreWrittenAsOneUnit) {
+  const Image image = pattern_rgba8(4, 4);
+  ASSERT_TRUE(write_image_with_file(path("g.png"), image, path("g.json"), "old record"));
+  EXPECT_EQ(slurp(path("g.json")), "old record");
+  const std::string old_png = slurp(path("g.png"));
+  Image other = pattern_rgba8(4, 4);
+  other.bytes[0] ^= 0xff;  // another image
+  ASSERT_TRUE(write_image(path("probe.png"), other));
+  ASSERT_LT(fs::file_size(path("probe.png")), 4000u);  // the PNG fits under the limit below
+  fs::remove(path("probe.png"));
+
+  struct rlimit old_limit {};
+  ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &old_limit), 0);
+  void (*old_handler)(int) = signal(SIGXFSZ, SIG_IGN);
+  struct rlimit small = old_limit;
+  small.rlim_cur = 4000;
+  ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &small), 0);
+  Status full = write_image_with_file(path("g.png"), other, path("g.json"), std::string(8000, 'x'));
+  setrlimit(RLIMIT_FSIZE, &old_limit);
+  signal(SIGXFSZ, old_handler);
+  ASSERT_FALSE(full.ok());
+  EXPECT_EQ(full.error().message, "cannot write '" + path("g.json") + "': File too large");
+  EXPECT_EQ(slurp(path("g.png")), old_png);
+  EXPECT_EQ(slurp(path("g.json")), "old record");
+  EXPECT_EQ(entries(), (std::vector<std::string>{"g.json", "g.png"}));
+
+  fs::create_directory(path("h.png"));
+  Status folder = write_image_with_file(path("h.png"), other, path("g.json"), "new record");
+  ASSERT_FALSE(folder.ok());
+  EXPECT_EQ(folder.error().message, "cannot write '" + path("h.png") + "': it is a folder");
+  EXPECT_EQ(slurp(path("g.json")), "old record");
+  EXPECT_EQ(entries(), (std::vector<std::string>{"g.json", "g.png", "h.png"}));
 }
 
 TEST_F(ImageIoTest, AtomicWriteFailureKeepsWhatWasThere) {

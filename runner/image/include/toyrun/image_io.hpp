@@ -33,6 +33,12 @@ Result<Image> decode_png_bytes(const std::string& bytes, const std::string& name
 // floats kept). Atomic: written to a temporary file in the same folder, then renamed, so a
 // reader never sees a half-written file and a failure leaves the old file in place.
 Status write_image(const std::string& path, const Image& image);
+// An image and a file that belong to it (a golden and its JSON record) written as one unit:
+// both are written to temporary files first and renamed only when both are complete (the file
+// first, then the image), so a failure (a full disk, a folder in either place) replaces neither
+// and leaves no temporary behind. The error names the path that failed.
+Status write_image_with_file(const std::string& image_path, const Image& image,
+                             const std::string& file_path, const std::string& bytes);
 // What write_image would refuse for the path alone, checked before anything is rendered: no
 // file extension to choose a format, or a folder in the file's place (ErrorKind::kInput).
 Status check_output_path(const std::string& path);
