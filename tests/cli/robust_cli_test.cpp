@@ -153,24 +153,26 @@ TEST(RobustCli, ControlBytesInTestReportsAndParseErrorsAreEscaped) {
 
 // A frame larger than the memory the process may take is a usage error before anything of
 // that size is allocated (without the check, the driver's allocation fails or the process is
-// killed). `ulimit -v` gives the process 6 GB of address space; a 16384x16384 RGBA32F frame
-// needs 8 GiB (the target and its read-back, 4 GiB each) on llvmpipe.
+// killed). `ulimit -v` gives the process 2 GB of address space (about 1.3 GB left when the
+// check runs); an 8192x8192 RGBA32F frame needs 2.25 GiB (the target and its read-back, 1 GiB
+// each, and the read-back's RGBA8 copy) on llvmpipe.
 TEST(RobustCli, AFrameLargerThanTheMemoryAvailableIsRefusedBeforeAllocating) {
 #ifdef TOYRUN_ASAN
   GTEST_SKIP() << "ASan reserves terabytes of address space: ulimit -v cannot be used";
 #else
   TempDir tmp;
   tmp.write("ok.glsl", "void mainImage(out vec4 c, in vec2 f) { c = vec4(1); }\n");
-  const std::string cmd = "cd '" + tmp.path() + "' && ulimit -v 6000000 && '" +
+  const std::string cmd = "cd '" + tmp.path() + "' && ulimit -v 2000000 && '" +
                           std::string(TOYRUN_BINARY) +
-                          "' render ok.glsl -o out.exr --float --size 16384x16384 2>err";
+                          "' render ok.glsl -o out.exr --float --size 8192x8192 2>err";
   const int status = std::system(cmd.c_str());
   CommandResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   r.err = read_file(tmp.file("err"));
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_NE(r.err.find("toyrun: target size 16384x16384: the frame needs 8.0 GiB (RGBA32F target "
-                       "and read-back, in the software rasterizer's memory), more than the "),
+  EXPECT_NE(r.err.find("toyrun: target size 8192x8192: the frame needs 2.2 GiB (RGBA32F target, "
+                       "read-back and RGBA8 copy, in the software rasterizer's memory), more "
+                       "than the "),
             std::string::npos)
       << r.err;
   EXPECT_FALSE(fs::exists(tmp.file("out.exr")));

@@ -35,6 +35,7 @@ uint64_t frame_bytes(const FrameFootprint& f) {
   const uint64_t pixels = static_cast<uint64_t>(f.width) * static_cast<uint64_t>(f.height);
   const uint64_t target = pixels * (f.float_target ? 16 : 4);
   uint64_t bytes = target;                  // the read-back image
+  if (f.float_target) bytes += pixels * 4;  // its RGBA8 copy (a PNG output, the previews)
   if (f.zero_buffer) bytes += pixels * 16;  // its zeros, uploaded from the host
   if (f.software) {
     bytes += target;  // the Image target itself
@@ -42,6 +43,18 @@ uint64_t frame_bytes(const FrameFootprint& f) {
     bytes +=
         static_cast<uint64_t>(f.cube_buffers) * 2 * 6 * with_mipmaps(kCubeFace * kCubeFace * 8);
     if (f.zero_buffer) bytes += with_mipmaps(pixels * 16);
+  }
+  return bytes;
+}
+
+uint64_t software_texture_bytes(int width, int height, int bytes_per_texel) {
+  const auto blocks = [](uint64_t n) { return (n + 3) / 4 * 4; };
+  uint64_t bytes = 0;
+  for (uint64_t w = static_cast<uint64_t>(width), h = static_cast<uint64_t>(height);;) {
+    bytes += blocks(w) * blocks(h) * static_cast<uint64_t>(bytes_per_texel);
+    if (w == 1 && h == 1) break;
+    w = w > 1 ? w / 2 : 1;
+    h = h > 1 ? h / 2 : 1;
   }
   return bytes;
 }
@@ -71,10 +84,37 @@ std::string format_bytes(uint64_t bytes) {
   return buf;
 }
 
+namespace {
+
+// The frame's largest texture past what the software rasterizer allocates for one, or success:
+// the Image target (RGBA8 or RGBA32F), a buffer pass's and the zero buffer's (RGBA32F).
+Status check_software_textures(const FrameFootprint& f) {
+  const bool float_buffers = f.buffers > 0 || f.zero_buffer;
+  const bool float_texture = f.float_target || float_buffers;
+  const uint64_t bytes = software_texture_bytes(f.width, f.height, float_texture ? 16 : 4);
+  if (!f.software || bytes <= kSoftwareMaxTextureBytes) return {};
+  const std::string which = f.float_target  ? "its RGBA32F Image target"
+                            : f.buffers > 0 ? "a buffer pass's RGBA32F texture"
+                                            : "the zero buffer's RGBA32F texture";
+  std::string need = format_bytes(bytes), limit = format_bytes(kSoftwareMaxTextureBytes);
+  if (need == limit) {  // just past it: "2.0 GiB, more than the 2.0 GiB" would say nothing
+    need = std::to_string(bytes) + " bytes";
+    limit = std::to_string(kSoftwareMaxTextureBytes) + " bytes";
+  }
+  return make_error(ErrorKind::kUsage, "target size " + std::to_string(f.width) + "x" +
+                                           std::to_string(f.height) + ": " + which + " needs " +
+                                           need + " with its mip chain, more than the " + limit +
+                                           " the software rasterizer allocates for one texture");
+}
+
+}  // namespace
+
 Status check_frame_memory(const FrameFootprint& f, std::optional<uint64_t> available) {
+  if (Status s = check_software_textures(f); !s) return s;
   const uint64_t need = frame_bytes(f);
   if (!available || need <= *available) return {};
-  std::string parts = std::string(f.float_target ? "RGBA32F" : "RGBA8") + " target and read-back";
+  std::string parts =
+      f.float_target ? "RGBA32F target, read-back and RGBA8 copy" : "RGBA8 target and read-back";
   if (f.buffers > 0) parts += ", " + std::to_string(f.buffers) + " buffer pass(es) x 2 RGBA32F";
   if (f.cube_buffers > 0) parts += ", Cube A x 2";
   if (f.zero_buffer) parts += ", a zero buffer";
