@@ -340,6 +340,8 @@ Result<StressReport> run_stress(Session& session, const Scene& scene, const Stre
     }
   }
   for (const auto& [axis, def] : axes) {
+    // The knobs' own values too: every define goes through the one check.
+    if (Status s = check_sweep(axis); !s) return std::move(s).error();
     step("knob:" + axis.name);
     auto knob = check_knob(ctx, axis, def);
     if (!knob) return std::move(knob).error();
