@@ -47,4 +47,21 @@ png("gen_palette_trns.png", 4, 2, 8, 3, lambda y: bytes([0, 1, 2, 1]),
     extra=b"".join(struct.pack(">I", len(d)) + t + d + struct.pack(">I", zlib.crc32(t + d))
                    for t, d in [(b"PLTE", bytes([255, 0, 0, 0, 255, 0, 0, 0, 255])), (b"tRNS", bytes([128]))]))
 PY
+# --sweep values as bench and stress take them (NUL between flags: several sweeps), and include
+# chains for fuzz_include (its first byte picks the bounds; the folder holds leaf.glsl,
+# twice.glsl, cycle_a.glsl and channel.glsl).
+mkdir -p "$out"/{fuzz_sweep,fuzz_include}
+i=0
+for sweep in 'MAX_STEPS=16,32,64' 'HIT_EPS=1e-2,1e-3,1e-4' 'LIGHT=vec3(0,1,0),vec3(1,1,0)' \
+  'K=a\\b,2' 'K=1,,2' '1K=3' 'K=1\n#error' 'A=1,2\0B=3,4,5\0C=6' 'K=1\\'; do
+  printf "$sweep" >"$out/fuzz_sweep/sweep$i"
+  i=$((i + 1))
+done
+i=0
+for inc in '\x05#include "twice.glsl"\nfloat x;\n' '\x3f#include "leaf.glsl"\n#include "leaf.glsl"\n' \
+  '\x40#include "cycle_a.glsl"\n' '\xff#if 0\n#include "missing.glsl"\n#endif\n#include "channel.glsl"\n' \
+  '\x02  #  include "twice.glsl" // note\n#include "../leaf.glsl"\n'; do
+  printf "$inc" >"$out/fuzz_include/include$i"
+  i=$((i + 1))
+done
 du -sh "$out"

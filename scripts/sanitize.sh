@@ -22,7 +22,7 @@ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Sanitize "${launcher[@]}" \
   -DTOYRUN_SANITIZE=ON -DTOYRUN_FUZZ=ON -DTOYRUN_WERROR=OFF \
   -DTOYRUN_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build "$build" -j3 --target toyrun core_tests harness_tests cli_tests \
-  fuzz_source fuzz_manifest fuzz_scene_json fuzz_check fuzz_png
+  fuzz_source fuzz_manifest fuzz_scene_json fuzz_check fuzz_png fuzz_sweep fuzz_include
 built=$(date +%s)
 
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=0

@@ -8,7 +8,9 @@ set(toyrun_fuzz_targets
   fuzz_manifest:toyrun_harness
   fuzz_scene_json:toyrun_scene
   fuzz_check:toyrun_harness
-  fuzz_png:toyrun_image)
+  fuzz_png:toyrun_image
+  fuzz_sweep:toyrun_bench
+  fuzz_include:toyrun_glsl)
 
 foreach(entry IN LISTS toyrun_fuzz_targets)
   string(REPLACE ":" ";" parts ${entry})
