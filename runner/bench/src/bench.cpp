@@ -86,6 +86,13 @@ Status check_options(const BenchOptions& o) {
     return usage("--reference-image and --reference-shader exclude each other");
   }
   if (o.sizes.empty()) return usage("bench: no --size");
+  for (const SweepAxis& a : o.sweeps) {
+    if (Status s = check_sweep(a); !s) return s;
+  }
+  // Counted before the reference is rendered, and before any configuration is built.
+  if (auto n = count_configs(o.sweeps, o.sizes.size(), o.supersample.size()); !n) {
+    return std::move(n).error();
+  }
   for (int ss : o.supersample) {
     if (ss < 1 || ss > 16) return usage("--supersample: factors must be 1..16");
   }
@@ -195,6 +202,7 @@ Result<BenchResult> run_bench(Session& session, const Scene& scene, const BenchO
       SceneOptions ref_options;
       ref_options.webgl = scene.webgl;
       ref_options.no_unroll = scene.no_unroll;
+      ref_options.load_timeout_s = o.spec.timeout_s;
       auto ref_scene = load_scene(o.reference_shader, ref_options);
       if (!ref_scene) return std::move(ref_scene).error();
       for (const Diagnostic& d : ref_scene->warnings) result.warnings.push_back(d);
@@ -233,8 +241,9 @@ Result<BenchResult> run_bench(Session& session, const Scene& scene, const BenchO
     if (other) s.frames_simulated += other->frames_simulated;
   }
 
-  std::vector<BenchConfig> configs =
-      expand_configs(o.spec.scene.defines, o.sweeps, o.sizes, o.supersample);
+  auto expanded = expand_configs(o.spec.scene.defines, o.sweeps, o.sizes, o.supersample);
+  if (!expanded) return std::move(expanded).error();
+  const std::vector<BenchConfig>& configs = *expanded;
   bool show_size = o.sizes.size() > 1, show_ss = o.supersample.size() > 1;
   const int n = static_cast<int>(configs.size());
   for (int i = 0; i < n; ++i) {

@@ -275,6 +275,10 @@ Result<StressReport> run_stress(Session& session, const Scene& scene, const Stre
   if (o.spec.target.width < 1 || o.spec.target.height < 1) {
     return make_error(ErrorKind::kUsage, "stress: the size must be at least 1x1");
   }
+  for (const SweepAxis& a : o.sweeps) {
+    if (Status s = check_sweep(a); !s) return std::move(s).error();
+  }
+  if (Status s = check_stress_sweeps(o.sweeps); !s) return std::move(s).error();
   Renderer& renderer = session.renderer();
   auto loaded = renderer.load(scene, o.spec.timeout_s);
   if (!loaded) return std::move(loaded).error();
@@ -336,6 +340,8 @@ Result<StressReport> run_stress(Session& session, const Scene& scene, const Stre
     }
   }
   for (const auto& [axis, def] : axes) {
+    // The knobs' own values too: every define goes through the one check.
+    if (Status s = check_sweep(axis); !s) return std::move(s).error();
     step("knob:" + axis.name);
     auto knob = check_knob(ctx, axis, def);
     if (!knob) return std::move(knob).error();
