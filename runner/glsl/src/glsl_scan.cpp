@@ -150,6 +150,9 @@ class Evaluator {
   bool expand(const std::vector<std::string>& in, std::set<std::string> hide, int depth,
               std::vector<std::string>& out) {
     if (depth > 64) return false;
+    // Macros doubling each other reach 2^64 tokens within the depth: give up long before.
+    expanded_ += in.size();
+    if (expanded_ > kMaxExpandedTokens) return false;
     for (size_t i = 0; i < in.size(); ++i) {
       const std::string& t = in[i];
       const MacroDef* m = hide.count(t) ? nullptr : find(t);
@@ -232,7 +235,11 @@ class Evaluator {
   bool at(std::string_view s) const { return pos_ < tokens_.size() && tokens_[pos_] == s; }
 
   std::optional<long long> parse_primary() {
-    if (pos_ >= tokens_.size()) return std::nullopt;
+    if (pos_ >= tokens_.size() || ++nesting_ > kMaxNesting) return std::nullopt;
+    struct Leave {
+      int& n;
+      ~Leave() { --n; }
+    } leave{nesting_};
     const std::string t = tokens_[pos_++];
     if (t == "(") {
       auto v = parse_binary(0);
@@ -342,6 +349,12 @@ class Evaluator {
   int line_;
   std::vector<std::string> tokens_;
   size_t pos_ = 0;
+  // Bounds for hostile conditions: tokens made by expansion, and nested parentheses and unary
+  // operators (each a level of recursion).
+  static constexpr size_t kMaxExpandedTokens = 1 << 16;
+  static constexpr int kMaxNesting = 256;
+  size_t expanded_ = 0;
+  int nesting_ = 0;
 };
 
 // --- the scanner --------------------------------------------------------------------------------
@@ -372,10 +385,7 @@ class Scanner {
       if (t.kind == TokenKind::kIdentifier) t.macro = lookup(token_text(s_, t));
       out_.tokens.push_back(t);
     }
-    for (MacroDef& m : out_.macros) {
-      std::set<std::string> seen;
-      m.unbalanced_braces = unbalanced(m, seen);
-    }
+    mark_unbalanced();
     return std::move(out_);
   }
 
@@ -538,20 +548,42 @@ class Scanner {
     out_.conditionals_ok = false;
   }
 
-  // Whether the macro's replacement has unbalanced braces, or names a macro (defined anywhere)
-  // that has.
-  bool unbalanced(const MacroDef& m, std::set<std::string>& seen) const {
-    if (!seen.insert(m.name).second) return false;
-    int depth = 0;
-    for (const Token& b : m.body) {
-      std::string_view t = token_text(s_, b);
-      depth += t == "{" ? 1 : t == "}" ? -1 : 0;
-      if (b.kind != TokenKind::kIdentifier) continue;
-      for (const MacroDef& other : out_.macros) {
-        if (other.name == t && unbalanced(other, seen)) return true;
+  // MacroDef::unbalanced_braces: a replacement with unbalanced braces makes every macro naming
+  // it (any of its definitions) unbalanced too, and so on. Spread backwards from the macros that
+  // are unbalanced themselves, each name once: linear in the replacement lists, without
+  // recursion (a chain of thousands of macros naming each other must not cost more).
+  void mark_unbalanced() {
+    std::vector<MacroDef>& ms = out_.macros;
+    std::unordered_map<std::string_view, std::vector<int>> named_by;  // name -> macros naming it
+    std::vector<std::string_view> todo;                               // names now unbalanced
+    for (size_t i = 0; i < ms.size(); ++i) {
+      int depth = 0;
+      for (const Token& b : ms[i].body) {
+        std::string_view t = token_text(s_, b);
+        depth += t == "{" ? 1 : t == "}" ? -1 : 0;
+        if (b.kind != TokenKind::kIdentifier) continue;
+        std::vector<int>& namers = named_by[t];
+        if (namers.empty() || namers.back() != static_cast<int>(i)) {
+          namers.push_back(static_cast<int>(i));
+        }
+      }
+      if (depth != 0) {
+        ms[i].unbalanced_braces = true;
+        todo.push_back(ms[i].name);
       }
     }
-    return depth != 0;
+    std::set<std::string_view> done;
+    while (!todo.empty()) {
+      std::string_view name = todo.back();
+      todo.pop_back();
+      if (!done.insert(name).second) continue;
+      auto it = named_by.find(name);
+      if (it == named_by.end()) continue;
+      for (int i : it->second) {
+        ms[i].unbalanced_braces = true;
+        todo.push_back(ms[i].name);
+      }
+    }
   }
 
   std::string_view s_;

@@ -67,6 +67,47 @@ TEST(GlslScan, Macros) {
   EXPECT_EQ(s.tokens[1].macro, -1);
 }
 
+// A chain of macros naming each other used to be followed from every macro, recursively, each
+// step looking through every macro (cubic: 16,384 macros took hours, and the recursion could
+// overflow the stack). An unbalanced brace at the end of the chain still reaches its start.
+TEST(GlslScan, LongMacroChains) {
+  std::string text = "#define M0 {\n";
+  for (int i = 1; i < 20000; ++i) {
+    text += "#define M" + std::to_string(i) + " M" + std::to_string(i - 1) + "\n";
+  }
+  text += "#define B x\nM19999 B\n";
+  Scan s = scan(text);
+  ASSERT_EQ(s.macros.size(), 20001u);
+  EXPECT_TRUE(s.macros[0].unbalanced_braces);
+  EXPECT_TRUE(s.macros[19999].unbalanced_braces);  // through 19,999 others
+  EXPECT_FALSE(s.macros[20000].unbalanced_braces);
+  ASSERT_EQ(s.tokens.size(), 2u);
+  EXPECT_EQ(s.tokens[0].macro, 19999);
+}
+
+// #if conditions are evaluated with bounds: macros doubling each other (2^60 tokens) and deeply
+// nested parentheses make the condition unreadable (the rest of the file is still scanned)
+// instead of exhausting memory or the stack.
+TEST(GlslScan, HostileConditionsAreUnreadable) {
+  std::string text = "#define E0 1\n";
+  for (int i = 1; i <= 60; ++i) {
+    text += "#define E" + std::to_string(i) + " (E" + std::to_string(i - 1) + "+E" +
+            std::to_string(i - 1) + ")\n";
+  }
+  text += "#if E60\nx\n#endif\ny\n";
+  Scan s = scan(text);
+  EXPECT_FALSE(s.conditionals_ok);
+  EXPECT_NE(s.problem.find("cannot evaluate the #if condition"), std::string::npos) << s.problem;
+  ASSERT_FALSE(s.tokens.empty());
+  EXPECT_EQ(token_text(text, s.tokens.back()), "y");
+
+  const std::string parens =
+      "#if " + std::string(100000, '(') + "1" + std::string(100000, ')') + "\nx\n#endif\n";
+  EXPECT_FALSE(scan(parens).conditionals_ok);
+  EXPECT_EQ(active("#if " + std::string(200, '(') + "1" + std::string(200, ')') + "\nx\n#endif"),
+            "x");
+}
+
 TEST(GlslScan, DeclaresFunction) {
   EXPECT_TRUE(declares_function("void mainCubemap (out vec4 c, in vec2 f, in vec3 o, in vec3 d) {}",
                                 "void", "mainCubemap"));
