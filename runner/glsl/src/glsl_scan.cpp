@@ -498,7 +498,7 @@ class Scanner {
       if (conds_.empty()) return fail("#endif without #if");
       conds_.pop_back();
     } else if (n == "define" && active() && !rest.empty()) {
-      define(rest);
+      define(rest, d.offset);
     } else if (n == "undef" && active() && !rest.empty()) {
       auto it = defined_.find(token_text(s_, rest[0]));
       if (it != defined_.end()) defined_.erase(it);
@@ -511,9 +511,10 @@ class Scanner {
            n == "__LINE__" || n == "__FILE__";
   }
 
-  void define(const std::vector<Token>& rest) {
+  void define(const std::vector<Token>& rest, size_t directive_offset) {
     MacroDef m;
     m.name = std::string(token_text(s_, rest[0]));
+    m.offset = directive_offset;
     size_t i = 1;
     // Function-like when '(' follows the name with no space.
     if (rest.size() > 1 && token_text(s_, rest[1]) == "(" &&

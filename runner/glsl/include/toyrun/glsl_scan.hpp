@@ -29,6 +29,7 @@ struct MacroDef {
   bool function_like = false;
   std::vector<std::string> params;
   std::vector<Token> body;  // the replacement list, as tokens of the scanned text
+  size_t offset = 0;        // of the #define's '#': where the definition starts to hold
   // The replacement list has more { than } (or fewer), or names a macro that does: code using it
   // has braces the token stream does not show.
   bool unbalanced_braces = false;
