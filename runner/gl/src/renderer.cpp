@@ -266,6 +266,8 @@ Result<CompileReport> Renderer::load(const Scene& scene, double timeout_s) {
     if (m.watchdog->disarm()) return make_error(ErrorKind::kTimeout, timeout_msg);
   }
   report.compile_ms = ms_since(t0);
+  report.reflection_ok = passes.back().program->front_ok;
+  report.reflection = passes.back().program->front_uniforms;
   auto t1 = Clock::now();
   for (size_t p = 0; p < passes.size(); ++p) {
     const PassDesc& desc = scene.passes[p];

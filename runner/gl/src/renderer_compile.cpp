@@ -159,6 +159,10 @@ Result<std::shared_ptr<Program>> Renderer::Impl::compile(const PassDesc& pass, c
     it->second.last_use = ++program_clock;
     return it->second.program;
   }
+  // What WebGL refuses never reaches glslang or the driver (their compilers can crash on it).
+  if (std::vector<Diagnostic> limits = webgl_limit_diagnostics(wrapped_pass); !limits.empty()) {
+    return webgl_limits_error(wrapped_pass, std::move(limits));
+  }
   // One glslang parse on another thread serves the WebGL2 rewrite and validation: the rewrite is
   // handed over as soon as it is ready, and glslang links and reflects while the driver compiles.
   std::promise<Rewrite> rewritten;
@@ -204,6 +208,12 @@ Result<std::shared_ptr<Program>> Renderer::Impl::compile(const PassDesc& pass, c
   const bool compiled = built.compiled, linked = built.linked;
 
   ValidationResult vr = validation.get();
+  program->front_ok = vr.ok;
+  if (vr.ok) {
+    for (const std::string& u : vr.reflection.uniforms) {
+      if (u.rfind("toyrun_", 0) != 0) program->front_uniforms.insert(u);
+    }
+  }
   std::vector<Diagnostic> driver = user_diagnostics(raw_driver, wrapped_pass, "driver");
   std::vector<Diagnostic> front = user_diagnostics(vr.raw, wrapped_pass, "glslang");
   const std::string& main_file = wrapped_pass.main_file;

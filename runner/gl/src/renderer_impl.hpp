@@ -8,6 +8,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,8 @@ struct Program {
   ShaderUsage usage;
   std::vector<Diagnostic> warnings;
   std::vector<Diagnostic> webgl_notes;  // what the WebGL2 rewrite did
+  bool front_ok = false;                // glslang accepted the pass; then its active uniforms:
+  std::set<std::string> front_uniforms;
 };
 
 // A buffer pass's output: two RGBA32F textures of the viewport's size, written in turn.
@@ -87,9 +90,9 @@ struct Renderer::Impl {
   GlApi gl;
   DeviceInfo device;
   int max_texture_size = 0, max_cube_map_size = 0;  // GL_MAX_TEXTURE_SIZE, ..._CUBE_MAP_...
-  std::optional<Watchdog> watchdog;  // started on the first draw with a time limit
-  bool drawn_since_load = false;     // the next draw is the first of the loaded programs
-  bool redraw_every_frame = false;   // set_redraw_every_frame: no pass is kept
+  std::optional<Watchdog> watchdog;                 // started on the first draw with a time limit
+  bool drawn_since_load = false;    // the next draw is the first of the loaded programs
+  bool redraw_every_frame = false;  // set_redraw_every_frame: no pass is kept
   Renderer* owner = nullptr;
 
   // Renderer::draw (image_pass) and Renderer::simulate (buffers only).

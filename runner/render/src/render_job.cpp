@@ -408,10 +408,13 @@ Result<RenderStats> run_render_job(Session& session, const Scene& scene, const R
 std::optional<CompileWeight> scene_compile_weight(const Scene& scene) {
   std::optional<CompileWeight> worst;
   for (const PassDesc& pass : scene.passes) {
+    // A pass over WebGL's limits is refused by the compile (with its message); glslang's
+    // preprocessor and parser must not see it here first.
+    const WrappedPass wrapped = wrap_pass(scene, pass);
+    if (!webgl_limit_diagnostics(wrapped).empty()) continue;
     // The text the driver gets: the WebGL2 rewrite's index clamps alone stop NIR's forced
     // unrolling of loops that index arrays with their counter (docs/compile-time.md).
-    const std::string text =
-        apply_webgl_semantics(wrap_pass(scene, pass).wrapped.text, scene.webgl).text;
+    const std::string text = apply_webgl_semantics(wrapped.wrapped.text, scene.webgl).text;
     auto pre = preprocess_for_estimate(text);
     if (!pre) continue;
     const CompileWeight w = estimate_compile_weight(*pre);

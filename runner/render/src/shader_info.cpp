@@ -2,7 +2,6 @@
 
 #include "toyrun/pass_output.hpp"
 #include "toyrun/session.hpp"
-#include "toyrun/validate.hpp"
 
 namespace toyrun {
 
@@ -33,19 +32,9 @@ ShaderInfo describe_loaded(const Scene& scene, const CompileReport& report,
                   spec.type != ChannelType::kBuffer && c.sampler.filter == Filter::kMipmap;
   }
   info.knobs = find_knobs(image.source);
-
-  PreludeOptions opt;
-  opt.pass = image.kind;
-  for (int i = 0; i < kChannelCount; ++i) opt.channel_types[i] = image.channels[i].type;
-  opt.defines = scene.defines;
-  const LoadedSource* common = scene.common ? &*scene.common : nullptr;
-  ValidationResult vr = validate_fragment(wrap_source(image.source, common, opt).text);
-  info.reflection_ok = vr.ok;
-  if (vr.ok) {
-    for (const std::string& u : vr.reflection.uniforms) {
-      if (u.rfind("toyrun_", 0) != 0) info.reflection.insert(u);
-    }
-  }
+  // glslang's view from the load's own parse: no second compile of the pass.
+  info.reflection_ok = report.reflection_ok;
+  info.reflection = report.reflection;
   return info;
 }
 

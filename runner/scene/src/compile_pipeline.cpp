@@ -2,6 +2,7 @@
 
 #include "toyrun/compile_policy.hpp"
 #include "toyrun/validate.hpp"
+#include "toyrun/webgl_limits.hpp"
 #include "toyrun/webgl_semantics.hpp"
 
 namespace toyrun {
@@ -28,6 +29,17 @@ std::vector<Diagnostic> user_diagnostics(const std::vector<RawDiagnostic>& raw,
   return out;
 }
 
+std::vector<Diagnostic> webgl_limit_diagnostics(const WrappedPass& pass) {
+  return user_diagnostics(check_webgl_limits(pass.wrapped.text, pass.wrapped.user_first_line), pass,
+                          "webgl");
+}
+
+Error webgl_limits_error(const WrappedPass& pass, std::vector<Diagnostic> diagnostics) {
+  Error e = make_error(ErrorKind::kCompile, pass.main_file + ": compile failed (WebGL's limits)");
+  e.diagnostics = std::move(diagnostics);
+  return e;
+}
+
 std::string apply_no_unroll(const std::string& wrapped_text, int* loops) {
   static constexpr std::string_view kUserStart = "\n#line 1\n";
   const size_t at = wrapped_text.find(kUserStart);
@@ -49,6 +61,8 @@ std::string apply_perturbation(const std::string& wrapped_text, double perturb) 
 
 PassValidation validate_pass(const Scene& scene, const PassDesc& pass) {
   const WrappedPass w = wrap_pass(scene, pass);
+  std::vector<Diagnostic> limits = webgl_limit_diagnostics(w);
+  if (!limits.empty()) return {false, std::move(limits)};
   const FrontEnd front = rewrite_and_validate(w.wrapped.text, scene.webgl, {});
   return {front.validation.ok, user_diagnostics(front.validation.raw, w, "glslang")};
 }

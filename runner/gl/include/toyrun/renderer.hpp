@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -69,6 +70,10 @@ struct CompileReport {
   // What the WebGL2 rewrite (Scene::webgl) changed or left alone, per pass (Severity::kNote,
   // origin "webgl"), for --stats and info.
   std::vector<Diagnostic> webgl_notes;
+  // glslang's reflection of the Image pass from the same compile (the active uniforms, toyrun's
+  // own left out): `toyrun info` shows it without a second parse. Empty when glslang objected.
+  bool reflection_ok = false;
+  std::set<std::string> reflection;
 };
 
 // When a loaded pass is drawn. A buffer pass (or Cube A) that reads nothing that changes

@@ -1,6 +1,9 @@
 // The stages every compile of a pass goes through, shared by `toyrun validate` (glslang only, no
 // context) and the renderer (which adds the driver):
 //   wrap      the site's prelude around Common + the pass's code (prelude.hpp)
+//   limits    WebGL's own limits on the wrapped text (webgl_limits.hpp): what WebGL refuses is a
+//             compile error here, before glslang or the driver (whose compilers can crash or
+//             exhaust memory on it) see the text
 //   front end one glslang parse: the WebGL2 rewrite, validation, reflection (webgl_semantics.hpp)
 //   compile   the GL driver on the rewritten text (Renderer, renderer_compile.cpp), with
 //             Scene::no_unroll's and Scene::perturb's changes
@@ -26,6 +29,13 @@ struct WrappedPass {
 // Stage 1: the text the front end and the driver see.
 WrappedPass wrap_pass(const Scene& scene, const PassDesc& pass);
 
+// Stage 1b: WebGL's limits on the wrapped pass, as the user's diagnostics (origin "webgl");
+// empty when the pass is within them.
+std::vector<Diagnostic> webgl_limit_diagnostics(const WrappedPass& pass);
+// The compile error (ErrorKind::kCompile, exit 4) for those diagnostics:
+// "FILE: compile failed (WebGL's limits)".
+Error webgl_limits_error(const WrappedPass& pass, std::vector<Diagnostic> diagnostics);
+
 // Stage 4: raw messages about the wrapped text as the user's diagnostics (a message without a
 // file is about the pass's main file).
 std::vector<Diagnostic> user_diagnostics(const std::vector<RawDiagnostic>& raw,
@@ -46,8 +56,8 @@ struct PassValidation {
   bool ok = false;
   std::vector<Diagnostic> diagnostics;
 };
-// Stages 1, 2 and 4 without a driver (`toyrun validate`): glslang on the pass as the renderer
-// would hand it over.
+// Stages 1, 1b, 2 and 4 without a driver (`toyrun validate`): glslang on the pass as the
+// renderer would hand it over, unless WebGL's limits refuse it first.
 PassValidation validate_pass(const Scene& scene, const PassDesc& pass);
 
 }  // namespace toyrun
