@@ -11,7 +11,8 @@ set(toyrun_fuzz_targets
   fuzz_png:toyrun_image
   fuzz_report_merge:toyrun_harness
   fuzz_sweep:toyrun_bench
-  fuzz_include:toyrun_glsl)
+  fuzz_include:toyrun_glsl
+  fuzz_cube_faces:toyrun_glsl)
 
 foreach(entry IN LISTS toyrun_fuzz_targets)
   string(REPLACE ":" ";" parts ${entry})
