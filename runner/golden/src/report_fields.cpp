@@ -1,5 +1,7 @@
 #include "report_fields.hpp"
 
+#include "toyrun/json_type.hpp"
+
 namespace toyrun {
 namespace {
 
@@ -106,24 +108,7 @@ Status check_fields(const json& object, std::initializer_list<Field> fields,
 }  // namespace
 
 std::string json_kind(const json& j) {
-  switch (j.type()) {
-    case json::value_t::null:
-      return "null";
-    case json::value_t::object:
-      return "an object";
-    case json::value_t::array:
-      return "an array";
-    case json::value_t::string:
-      return "a string";
-    case json::value_t::boolean:
-      return "a boolean";
-    case json::value_t::number_integer:
-    case json::value_t::number_unsigned:
-    case json::value_t::number_float:
-      return j.dump();
-    default:
-      return "a value";
-  }
+  return j.is_number() ? j.dump() : std::string(json_type_name(j));  // a number says its value
 }
 
 Status check_report_fields(const json& report, const std::string& where) {

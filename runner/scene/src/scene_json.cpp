@@ -14,6 +14,7 @@
 #include "toyrun/builtin_names.hpp"
 #include "toyrun/confine.hpp"
 #include "toyrun/input_file.hpp"
+#include "toyrun/json_type.hpp"
 #include "toyrun/scene.hpp"
 
 namespace toyrun {
@@ -47,26 +48,7 @@ std::string str(const json& j, const char* key) {
   return it->dump();
 }
 
-const char* json_type(const json& j) {
-  switch (j.type()) {
-    case json::value_t::null:
-      return "null";
-    case json::value_t::object:
-      return "an object";
-    case json::value_t::array:
-      return "an array";
-    case json::value_t::string:
-      return "a string";
-    case json::value_t::boolean:
-      return "a boolean";
-    case json::value_t::number_integer:
-    case json::value_t::number_unsigned:
-    case json::value_t::number_float:
-      return "a number";
-    default:
-      return "a value";
-  }
-}
+const char* json_type(const json& j) { return json_type_name(j); }
 
 // A pass of the export, as read: where it is in the list and what it is.
 struct RawPass {
