@@ -80,3 +80,11 @@ add_subdirectory(runner)
 if(TOYRUN_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
+
+# A measurement aid of docs/compile-time.md, not part of toyrun and not built by default:
+# `cmake --build build --target llvm_opts_preload` writes build/llvm_opts_preload.so, which passes
+# LLVM command-line options to llvmpipe through LD_PRELOAD (scripts/measure/llvm_opts_preload.c).
+add_library(llvm_opts_preload MODULE EXCLUDE_FROM_ALL scripts/measure/llvm_opts_preload.c)
+set_target_properties(llvm_opts_preload PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY
+                                                              ${PROJECT_BINARY_DIR})
+target_link_libraries(llvm_opts_preload PRIVATE ${CMAKE_DL_LIBS})

@@ -1,4 +1,4 @@
-# Sanitizer and fuzzing builds (scripts/sanitize.sh and scripts/fuzz-smoke.sh use them).
+# Sanitizer and fuzzing builds (scripts/ci/sanitize.sh and scripts/ci/fuzz-smoke.sh use them).
 #
 # TOYRUN_SANITIZE=ON: everything is compiled and linked with AddressSanitizer and
 #   UndefinedBehaviorSanitizer. UBSan's vptr check needs RTTI in every class it sees, and Debian's

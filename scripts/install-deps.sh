@@ -2,7 +2,7 @@
 # Installs the Debian 12 / Ubuntu packages toyrun needs to build, test and run.
 # Idempotent: packages already present are left alone. Needs root (or sudo).
 # clang, its runtime libraries (libclang-rt: ASan, UBSan, libFuzzer; only recommended by clang)
-# and llvm-14 (llvm-symbolizer) are for scripts/sanitize.sh and scripts/fuzz-smoke.sh.
+# and llvm-14 (llvm-symbolizer) are for scripts/ci/sanitize.sh and scripts/ci/fuzz-smoke.sh.
 # python3-yaml: tests/ci parses the CI examples of docs/ci.md. pybind11-dev, python3-dev,
 # python3-numpy, python3-pytest, python3-setuptools, python3-venv: the Python module (runner/python),
 # its tests (tests/python) and `pip install --no-build-isolation .` in a venv. ccache: every build reuses

@@ -10,7 +10,7 @@
   check_ci.py auto  TOYRUN SOURCE_DIR   the same dry run for N=3 with each CI's variables alone
       (GitLab, Kubernetes with --shard-count, Slurm with a 1-based array).
   check_ci.py merge TOYRUN SOURCE_DIR   `toyrun report merge` on synthetic shard reports
-      (scripts/synth-shard-reports.py): the merged JSON and JUnit hold every case once, the
+      (scripts/measure/synth-shard-reports.py): the merged JSON and JUnit hold every case once, the
       failures, and the exit code; a missing shard is named and fails the merge.
   check_ci.py real  TOYRUN SOURCE_DIR   (renders; label gl) tests/golden/semantics.golden.json in
       3 shards with GitLab's variables, merged: every case once, all passing, exit 0.
@@ -195,7 +195,7 @@ def auto_checks(toyrun, source_dir):
 
 
 def merge_checks(toyrun, source_dir):
-    synth = os.path.join(source_dir, "scripts/synth-shard-reports.py")
+    synth = os.path.join(source_dir, "scripts/measure/synth-shard-reports.py")
     with tempfile.TemporaryDirectory() as tmp:
         subprocess.run([sys.executable, synth, "--cases", "200", "--shards", "4", "--fail", "3",
                         "--out", tmp], check=True)
@@ -232,9 +232,9 @@ def merge_checks(toyrun, source_dir):
 
 
 def synth_suite_id(source_dir, names):
-    """scripts/synth-shard-reports.py's suite_id: the same as toyrun's (golden_report.cpp)."""
+    """scripts/measure/synth-shard-reports.py's suite_id: the same as toyrun's (golden_report.cpp)."""
     spec = importlib.util.spec_from_file_location(
-        "synth", os.path.join(source_dir, "scripts/synth-shard-reports.py"))
+        "synth", os.path.join(source_dir, "scripts/measure/synth-shard-reports.py"))
     synth = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(synth)
     return synth.suite_id(names)

@@ -44,7 +44,7 @@ def vars_named(text):
 
 
 def make_shaders(source_dir, folder, n):
-    subprocess.run([sys.executable, os.path.join(source_dir, "scripts/gen-batch-shaders.py"),
+    subprocess.run([sys.executable, os.path.join(source_dir, "scripts/measure/gen-batch-shaders.py"),
                     os.path.join(folder, "shaders"), str(n)], check=True, capture_output=True)
     names = sorted(os.listdir(os.path.join(folder, "shaders")))
     with open(os.path.join(folder, "shaders.txt"), "w") as f:

@@ -1,7 +1,7 @@
 # libFuzzer targets (TOYRUN_FUZZ=ON, clang): each feeds its input to one of the project's parsers
-# through its public entry point. Seeds: corpus/<target>/ (scripts/fuzz-corpus.sh rebuilds them
+# through its public entry point. Seeds: corpus/<target>/ (scripts/ci/fuzz-corpus.sh rebuilds them
 # from the project's own files); inputs that once crashed: regressions/<target>/.
-# Time-boxed runs: scripts/fuzz-smoke.sh. CTest (label fuzz) runs every target once over its
+# Time-boxed runs: scripts/ci/fuzz-smoke.sh. CTest (label fuzz) runs every target once over its
 # seeds and regressions, so a fixed crash stays fixed in the sanitizer build.
 set(toyrun_fuzz_targets
   fuzz_source:toyrun_glsl

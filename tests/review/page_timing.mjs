@@ -1,6 +1,6 @@
 // Times a written review page in headless Chromium: load (navigation to the load event, i.e.
 // the HTML parsed and the script run, over file://) and one name-filter change (every row
-// matched and shown or hidden), median of N runs. Not a test: scripts/review-bench.py's page is
+// matched and shown or hidden), median of N runs. Not a test: scripts/measure/review-bench.py's page is
 // the usual input.
 //   node tests/review/page_timing.mjs PAGE_DIR [RUNS]
 import path from 'node:path';

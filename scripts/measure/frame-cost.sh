@@ -9,7 +9,7 @@
 # missing), so max_abs == 0 means the config's frame has the same pixels as the default.
 # Appends CSV rows to OUT:
 #   shader,config,size,round,rc,first_frame_ms,median_ms,p10_ms,min_ms,repeats,max_abs,rmse,wall_s,user_s,load1,cpu_ms_per_frame
-# Usage: scripts/frame-cost.sh OUT.csv SIZE "CONFIG..." SHADER[:DEF,DEF]...
+# Usage: scripts/measure/frame-cost.sh OUT.csv SIZE "CONFIG..." SHADER[:DEF,DEF]...
 # Env: ROUNDS (2), R1 (3), R2 (23). CACHE=1: Mesa's disk cache on, one directory per config
 # (out/cache/CONFIG: the cache key includes GALLIVM_PERF but not LLVM's command-line options),
 # so that a heavy shader is compiled once per config and the timed runs hit the cache; the

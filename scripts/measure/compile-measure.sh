@@ -5,8 +5,8 @@
 # draw_ms is the first draw (LLVM code generation + one frame; at --size 32x32 the frame is
 # negligible); link_ms is --stats' "compile" (glCompileShader + glLinkProgram: Mesa's GLSL
 # compiler and NIR, where the unrolling happens; glslang runs beside it).
-# Usage: scripts/compile-measure.sh OUT.csv SIZE "CONFIG..." SHADER[:DEFINES]...
-#   e.g. scripts/compile-measure.sh out/compile.csv 32x32 "default nopt" shaders/heavy/hud_glyphs.glsl
+# Usage: scripts/measure/compile-measure.sh OUT.csv SIZE "CONFIG..." SHADER[:DEFINES]...
+#   e.g. scripts/measure/compile-measure.sh out/compile.csv 32x32 "default nopt" shaders/heavy/hud_glyphs.glsl
 set -u
 here="$(cd "$(dirname "$0")" && pwd)"
 source "$here/compile-configs.sh"

@@ -4,7 +4,7 @@
 // llvmpipe links libLLVM-15.so.1 dynamically, so its cl::opt globals are shared with any other
 // user of the library in the process; LLVMParseCommandLineOptions sets them before Mesa builds
 // its first code-generation pipeline (at the first draw).
-// Build: cc -shared -fPIC -O2 -o build/llvm_opts_preload.so scripts/llvm_opts_preload.c -ldl
+// Build: cmake --build build --target llvm_opts_preload (writes build/llvm_opts_preload.so)
 #include <dlfcn.h>
 #include <stdio.h>
 #include <stdlib.h>

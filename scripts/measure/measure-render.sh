@@ -3,7 +3,7 @@
 # `toyrun render` (best and median of N runs, /usr/bin/time), its --stats breakdown, and the
 # render_bench benchmarks. Run on an otherwise idle machine: build/bin must be a Release build.
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 bin=build/bin
 runs=${RUNS:-11}
 out=$(mktemp -d)

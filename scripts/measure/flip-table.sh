@@ -4,7 +4,7 @@
 # checks added (flip <= 1, flip_p99 <= 1: never decisive), run on llvmpipe OSMesa and on
 # softpipe (EGL and OSMesa), t0, both sizes. The mutations' FLIP values come from the mutation
 # test itself (`ctest --test-dir build -R GoldenMutations -V`).
-# Usage: scripts/flip-table.sh   (TOYRUN: the binary, default build/bin/toyrun; run from the root)
+# Usage: scripts/measure/flip-table.sh   (TOYRUN: the binary, default build/bin/toyrun; run from the root)
 set -eu
 TOYRUN="${TOYRUN:-build/bin/toyrun}"
 root="$(pwd)"

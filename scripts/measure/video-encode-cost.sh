@@ -3,7 +3,7 @@
 # shader, one size, the same frames rendered to a PNG sequence, an MP4 and a WebM, each R times
 # alternately; prints the median encode_ms / frame of --stats --json (the draw is the same work
 # in all three and is printed for scale).
-# Usage: scripts/video-encode-cost.sh [BUILD_DIR] [SHADER] [SIZE] [FRAMES] [REPEATS]
+# Usage: scripts/measure/video-encode-cost.sh [BUILD_DIR] [SHADER] [SIZE] [FRAMES] [REPEATS]
 set -euo pipefail
 build=${1:-build}
 shader=${2:-shaders/orbit.glsl}  # animated: a static shader's PNG frames are copies

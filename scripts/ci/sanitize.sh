@@ -3,9 +3,9 @@
 # build-asan/) of only what its tests need, then the unit tests, the CLI tests (cli_tests and the
 # exact-text error cases), a few golden cases and one pass of each fuzz target over its seeds.
 # Mesa's own leaks are suppressed by tests/sanitizers/lsan.supp; leak checking stays on for
-# toyrun's code. Usage: scripts/sanitize.sh [BUILD_DIR]
+# toyrun's code. Usage: scripts/ci/sanitize.sh [BUILD_DIR]
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 root=$PWD
 build=${1:-build-asan}
 start=$(date +%s)

@@ -1,11 +1,11 @@
 #!/usr/bin/env python3
 """Time against time: total = compile + N x frame, from the measurement CSVs of
-scripts/compile-measure.sh (compile: user CPU s of a 32x32 render minus the 0.15 s a trivial
+scripts/measure/compile-measure.sh (compile: user CPU s of a 32x32 render minus the 0.15 s a trivial
 shader costs; single-threaded, so about the wall time on an idle machine) and
-scripts/frame-cost.sh (frame: bench's median wall ms at 800x450). Prints a markdown table and
+scripts/measure/frame-cost.sh (frame: bench's median wall ms at 800x450). Prints a markdown table and
 the break-even frame counts, and writes an SVG plot (log-log).
 
-Usage: scripts/compile-curve.py COMPILE.csv[,COMPILE.csv...] FRAME.csv[,FRAME.csv...] OUT.svg
+Usage: scripts/measure/compile-curve.py COMPILE.csv[,COMPILE.csv...] FRAME.csv[,FRAME.csv...] OUT.svg
 """
 import csv
 import math

@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # Many shaders in one process against one process per shader (docs/performance.md, "Batch").
-# Generates N small shaders (scripts/gen-batch-shaders.py: SDF scenes, noise, loops; fixed seed)
+# Generates N small shaders (scripts/measure/gen-batch-shaders.py: SDF scenes, noise, loops; fixed seed)
 # and renders them at 320x180, in the same run: (a) one `toyrun render` per shader, (b) one
 # `toyrun render --batch` with --jobs 1 and (c) with --jobs 2. Each mode starts with an empty
 # Mesa shader cache of its own (every shader is new to the driver), then the same again with
 # that cache warm. The batches' PNGs are compared with the single renders' (cmp: same bytes).
 #
-# usage: scripts/batch-bench.sh [TOYRUN] [N]    (defaults: build/bin/toyrun, 300)
+# usage: scripts/measure/batch-bench.sh [TOYRUN] [N]    (defaults: build/bin/toyrun, 300)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 toyrun=$(realpath "${1:-build/bin/toyrun}")

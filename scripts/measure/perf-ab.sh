@@ -3,9 +3,9 @@
 # frame time (`toyrun bench`, 800x450, 30 timed frames) and the one-shot process time of
 # `toyrun render soft_shadow`, the two binaries interleaved run by run so that a change in the
 # machine's load hits both alike.
-#   scripts/perf-ab.sh OLD_TOYRUN NEW_TOYRUN [ROUNDS]
+#   scripts/measure/perf-ab.sh OLD_TOYRUN NEW_TOYRUN [ROUNDS]
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 old=$1 new=$2 rounds=${3:-3}
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT

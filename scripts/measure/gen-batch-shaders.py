@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """Writes N small, distinct mainImage shaders (SDF scenes, noise, iterated loops) into a folder,
-deterministically (a fixed seed): the input of scripts/batch-bench.sh.
+deterministically (a fixed seed): the input of scripts/measure/batch-bench.sh.
 
-usage: scripts/gen-batch-shaders.py OUT_DIR [N]   (N defaults to 300)
+usage: scripts/measure/gen-batch-shaders.py OUT_DIR [N]   (N defaults to 300)
 """
 import os
 import random

@@ -3,9 +3,9 @@
 # EGL device platform (NVIDIA's libEGL_nvidia or Mesa on a DRM render node): the renderer string,
 # the course scenes' frame time through toyrun against a bare draw loop on the same GPU
 # (render_bench), the golden suite, and the batch benchmark. Results go to ${OUT:-gpu-check}/.
-#   scripts/gpu-check.sh [BUILD_DIR]
+#   scripts/measure/gpu-check.sh [BUILD_DIR]
 set -uo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 build=${1:-build}
 out=${OUT:-gpu-check}
 mkdir -p "$out"
@@ -21,5 +21,5 @@ done
 "$bin" test tests/golden --json "$out/golden.json" --junit "$out/golden.xml" -q \
   >"$out/golden.out" 2>&1
 echo "golden exit $?"
-scripts/batch-bench.sh "$bin" 100 >"$out/batch.txt" 2>&1
+scripts/measure/batch-bench.sh "$bin" 100 >"$out/batch.txt" 2>&1
 echo "gpu-check: results in $out/"

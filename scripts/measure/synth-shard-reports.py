@@ -4,7 +4,7 @@ timing of `toyrun report merge` (docs/ci.md). Each case entry has every field re
 (three checks, metrics), so a file's size per case is that of a real report's; the cases are
 split between the shards by FNV-1a of their names, as toyrun's case_hash does.
 
-  scripts/synth-shard-reports.py --cases 1000 --shards 4 --fail 3 --out DIR
+  scripts/measure/synth-shard-reports.py --cases 1000 --shards 4 --fail 3 --out DIR
     -> DIR/golden-1.json ... DIR/golden-4.json; every (1000/3)-th case fails.
 """
 import argparse

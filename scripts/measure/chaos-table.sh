@@ -2,7 +2,7 @@
 # The chaos check's figures for docs/stability.md: `toyrun stress --no-knobs --json` on each
 # shader and backend, one line per shader and backend with the class and, per perturbation e,
 # the share of pixels that move by more than 1/255 in 8 bits (and in float), plus max |diff|.
-# Usage: scripts/chaos-table.sh SIZE BACKEND... -- SHADER...   (TOYRUN: the binary, build/bin/toyrun)
+# Usage: scripts/measure/chaos-table.sh SIZE BACKEND... -- SHADER...   (TOYRUN: the binary, build/bin/toyrun)
 set -u
 TOYRUN="${TOYRUN:-build/bin/toyrun}"
 size="$1"; shift

@@ -2,7 +2,7 @@
 """Times `toyrun report html` on a synthetic report: N cases, F of them failed with an actual,
 golden and heatmap PNG each (WxH, noisy pixels so that they do not compress to nothing).
 
-  scripts/review-bench.py build/bin/toyrun [--cases 1000] [--failures 100] [--size 800x450]
+  scripts/measure/review-bench.py build/bin/toyrun [--cases 1000] [--failures 100] [--size 800x450]
                           [--png golden/envmap/800x450/t0.png] [--repeat 5]
                           [--work /tmp/toyrun-review-bench]
 

@@ -3,7 +3,7 @@
 # files: shaders and their includes, golden manifests, JSON exports, small PNGs, the check specs
 # the docs use. The result is committed (about 230 KB); run this after adding seeds, then commit.
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 out=tests/fuzz/corpus
 rm -rf "$out"
 mkdir -p "$out"/{fuzz_source,fuzz_manifest,fuzz_scene_json,fuzz_check,fuzz_png,fuzz_report_merge}

@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
-# Time-boxed libFuzzer runs of every target in tests/fuzz, built by scripts/sanitize.sh (run it
+# Time-boxed libFuzzer runs of every target in tests/fuzz, built by scripts/ci/sanitize.sh (run it
 # first). Each run starts from the committed seeds (tests/fuzz/corpus/<target>/, never written
 # to) and keeps what it finds in BUILD/fuzz/<target>/; a crash, leak, UB report or timeout
 # stops the script with the input saved as BUILD/fuzz/crash-<target>-* to reproduce with
 # `BUILD/bin/<target> FILE`.
-# Usage: scripts/fuzz-smoke.sh [SECONDS_PER_TARGET (12)] [BUILD_DIR (build-asan)] [TARGET...]
+# Usage: scripts/ci/fuzz-smoke.sh [SECONDS_PER_TARGET (12)] [BUILD_DIR (build-asan)] [TARGET...]
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 root=$PWD
 seconds=${1:-12}
 build=${2:-build-asan}

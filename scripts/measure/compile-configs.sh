@@ -1,7 +1,7 @@
 # Sourced by the compile-time measurement scripts: the option sets under test.
 # Each config is NAME|ENV...|EXTRA TOYRUN ARGS (ENV and ARGS space-separated, may be empty).
 # Needs build/llvm_opts_preload.so for the LLVM-option configs (see llvm_opts_preload.c).
-PRELOAD="${PRELOAD:-$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/build/llvm_opts_preload.so}"
+PRELOAD="${PRELOAD:-$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)/build/llvm_opts_preload.so}"
 CONFIGS_ALL=(
   "default||"
   "nopt|GALLIVM_PERF=nopt|"

@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
-"""Times `toyrun report merge` on synthetic shard reports (scripts/synth-shard-reports.py, every
+"""Times `toyrun report merge` on synthetic shard reports (scripts/measure/synth-shard-reports.py, every
 field of a real case entry; 3 cases fail) for docs/ci.md:
 
-  scripts/merge-bench.py [--toyrun build/bin/toyrun] [--cases 1000] [--shards 4] [--runs 20]
+  scripts/measure/merge-bench.py [--toyrun build/bin/toyrun] [--cases 1000] [--shards 4] [--runs 20]
 
 Prints the inputs' size and the min / median / max of the wall time and of the CPU time
 (user + system, from wait4) of RUNS merges writing --json and --junit, and the same for
