@@ -1,5 +1,6 @@
 #include "cli_common.hpp"
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <cctype>
@@ -9,6 +10,7 @@
 #include <mutex>
 
 #include "toyrun/harness/diagnostics_json.hpp"
+#include "toyrun/image_io.hpp"
 #include "toyrun/input_file.hpp"
 #include "toyrun/strict_number.hpp"
 #include "toyrun/watchdog.hpp"
@@ -101,8 +103,28 @@ void install_timeout_exit() {
       if (before_exit()) before_exit()();
     }
     std::fflush(nullptr);
+    remove_pending_temp_files();
     _exit(static_cast<int>(ExitCode::kTimeout));
   });
+}
+
+namespace {
+void remove_temps_and_reraise(int sig) {
+  remove_pending_temp_files();
+  signal(sig, SIG_DFL);  // then die of the signal, as without the handler
+  raise(sig);
+}
+}  // namespace
+
+void install_signal_cleanup() {
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) {
+    struct sigaction old {};
+    if (sigaction(sig, nullptr, &old) != 0 || old.sa_handler != SIG_DFL) continue;
+    struct sigaction sa {};
+    sa.sa_handler = remove_temps_and_reraise;
+    sigemptyset(&sa.sa_mask);
+    sigaction(sig, &sa, nullptr);
+  }
 }
 
 CLI::Validator real_in(double min, double max) {

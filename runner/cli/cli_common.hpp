@@ -99,6 +99,9 @@ void print_warnings(const std::vector<Diagnostic>& warnings);
 // driver compile cannot be interrupted in-process. `before_exit`, when set, runs first (the
 // golden runner writes its report so far there).
 void install_timeout_exit();
+// SIGINT, SIGTERM and SIGHUP (where nothing handles them yet) remove the temporary files being
+// written (an output appears only complete, by rename) and then end the process by the signal.
+void install_signal_cleanup();
 void set_before_timeout_exit(std::function<void()> before_exit);
 
 // One subcommand: registers its flags; the callback runs it and stores the exit code.

@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "toyrun " TOYRUN_VERSION_STRING);
   app.require_subcommand(1);
   toyrun::cli::install_timeout_exit();
+  toyrun::cli::install_signal_cleanup();
   int exit_code = 0;
   toyrun::cli::register_render(app, exit_code);
   toyrun::cli::register_validate(app, exit_code);

@@ -1,7 +1,8 @@
 # image: images in memory, PNG (libspng) and, through a plugin, OpenImageIO I/O, PLY point
 # clouds, the site's .bin volumes.
 toyrun_library(image
-  SOURCES src/image.cpp src/image_io.cpp src/point_cloud.cpp src/volume.cpp
+  SOURCES src/image.cpp src/image_io.cpp src/point_cloud.cpp src/temp_file.cpp
+          src/volume.cpp
   PUBLIC toyrun_base
   PRIVATE PkgConfig::SPNG ${CMAKE_DL_LIBS}
   TESTS src/image_io_test.cpp src/image_test.cpp src/point_cloud_test.cpp

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "oiio_plugin_abi.h"
+#include "temp_file.hpp"
 
 extern char** environ;
 
@@ -154,6 +155,24 @@ TEST_F(ImageIoTest, LeftoversOfDeadWritersAreRemovedAndOthersKept) {
   fs::last_write_time(sub + "/.g.png.tmp." + dead + ".0badf00d", old);
   ASSERT_TRUE(write_file_atomic(sub + "/report.json", "{}"));
   EXPECT_EQ(entries("out").size(), 2u);
+}
+
+// Signals belong to the front end: writing installs no handler, and the function a front end's
+// handler calls removes a temporary file being written (the output itself never appears).
+TEST_F(ImageIoTest, WritingInstallsNoSignalHandlerAndPendingTempsCanBeRemoved) {
+  ASSERT_TRUE(write_file_atomic(path("a.json"), "{}"));
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) {
+    struct sigaction now {};
+    ASSERT_EQ(sigaction(sig, nullptr, &now), 0);
+    EXPECT_EQ(now.sa_handler, SIG_DFL) << sig;
+  }
+  Result<TempFile> staged = stage_bytes(path("b.png"), "xyz", 3);
+  ASSERT_TRUE(staged);
+  EXPECT_TRUE(fs::exists(staged->path));
+  remove_pending_temp_files();
+  EXPECT_FALSE(fs::exists(staged->path));
+  EXPECT_EQ(entries(), std::vector<std::string>{"a.json"});
+  remove_temp(*staged);  // untracks it; the file is gone already
 }
 
 TEST_F(ImageIoTest, PngRoundTripKeepsExactBytes) {

@@ -52,12 +52,16 @@ bool oiio_plugin_loaded();
 // Writes `bytes` to `path` atomically (temp file + rename). Used for every output file.
 Status write_file_atomic(const std::string& path, const std::string& bytes);
 
-// The atomic writer's temporary files are `.NAME.tmp.PID.XXXXXXXX` beside the output. A
-// SIGINT/SIGTERM/SIGHUP removes them; a process killed with SIGKILL (or a crash) cannot, so the
+// The atomic writer's temporary files are `.NAME.tmp.PID.XXXXXXXX` beside the output. A front
+// end's SIGINT/SIGTERM/SIGHUP handler removes them (remove_pending_temp_files); a process killed with SIGKILL (or a crash) cannot, so the
 // first write into a folder in each process removes the leftovers of dead writers: files of
 // that form whose PID is not a live process on this machine and that were not modified for
 // `min_age_s` seconds (a writer on another machine sharing the folder keeps its file's mtime
 // fresh). Returns how many were removed; errors are ignored (a leftover is only untidy).
 int remove_stale_temps(const std::string& dir, double min_age_s = 60);
+
+// Unlinks every temporary file this process is writing now. Async-signal-safe: for a front
+// end's signal handler (the library installs none), which then dies of the signal.
+void remove_pending_temp_files();
 
 }  // namespace toyrun
