@@ -190,7 +190,8 @@ Result<CompileDecision> plan_opt(const std::string& value, const Workload& workl
   const bool fast =
       d.mode.llvm == LlvmOpt::kFast && (*request != OptRequest::kAuto || d.probe_full);
   if (!quiet && (d.mode.no_unroll || fast)) {
-    std::fprintf(stderr, "compile mode %s: %s\n", to_string(d.mode).c_str(), d.reason.c_str());
+    std::fprintf(stderr, "compile mode %s: %s\n", to_string(d.mode).c_str(),
+                 with_flag_names(d.reason).c_str());
   }
   return d;
 }
@@ -248,23 +249,42 @@ Result<SceneOptions> resolve_scene_options(const SceneFlags& flags) {
   return options;
 }
 
+namespace {
+// The one table from the core's field names to this command line's flags. The core names a
+// request's field as `Type.field` (several fields set by one flag as `Type.a/b`), never a flag.
+constexpr std::pair<std::string_view, std::string_view> kFieldFlags[] = {
+    {"SceneOptions.media_dirs", "--media-dir"},
+    {"SceneOptions.missing_media", "--missing-media"},
+    {"SceneOptions.defines", "-D"},
+    {"WebglOptions.precision", "--precision"},
+    {"WebglOptions.zero_init/clamp_indices/implicit_return", "--driver-semantics"},
+    {"ContextOptions.backend", "--backend"},
+    {"TargetOptions.width/height", "--size"},
+    {"TargetOptions.float_target", "--float"},
+    {"RenderSpec.frames", "--frames"},
+    {"RenderSpec.frame", "--frame"},
+    {"RenderSpec.time", "--time"},
+    {"RenderJob.output", "-o"},
+    {"RenderJob.pass", "--pass"},
+    {"RenderJob.pointcloud_pass", "--pointcloud-pass"},
+    {"RenderJob.pointcloud", "--pointcloud"},
+    {"OptRequest", "--opt"},
+    {"render_sound", "render --sound FILE.wav"},
+};
+
+bool field_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+}  // namespace
+
 std::string with_flag_names(std::string message) {
-  // The core names SceneOptions fields; on the command line they are these flags.
-  static const std::pair<const char*, const char*> kFields[] = {
-      {"media_dirs", "--media-dir"}, {"missing_media", "--missing-media"}};
-  for (const auto& [field, flag] : kFields) {
-    const std::string f = field;
-    for (size_t at = message.find(f); at != std::string::npos; at = message.find(f, at)) {
-      const bool word_start =
-          at == 0 || !(std::isalnum(static_cast<unsigned char>(message[at - 1])) ||
-                       message[at - 1] == '_' || message[at - 1] == '-');
-      const size_t end = at + f.size();
-      const bool word_end =
-          end >= message.size() ||
-          !(std::isalnum(static_cast<unsigned char>(message[end])) || message[end] == '_');
+  for (const auto& [field, flag] : kFieldFlags) {
+    for (size_t at = message.find(field); at != std::string::npos; at = message.find(field, at)) {
+      const size_t end = at + field.size();
+      const bool word_start = at == 0 || !(field_char(message[at - 1]) ||
+                                           message[at - 1] == '-' || message[at - 1] == '.');
+      const bool word_end = end >= message.size() || !field_char(message[end]);
       if (word_start && word_end) {
-        message.replace(at, f.size(), flag);
-        at += std::string(flag).size();
+        message.replace(at, field.size(), flag);
+        at += flag.size();
       } else {
         at = end;
       }
@@ -274,8 +294,15 @@ std::string with_flag_names(std::string message) {
 }
 
 Diagnostic with_flag_names(Diagnostic d) {
+  d.file = with_flag_names(std::move(d.file));
   d.message = with_flag_names(std::move(d.message));
   return d;
+}
+
+Error with_flag_names(Error e) {
+  e.message = with_flag_names(std::move(e.message));
+  for (Diagnostic& d : e.diagnostics) d = with_flag_names(std::move(d));
+  return e;
 }
 
 nlohmann::json to_json(const Diagnostic& d) { return diagnostic_json(with_flag_names(d)); }
@@ -308,8 +335,7 @@ void print_warnings(const std::vector<Diagnostic>& warnings) {
 }
 
 int report_error(const Error& original, bool json) {
-  Error error = original;
-  error.message = with_flag_names(error.message);
+  const Error error = with_flag_names(original);
   int code = static_cast<int>(exit_code_for(error.kind));
   if (json) {
     nlohmann::json j = {{"ok", false},

@@ -79,9 +79,12 @@ struct OpenedSpec {
 Result<OpenedSpec> open_spec(const RenderSpec& spec, const std::string& opt = "full",
                              const Workload& workload = {}, bool quiet = true);
 
-// The core names SceneOptions fields (media_dirs, missing_media) where a message says what to
-// change; the front end names the flags that set them (--media-dir, --missing-media).
+// The core's messages name a request's fields (`RenderJob.pass`, `SceneOptions.media_dirs`),
+// never a flag; every text the CLI prints from the core goes through these, which name the
+// flags that set those fields instead (`--pass`, `--media-dir`), from one table.
 std::string with_flag_names(std::string message);
+Diagnostic with_flag_names(Diagnostic d);
+Error with_flag_names(Error e);
 
 nlohmann::json to_json(const Diagnostic& d);
 nlohmann::json to_json(const std::vector<Diagnostic>& ds);

@@ -93,12 +93,12 @@ nlohmann::json stats_json(const RenderStats& s) {
           {"media_frames_uploaded", s.media.frames_uploaded},
           {"media_analyse_ms", s.media.analyse_ms},
           {"compile_mode", s.compile_mode},
-          {"compile_reason", s.compile_reason}};
+          {"compile_reason", with_flag_names(s.compile_reason)}};
 }
 
 void print_stats(const RenderStats& s) {
   std::fprintf(stderr, "compile mode %s%s%s\n", s.compile_mode.c_str(),
-               s.compile_reason.empty() ? "" : ": ", s.compile_reason.c_str());
+               s.compile_reason.empty() ? "" : ": ", with_flag_names(s.compile_reason).c_str());
   std::fprintf(stderr,
                "device    %s (%s)\n"
                "load      %8.2f ms\ncontext   %8.2f ms\ncompile   %8.2f ms  (GL + glslang in "

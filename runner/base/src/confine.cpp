@@ -38,7 +38,7 @@ Status check_confined(const std::string& path, const std::string& base_dir,
   const std::string base = base_dir.empty() ? "." : base_dir;
   return make_error(ErrorKind::kInput, what + " " + path + " is outside " + base +
                                            " (the shader's or export's folder, symbolic links followed); "
-                                           "allow its folder with --media-dir DIR");
+                                           "allow its folder with SceneOptions.media_dirs DIR");
 }
 
 }  // namespace toyrun

@@ -1,5 +1,5 @@
 // Confinement rules without GL: what lies inside a folder (.. and symbolic links resolved), and
-// the loader's #include / #iChannel checks with and without --media-dir.
+// the loader's #include / #iChannel checks with and without media_dirs.
 #include "toyrun/confine.hpp"
 
 #include <gtest/gtest.h>
@@ -50,7 +50,7 @@ TEST_F(Confine, MessageNamesThePathAndTheFlag) {
   const std::string& m = s.error().message;
   EXPECT_EQ(m, "iChannel0 \"x\": " + at("shader/../other/x.png") + " is outside " + at("shader") +
                    " (the shader's or export's folder, symbolic links followed); allow its folder with "
-                   "--media-dir DIR");
+                   "SceneOptions.media_dirs DIR");
   EXPECT_TRUE(check_confined(at("shader/../other/x.png"), at("shader"), {at("other")}, "x"));
 }
 
@@ -70,7 +70,7 @@ TEST_F(Confine, LoaderRefusesIncludesAndChannelsOutsideUnlessAllowed) {
   EXPECT_EQ(inc.error().diagnostics[0].line, 1);
   EXPECT_NE(inc.error().diagnostics[0].message.find("#include \"../other/common.glsl\": "),
             std::string::npos);
-  EXPECT_NE(inc.error().diagnostics[0].message.find("--media-dir"), std::string::npos);
+  EXPECT_NE(inc.error().diagnostics[0].message.find("SceneOptions.media_dirs"), std::string::npos);
 
   auto chan = load_source(at("shader/chan.glsl"));
   ASSERT_FALSE(chan);
@@ -107,7 +107,7 @@ TEST_F(Confine, CubeMapFacesLinkedOutsideAreRefusedLikeATexture) {
             "iChannel0 \"file://sky_{}.png\": " + at("shader/sky_ny.png") + " is outside " +
                 at("shader") +
                 " (the shader's or export's folder, symbolic links followed); allow its folder "
-                "with --media-dir DIR");
+                "with SceneOptions.media_dirs DIR");
   ASSERT_EQ(pattern.error().diagnostics.size(), 1u);
   EXPECT_EQ(pattern.error().diagnostics[0].line, 1);
 
@@ -119,7 +119,7 @@ TEST_F(Confine, CubeMapFacesLinkedOutsideAreRefusedLikeATexture) {
             "iChannel0 \"file://faces\": " + at("shader/faces/pz.png") + " is outside " +
                 at("shader") +
                 " (the shader's or export's folder, symbolic links followed); allow its folder "
-                "with --media-dir DIR");
+                "with SceneOptions.media_dirs DIR");
   LoadOptions allowed;
   allowed.media_dirs = {at("other")};
   EXPECT_TRUE(load_source(at("shader/pattern.glsl"), allowed));

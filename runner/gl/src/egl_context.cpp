@@ -157,7 +157,7 @@ Result<std::unique_ptr<GlContext>> create_egl_context(const ContextOptions& opti
       return make_error(ErrorKind::kRender,
                         "EGL backend: cannot open Mesa's surfaceless platform (" +
                             egl_error_name(lib.get_error()) +
-                            "); install libegl-mesa0 and libgl1-mesa-dri, or use --backend osmesa");
+                            "); install libegl-mesa0 and libgl1-mesa-dri, or use ContextOptions.backend osmesa");
     }
   }
   if (lib.bind_api(EGL_OPENGL_ES_API) != EGL_TRUE) {

@@ -149,7 +149,7 @@ Status Renderer::read_pixels_into(PixelFormat format, Image& out) {
   Impl& m = *impl_;
   if (!m.have_target) return make_error(ErrorKind::kRender, "read_pixels() before a draw");
   if (format == PixelFormat::kRGBA32F && !m.target.float_target) {
-    return make_error(ErrorKind::kRender, "a float read-back needs a float target (--float)");
+    return make_error(ErrorKind::kRender, "a float read-back needs a float target (TargetOptions.float_target)");
   }
   const int w = m.target.width, h = m.target.height;
   PixelFormat target_format = m.target.float_target ? PixelFormat::kRGBA32F : PixelFormat::kRGBA8;

@@ -192,15 +192,15 @@ CompileDecision decide_compile_policy(OptRequest request, const Workload& worklo
   }
   switch (request) {
     case OptRequest::kFull:
-      d.reason = "--opt full";
+      d.reason = "OptRequest full";
       return d;
     case OptRequest::kFast:
       d.mode.llvm = LlvmOpt::kFast;
-      d.reason = "--opt fast";
+      d.reason = "OptRequest fast";
       return d;
     case OptRequest::kNoUnroll:
       d.mode.no_unroll = true;
-      d.reason = "--opt nounroll";
+      d.reason = "OptRequest nounroll";
       return d;
     case OptRequest::kAuto:
       break;

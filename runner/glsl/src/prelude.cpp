@@ -191,10 +191,11 @@ Result<Define> parse_define(const std::string& flag) {
   if (eq != std::string::npos) d.value = flag.substr(eq + 1);
   if (!is_macro_name(d.name)) {
     return make_error(ErrorKind::kUsage,
-                      "-D " + flag + ": '" + d.name +
-                          "' is not a macro name (expected -D NAME or -D NAME=VALUE)");
+                      "SceneOptions.defines " + flag + ": '" + d.name +
+                          "' is not a macro name (expected SceneOptions.defines NAME or "
+                          "SceneOptions.defines NAME=VALUE)");
   }
-  if (Status s = check_define(d, "-D " + d.name); !s) return std::move(s).error();
+  if (Status s = check_define(d, "SceneOptions.defines " + d.name); !s) return std::move(s).error();
   return d;
 }
 

@@ -117,10 +117,10 @@ TEST(Prelude, ParseDefine) {
 // a newline) ends the #define and starts a directive of the user's choosing.
 TEST(Prelude, ParseDefineRejectsLineSplicesAndBreaks) {
   const std::string splice =
-      "-D K: the value may not end in a backslash (it would join the next line)";
+      "SceneOptions.defines K: the value may not end in a backslash (it would join the next line)";
   EXPECT_EQ(parse_define("K=1\\").error().message, splice);
   EXPECT_EQ(parse_define("K=1\\  ").error().message, splice);
-  const std::string brk = "-D K: the value may not contain a line break (CR or LF)";
+  const std::string brk = "SceneOptions.defines K: the value may not contain a line break (CR or LF)";
   EXPECT_EQ(parse_define("K=1\r#define iResolution vec3(0)").error().message, brk);
   EXPECT_EQ(parse_define("K=1\n#error").error().message, brk);
   EXPECT_TRUE(parse_define("K=a\\b").ok());  // a backslash inside is the user's business

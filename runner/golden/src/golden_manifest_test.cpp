@@ -303,9 +303,9 @@ TEST(GoldenManifest, DefinesWithABackslashOrCarriageReturnAreRejected) {
   const std::string checks = R"(, "checks": [{"metric": "rmse", "max": 0.1}])";
   const std::string head = std::string(kPath) + ": case 'e': field 'defines': ";
   EXPECT_EQ(entry_error(R"("defines": ["K=1\\"])" + checks),
-            head + "-D K: the value may not end in a backslash (it would join the next line)");
+            head + "SceneOptions.defines K: the value may not end in a backslash (it would join the next line)");
   EXPECT_EQ(entry_error(R"("defines": ["K=1\r#define iResolution x"])" + checks),
-            head + "-D K: the value may not contain a line break (CR or LF)");
+            head + "SceneOptions.defines K: the value may not contain a line break (CR or LF)");
 }
 
 TEST(GoldenManifest, AFifoOrFolderAsManifestIsAnInputError) {

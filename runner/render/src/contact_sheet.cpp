@@ -101,7 +101,7 @@ Result<SheetLayout> sheet_layout(int tiles, int tile_width, int tile_height) {
                       std::to_string(tiles) + " tiles of " + std::to_string(tile_width) + "x" +
                           std::to_string(tile_height) + " make a sheet of " + std::to_string(w) +
                           "x" + std::to_string(h) + ", more than " + std::to_string(kMaxSheetSide) +
-                          " a side: use a larger step or a smaller --size");
+                          " a side: use a larger step or a smaller TargetOptions.width/height");
   }
   return l;
 }
@@ -159,7 +159,7 @@ Result<ContactSheetStats> render_contact_sheet(const RenderSpec& spec_in, const 
                                                const std::string& path) {
   const auto t_start = Clock::now();
   if (spec_in.target.float_target) {
-    return make_error(ErrorKind::kUsage, "a contact sheet is a PNG (RGBA8): no --float");
+    return make_error(ErrorKind::kUsage, "a contact sheet is a PNG (RGBA8): no TargetOptions.float_target");
   }
   if (!path.ends_with(".png")) {
     return make_error(ErrorKind::kUsage, path + ": a contact sheet is written as .png");

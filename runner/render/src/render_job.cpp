@@ -139,7 +139,7 @@ Result<std::string> format_frame_path(const std::string& pattern, int frame) {
     }
     if (j >= pattern.size() || pattern[j] != 'd' || width > 16 || ++conversions > 1) {
       return make_error(ErrorKind::kUsage,
-                        "-o " + pattern + ": the frame pattern takes one %d or %0Nd");
+                        "RenderJob.output " + pattern + ": the frame pattern takes one %d or %0Nd");
     }
     char buf[32];
     std::snprintf(buf, sizeof buf, zero ? "%0*d" : "%*d", width, frame);
@@ -219,7 +219,7 @@ Result<PassPlan> plan_passes(const Scene& scene, const RenderJob& job) {
   PassPlan plan;
   plan.output = static_cast<int>(scene.passes.size()) - 1;  // the Image pass is last
   if (!job.pass.empty()) {
-    auto index = find_pass(scene, job.pass, "--pass");
+    auto index = find_pass(scene, job.pass, "RenderJob.pass");
     if (!index) return std::move(index).error();
     plan.output = *index;
   }
@@ -228,29 +228,31 @@ Result<PassPlan> plan_passes(const Scene& scene, const RenderJob& job) {
     plan.faces = 6;
     if (is_video_path(job.output)) {
       return make_error(ErrorKind::kUsage,
-                        "--pass " + job.pass + ": Cube A is six images, not a video");
+                        "RenderJob.pass " + job.pass + ": Cube A is six images, not a video");
     }
   }
   if (job.pointcloud.empty()) return plan;
   const std::string& ply = job.pointcloud;
   if (!ply.ends_with(".ply")) {
-    return make_error(ErrorKind::kUsage, "--pointcloud " + ply + ": the cloud is written as .ply");
+    return make_error(ErrorKind::kUsage, "RenderJob.pointcloud " + ply + ": the cloud is written as .ply");
   }
   if (sequence) {
     return make_error(ErrorKind::kUsage,
-                      "--pointcloud writes one frame's cloud: --frame or --time, not --frames");
+                      "RenderJob.pointcloud writes one frame's cloud: RenderSpec.frame or RenderSpec.time, "
+                      "not RenderSpec.frames");
   }
-  auto index = find_pass(scene, job.pointcloud_pass, "--pointcloud-pass");
+  auto index = find_pass(scene, job.pointcloud_pass, "RenderJob.pointcloud_pass");
   if (!index) return std::move(index).error();
   const PassKind kind = scene.passes[static_cast<size_t>(*index)].kind;
   if (kind == PassKind::kCubeMap) {
-    return make_error(ErrorKind::kUsage, "--pointcloud-pass " + job.pointcloud_pass +
+    return make_error(ErrorKind::kUsage, "RenderJob.pointcloud_pass " + job.pointcloud_pass +
                                              ": Cube A's faces are not the Image pass's pixels; "
                                              "name a buffer pass");
   }
   if (kind == PassKind::kImage && !job.spec.target.float_target) {
-    return make_error(ErrorKind::kUsage, "--pointcloud-pass " + job.pointcloud_pass +
-                                             ": positions from the Image pass need --float");
+    return make_error(ErrorKind::kUsage, "RenderJob.pointcloud_pass " + job.pointcloud_pass +
+                                             ": positions from the Image pass need "
+                                             "TargetOptions.float_target");
   }
   plan.pointcloud = *index;
   if (Status s = check_output_path(ply); !s) return std::move(s).error();
@@ -280,9 +282,9 @@ Result<int> write_point_cloud(Renderer& renderer, const Scene& scene, const Pass
     return std::move(s).error();
   }
   auto points = extract_point_cloud(
-      positions, colors, "--pointcloud-pass " + shadertoy_pass_name(scene, plan.pointcloud));
+      positions, colors, "RenderJob.pointcloud_pass " + shadertoy_pass_name(scene, plan.pointcloud));
   if (!points) return std::move(points).error();
-  if (Status s = create_parent_folders(path, "--pointcloud"); !s) return std::move(s).error();
+  if (Status s = create_parent_folders(path, "RenderJob.pointcloud"); !s) return std::move(s).error();
   if (Status s = write_ply(path, *points); !s) return std::move(s).error();
   return static_cast<int>(points->size());
 }
@@ -301,10 +303,10 @@ Result<RenderStats> run_render_job(Session& session, const Scene& scene, const R
   const bool sequence = spec.frames.has_value();
   const bool video = is_video_path(job.output);
   if (video && spec.target.float_target) {
-    return make_error(ErrorKind::kUsage, "-o " + job.output + ": a video is RGBA8 (no --float)");
+    return make_error(ErrorKind::kUsage, "RenderJob.output " + job.output + ": a video is RGBA8 (no TargetOptions.float_target)");
   }
   if (sequence && spec.frames->count() > 1 && !has_frame_conversion(job.output) && !video) {
-    return make_error(ErrorKind::kUsage, "-o " + job.output +
+    return make_error(ErrorKind::kUsage, "RenderJob.output " + job.output +
                                              ": a sequence needs a frame pattern such as "
                                              "frames/f%04d.png");
   }
@@ -380,7 +382,7 @@ Result<RenderStats> run_render_job(Session& session, const Scene& scene, const R
     }
     auto path = format_frame_path(job.output, f);
     if (!path) return std::move(path).error();
-    if (Status s = create_parent_folders(*path, "-o"); !s) return std::move(s).error();
+    if (Status s = create_parent_folders(*path, "RenderJob.output"); !s) return std::move(s).error();
     if (draw_once && !first_file.empty() && encoded.empty()) encoded = read_whole_file(first_file);
     if (plan->faces > 1) {  // Cube A: six files
       if (Status s = write_cube_faces(renderer, plan->output, format, *path, image); !s) {

@@ -27,17 +27,17 @@ Status check_site_options(const Scene& scene) {
   if (scene.webgl.zero_init != site.zero_init || scene.webgl.clamp_indices != site.clamp_indices ||
       scene.webgl.implicit_return != site.implicit_return) {
     return usage(
-        "webgl semantics off (--driver-semantics): shadertoy.com always runs WebGL2's "
+        "webgl semantics off (WebglOptions.zero_init/clamp_indices/implicit_return): shadertoy.com always runs WebGL2's "
         "zero-initialisation, index clamping and implicit returns; export without it");
   }
   if (scene.webgl.precision != site.precision) {
     return usage(std::string("precision ") + to_string(scene.webgl.precision) +
-                 " (--precision): shadertoy.com computes mediump at 32 bits on desktop GPUs; "
-                 "export with --precision webgl");
+                 " (WebglOptions.precision): shadertoy.com computes mediump at 32 bits on desktop GPUs; "
+                 "export with WebglOptions.precision webgl");
   }
   if (scene.no_unroll) {
     return usage(
-        "no_unroll (--opt nounroll): the site has no option for loops that do not unroll; "
+        "no_unroll (OptRequest nounroll): the site has no option for loops that do not unroll; "
         "export without it");
   }
   if (scene.perturb != 0) {
@@ -60,7 +60,7 @@ LoadedSource exported_source(const LoadedSource& original, const std::vector<Def
   LoadedSource out = original;
   out.code = define_lines(defines) + original.code;
   LineMap map;
-  for (const Define& d : defines) map.push({"-D " + d.name, 0});
+  for (const Define& d : defines) map.push({"SceneOptions.defines " + d.name, 0});
   map.append(original.line_map);
   out.line_map = std::move(map);
   return out;

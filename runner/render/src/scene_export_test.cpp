@@ -269,7 +269,7 @@ TEST_F(SceneExport, WhatTheSiteCannotExpressIsAnErrorNamingIt) {
     const char* names;
   };
   const Case cases[] = {
-      {[](Scene& s) { s.webgl.zero_init = false; }, "--driver-semantics"},
+      {[](Scene& s) { s.webgl.zero_init = false; }, "WebglOptions.zero_init"},
       {[](Scene& s) { s.webgl.precision = PrecisionMode::kDriver; }, "precision driver"},
       {[](Scene& s) { s.no_unroll = true; }, "no_unroll"},
       {[](Scene& s) { s.perturb = 1e-6; }, "perturb"},

@@ -278,7 +278,7 @@ TEST_F(ExportMedia, AMissingMediumIsAnErrorNamingPassChannelAndNamesTried) {
                 "' (Abstract1, XdX3Rn) not found; tried media/a/" + kAbstract1 + ", " + kAbstract1 +
                 " and Abstract1.{jpeg,jpg,png} (any case; _, - and spaces ignored) in " +
                 at("export") + " and " + at("mirror") +
-                "; point media_dirs at a folder holding it, or set missing_media to black");
+                "; point SceneOptions.media_dirs at a folder holding it, or set SceneOptions.missing_media to black");
 }
 
 TEST_F(ExportMedia, MissingMediaBlackIsAnEmptyChannelOfTheInputsTypeAndAWarning) {
@@ -297,7 +297,7 @@ TEST_F(ExportMedia, MissingMediaBlackIsAnEmptyChannelOfTheInputsTypeAndAWarning)
                 " and Abstract1.{jpeg,jpg,png} (any case; _, - and spaces ignored) in " +
                 at("export") + " and " + at("mirror") +
                 "); the channel is empty (black), as on shadertoy.com while a medium loads "
-                "(missing_media black)");
+                "(SceneOptions.missing_media black)");
   EXPECT_TRUE(scene->inputs[0].missing);
   EXPECT_TRUE(scene->inputs[1].missing);
 }

@@ -220,8 +220,7 @@ class JsonLoader {
         scene.sound_channels = sound.channels;
         for (Diagnostic& d : sound.source.warnings) scene.warnings.push_back(std::move(d));
         scene.warnings.push_back({Severity::kWarning, path_, 0, 0,
-                                  "the Sound pass is not run by an image render (render --sound "
-                                  "FILE.wav runs it)",
+                                  "the Sound pass is not run by an image render (render_sound runs it)",
                                   "toyrun"});
       }
     }
@@ -536,13 +535,14 @@ class JsonLoader {
       rec.tried = lookup->tried();
       if (options_.missing_media == MissingMedia::kError) {
         return fail(spec.origin + ": " + what + " not found; tried " + rec.tried +
-                    "; point media_dirs at a folder holding it, or set missing_media to black");
+                    "; point SceneOptions.media_dirs at a folder holding it, or set "
+                    "SceneOptions.missing_media to black");
       }
       pass.source.warnings.push_back(
           {Severity::kWarning, path_, 0, 0,
            spec.origin + ": " + what + " not found (tried " + rec.tried +
                "); the channel is empty (black), as on shadertoy.com while a medium loads "
-               "(missing_media black)",
+               "(SceneOptions.missing_media black)",
            "toyrun"});
       // Declared as the input's type, so that the shader compiles as it does on the site.
       spec.source = kind == MediaKind::kCubeMap ? std::string(kEmptyCubeSource) : "";
