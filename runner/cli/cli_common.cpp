@@ -279,8 +279,8 @@ std::string with_flag_names(std::string message) {
   for (const auto& [field, flag] : kFieldFlags) {
     for (size_t at = message.find(field); at != std::string::npos; at = message.find(field, at)) {
       const size_t end = at + field.size();
-      const bool word_start = at == 0 || !(field_char(message[at - 1]) ||
-                                           message[at - 1] == '-' || message[at - 1] == '.');
+      const bool word_start = at == 0 || !(field_char(message[at - 1]) || message[at - 1] == '-' ||
+                                           message[at - 1] == '.');
       const bool word_end = end >= message.size() || !field_char(message[end]);
       if (word_start && word_end) {
         message.replace(at, field.size(), flag);

@@ -30,7 +30,6 @@ Error input_error(std::string message) { return make_error(ErrorKind::kInput, st
 
 std::string errno_text(int error) { return std::strerror(error); }
 
-
 // The temporary files being written, for a front end's SIGINT/SIGTERM/SIGHUP handler to remove
 // (remove_pending_temp_files): a sequence stopped by Ctrl+C leaves no `.NAME.tmp.PID.RAND`
 // behind (no final file is ever partial: it appears only by rename). The handler may only use

@@ -159,7 +159,8 @@ Result<ContactSheetStats> render_contact_sheet(const RenderSpec& spec_in, const 
                                                const std::string& path) {
   const auto t_start = Clock::now();
   if (spec_in.target.float_target) {
-    return make_error(ErrorKind::kUsage, "a contact sheet is a PNG (RGBA8): no TargetOptions.float_target");
+    return make_error(ErrorKind::kUsage,
+                      "a contact sheet is a PNG (RGBA8): no TargetOptions.float_target");
   }
   if (!path.ends_with(".png")) {
     return make_error(ErrorKind::kUsage, path + ": a contact sheet is written as .png");

@@ -234,12 +234,14 @@ Result<PassPlan> plan_passes(const Scene& scene, const RenderJob& job) {
   if (job.pointcloud.empty()) return plan;
   const std::string& ply = job.pointcloud;
   if (!ply.ends_with(".ply")) {
-    return make_error(ErrorKind::kUsage, "RenderJob.pointcloud " + ply + ": the cloud is written as .ply");
+    return make_error(ErrorKind::kUsage,
+                      "RenderJob.pointcloud " + ply + ": the cloud is written as .ply");
   }
   if (sequence) {
-    return make_error(ErrorKind::kUsage,
-                      "RenderJob.pointcloud writes one frame's cloud: RenderSpec.frame or RenderSpec.time, "
-                      "not RenderSpec.frames");
+    return make_error(
+        ErrorKind::kUsage,
+        "RenderJob.pointcloud writes one frame's cloud: RenderSpec.frame or RenderSpec.time, "
+        "not RenderSpec.frames");
   }
   auto index = find_pass(scene, job.pointcloud_pass, "RenderJob.pointcloud_pass");
   if (!index) return std::move(index).error();
@@ -282,11 +284,125 @@ Result<int> write_point_cloud(Renderer& renderer, const Scene& scene, const Pass
     return std::move(s).error();
   }
   auto points = extract_point_cloud(
-      positions, colors, "RenderJob.pointcloud_pass " + shadertoy_pass_name(scene, plan.pointcloud));
+      positions, colors,
+      "RenderJob.pointcloud_pass " + shadertoy_pass_name(scene, plan.pointcloud));
   if (!points) return std::move(points).error();
-  if (Status s = create_parent_folders(path, "RenderJob.pointcloud"); !s) return std::move(s).error();
+  if (Status s = create_parent_folders(path, "RenderJob.pointcloud"); !s)
+    return std::move(s).error();
   if (Status s = write_ply(path, *points); !s) return std::move(s).error();
   return static_cast<int>(points->size());
+}
+
+}  // namespace
+
+namespace {
+
+// What a job's outputs allow, checked before anything is drawn: a video is RGBA8, a sequence
+// of files needs a frame pattern, and a path no image can be written to is found now.
+Status check_job_outputs(const RenderJob& job, bool write_images) {
+  const RenderSpec& spec = job.spec;
+  const bool video = is_video_path(job.output);
+  if (video && spec.target.float_target) {
+    return make_error(ErrorKind::kUsage, "RenderJob.output " + job.output +
+                                             ": a video is RGBA8 (no TargetOptions.float_target)");
+  }
+  if (spec.frames && spec.frames->count() > 1 && !has_frame_conversion(job.output) && !video) {
+    return make_error(ErrorKind::kUsage, "RenderJob.output " + job.output +
+                                             ": a sequence needs a frame pattern such as "
+                                             "frames/f%04d.png");
+  }
+  if (write_images) return check_output_path(job.output);
+  return {};
+}
+
+Result<std::unique_ptr<VideoWriter>> open_video(const RenderJob& job) {
+  const std::filesystem::path parent = std::filesystem::path(job.output).parent_path();
+  std::error_code ec;
+  if (!parent.empty()) std::filesystem::create_directories(parent, ec);
+  const TargetOptions& t = job.spec.target;
+  return VideoWriter::open(job.output, t.width, t.height, job.spec.fps, job.video);
+}
+
+// Where a job's frames go, one frame at a time: a video encoder, or files (Cube A's six faces;
+// a static sequence's one frame encoded once and its bytes copied to the other files).
+class FrameSink {
+ public:
+  FrameSink(const RenderJob& job, const PassPlan& plan, PixelFormat format, bool draw_once)
+      : job_(job), plan_(plan), format_(format), draw_once_(draw_once) {}
+
+  Status open() {
+    if (!is_video_path(job_.output)) return {};
+    auto w = open_video(job_);
+    if (!w) return std::move(w).error();
+    writer_ = std::move(w).value();
+    return {};
+  }
+
+  // `image` is the frame read back; Cube A's faces are read into it one after another.
+  Status write(Renderer& renderer, Image& image, int frame) {
+    if (writer_) return writer_->write(image);  // every frame is encoded: a video has no copy
+    auto path = format_frame_path(job_.output, frame);
+    if (!path) return std::move(path).error();
+    if (Status s = create_parent_folders(*path, "RenderJob.output"); !s) return s;
+    if (draw_once_ && !first_file_.empty() && encoded_.empty()) {
+      encoded_ = read_whole_file(first_file_);
+    }
+    if (plan_.faces > 1) {  // Cube A: six files
+      return write_cube_faces(renderer, plan_.output, format_, *path, image);
+    }
+    // The same frame again: its encoded bytes are copied, not encoded anew.
+    if (!encoded_.empty()) return write_file_atomic(*path, encoded_);
+    if (Status s = write_image(*path, image); !s) return s;
+    first_file_ = *path;
+    return {};
+  }
+
+  Status finish() { return writer_ ? writer_->finish() : Status{}; }
+
+ private:
+  const RenderJob& job_;
+  const PassPlan& plan_;
+  PixelFormat format_;
+  bool draw_once_;
+  std::unique_ptr<VideoWriter> writer_;
+  std::string first_file_, encoded_;
+};
+
+// Draws frame `f` (or the single frame) and reads the output pass back into `image`.
+Status draw_frame(Renderer& renderer, const RenderSpec& spec, std::optional<int> f,
+                  const PassPlan& plan, bool read_back, Image& image, RenderStats& stats) {
+  auto t0 = Clock::now();
+  const FrameInput input = frame_input(spec, f);
+  apply_frame_keyboard(renderer, spec, input.timing.frame);
+  if (Status s = renderer.draw(input, spec.timeout_s); !s) return s;
+  const double frame_ms = ms_since(t0);
+  if (stats.frames_drawn == 0) stats.first_draw_ms = frame_ms;
+  stats.draw_ms += frame_ms;
+  ++stats.frames_drawn;
+  t0 = Clock::now();
+  if (plan.faces == 1 && read_back) {
+    const PixelFormat format =
+        spec.target.float_target ? PixelFormat::kRGBA32F : PixelFormat::kRGBA8;
+    if (Status s = renderer.read_pass_into(plan.output, format, 0, image); !s) return s;
+  }
+  stats.readback_ms += ms_since(t0);
+  return {};
+}
+
+// Loads the scene into the session's renderer and sets its target; the compile's figures and
+// warnings go into `stats`.
+Result<CompileReport> load_scene(Renderer& renderer, const Scene& scene, const RenderSpec& spec,
+                                 RenderStats& stats) {
+  stats.warnings = scene.warnings;
+  stats.device = renderer.device();
+  auto report = renderer.load(scene, spec.timeout_s);
+  if (!report) return std::move(report).error();
+  stats.compile_ms = report->compile_ms;
+  stats.upload_ms = report->upload_ms;
+  stats.usage = report->usage;
+  for (const Diagnostic& d : report->warnings) stats.warnings.push_back(d);
+  if (Status s = renderer.set_target(spec.target); !s) return std::move(s).error();
+  return report;
 }
 
 }  // namespace
@@ -299,113 +415,48 @@ Result<RenderStats> run_render_job(Session& session, const Scene& scene, const R
   if (Status s = check_frame_inputs(spec); !s) return std::move(s).error();
   auto plan = plan_passes(scene, job);
   if (!plan) return std::move(plan).error();
-  const bool write_images = !job.output.empty() || plan->pointcloud < 0;  // --pointcloud alone
-  const bool sequence = spec.frames.has_value();
-  const bool video = is_video_path(job.output);
-  if (video && spec.target.float_target) {
-    return make_error(ErrorKind::kUsage, "RenderJob.output " + job.output + ": a video is RGBA8 (no TargetOptions.float_target)");
-  }
-  if (sequence && spec.frames->count() > 1 && !has_frame_conversion(job.output) && !video) {
-    return make_error(ErrorKind::kUsage, "RenderJob.output " + job.output +
-                                             ": a sequence needs a frame pattern such as "
-                                             "frames/f%04d.png");
-  }
-  // A path no image can be written to is found before the render, not after it.
-  if (write_images) {
-    if (Status s = check_output_path(job.output); !s) return std::move(s).error();
-  }
-  const PixelFormat format = spec.target.float_target ? PixelFormat::kRGBA32F : PixelFormat::kRGBA8;
+  const bool write_images = !job.output.empty() || plan->pointcloud < 0;  // a cloud alone
+  if (Status s = check_job_outputs(job, write_images); !s) return std::move(s).error();
   Image local;
   Image& image = image_storage ? *image_storage : local;
   Renderer& renderer = session.renderer();
-  stats.warnings = scene.warnings;
-  stats.device = renderer.device();
-
-  auto report = renderer.load(scene, spec.timeout_s);
+  auto report = load_scene(renderer, scene, spec, stats);
   if (!report) return std::move(report).error();
   const MediaCost media_before = renderer.media_cost();
-  stats.compile_ms = report->compile_ms;
-  stats.upload_ms = report->upload_ms;
-  stats.usage = report->usage;
-  for (const Diagnostic& d : report->warnings) stats.warnings.push_back(d);
-  if (Status s = renderer.set_target(spec.target); !s) return std::move(s).error();
-
-  std::unique_ptr<VideoWriter> writer;
-  if (video) {
-    std::filesystem::path parent = std::filesystem::path(job.output).parent_path();
-    std::error_code ec;
-    if (!parent.empty()) std::filesystem::create_directories(parent, ec);
-    auto w =
-        VideoWriter::open(job.output, spec.target.width, spec.target.height, spec.fps, job.video);
-    if (!w) return std::move(w).error();
-    writer = std::move(w).value();
+  // A shader that depends on nothing that changes between frames is drawn once.
+  const bool draw_once = !report->usage.animated() && !spec.input;
+  const PixelFormat format = spec.target.float_target ? PixelFormat::kRGBA32F : PixelFormat::kRGBA8;
+  FrameSink sink(job, *plan, format, draw_once);
+  if (write_images) {
+    if (Status s = sink.open(); !s) return std::move(s).error();
   }
-
   auto t_sim = Clock::now();
   auto simulated = simulate_frames_before(renderer, spec);
   if (!simulated) return std::move(simulated).error();
   stats.frames_simulated = *simulated;
   stats.simulate_ms = ms_since(t_sim);
 
+  const bool sequence = spec.frames.has_value();
   const FrameRange range = sequence ? *spec.frames : FrameRange{0, 0};
-  // A shader that depends on nothing that changes between frames is drawn once.
-  const bool draw_once = !report->usage.animated() && !spec.input;
-  std::string first_file, encoded;  // a static sequence encodes its one frame once
-  bool have_image = false;
   for (int f = range.first; f <= range.last; ++f) {
-    if (!have_image || !draw_once) {
-      auto t0 = Clock::now();
-      const FrameInput input = frame_input(spec, sequence ? std::optional<int>(f) : std::nullopt);
-      apply_frame_keyboard(renderer, spec, input.timing.frame);
-      if (Status s = renderer.draw(input, spec.timeout_s); !s) return std::move(s).error();
-      const double frame_ms = ms_since(t0);
-      if (stats.frames_drawn == 0) stats.first_draw_ms = frame_ms;
-      stats.draw_ms += frame_ms;
-      ++stats.frames_drawn;
-      t0 = Clock::now();
-      if (plan->faces == 1 && write_images) {
-        if (Status s = renderer.read_pass_into(plan->output, format, 0, image); !s) {
-          return std::move(s).error();
-        }
-      }
-      have_image = true;
-      stats.readback_ms += ms_since(t0);
-    }
-    if (!write_images) continue;
-    auto t0 = Clock::now();
-    if (writer) {  // every frame is encoded: a video has no frame to copy
-      if (Status s = writer->write(image); !s) return std::move(s).error();
-      stats.encode_ms += ms_since(t0);
-      ++stats.frames_written;
-      if (progress) progress(f - range.first + 1, range.count());
-      continue;
-    }
-    auto path = format_frame_path(job.output, f);
-    if (!path) return std::move(path).error();
-    if (Status s = create_parent_folders(*path, "RenderJob.output"); !s) return std::move(s).error();
-    if (draw_once && !first_file.empty() && encoded.empty()) encoded = read_whole_file(first_file);
-    if (plan->faces > 1) {  // Cube A: six files
-      if (Status s = write_cube_faces(renderer, plan->output, format, *path, image); !s) {
+    if (stats.frames_drawn == 0 || !draw_once) {
+      const std::optional<int> frame = sequence ? std::optional<int>(f) : std::nullopt;
+      if (Status s = draw_frame(renderer, spec, frame, *plan, write_images, image, stats); !s) {
         return std::move(s).error();
       }
-    } else if (!encoded.empty()) {
-      // The same frame again: its encoded bytes are copied, not encoded anew.
-      if (Status s = write_file_atomic(*path, encoded); !s) return std::move(s).error();
-    } else {
-      if (Status s = write_image(*path, image); !s) return std::move(s).error();
-      first_file = *path;
     }
+    if (!write_images) continue;
+    const auto t0 = Clock::now();
+    if (Status s = sink.write(renderer, image, f); !s) return std::move(s).error();
     stats.encode_ms += ms_since(t0);
     ++stats.frames_written;
     if (progress) progress(f - range.first + 1, range.count());
   }
-  if (writer) {
-    auto t0 = Clock::now();
-    if (Status s = writer->finish(); !s) return std::move(s).error();
-    stats.encode_ms += ms_since(t0);
-  }
+  const auto t_finish = Clock::now();
+  if (Status s = sink.finish(); !s) return std::move(s).error();
+  stats.encode_ms += ms_since(t_finish);
   if (plan->pointcloud >= 0) {
-    auto t0 = Clock::now();
+    const auto t0 = Clock::now();
     auto points = write_point_cloud(renderer, scene, *plan, job.pointcloud);
     if (!points) return std::move(points).error();
     stats.points = *points;

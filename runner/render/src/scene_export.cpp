@@ -27,13 +27,15 @@ Status check_site_options(const Scene& scene) {
   if (scene.webgl.zero_init != site.zero_init || scene.webgl.clamp_indices != site.clamp_indices ||
       scene.webgl.implicit_return != site.implicit_return) {
     return usage(
-        "webgl semantics off (WebglOptions.zero_init/clamp_indices/implicit_return): shadertoy.com always runs WebGL2's "
+        "webgl semantics off (WebglOptions.zero_init/clamp_indices/implicit_return): shadertoy.com "
+        "always runs WebGL2's "
         "zero-initialisation, index clamping and implicit returns; export without it");
   }
   if (scene.webgl.precision != site.precision) {
-    return usage(std::string("precision ") + to_string(scene.webgl.precision) +
-                 " (WebglOptions.precision): shadertoy.com computes mediump at 32 bits on desktop GPUs; "
-                 "export with WebglOptions.precision webgl");
+    return usage(
+        std::string("precision ") + to_string(scene.webgl.precision) +
+        " (WebglOptions.precision): shadertoy.com computes mediump at 32 bits on desktop GPUs; "
+        "export with WebglOptions.precision webgl");
   }
   if (scene.no_unroll) {
     return usage(
@@ -276,8 +278,8 @@ class Exporter {
                "pasting, pick a volume for iChannel" +
                std::to_string(c) + " on the site");
           input = {{"id", 0}, {"src", src}, {"ctype", "volume"}};
-            break;
-          }
+          break;
+        }
         case ChannelType::kVideo:
         case ChannelType::kWebcam:
         case ChannelType::kMusic:

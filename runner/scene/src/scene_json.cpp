@@ -219,9 +219,9 @@ class JsonLoader {
         if (Status s = load_inputs(p, sound, kSoundPass); !s) return std::move(s).error();
         scene.sound_channels = sound.channels;
         for (Diagnostic& d : sound.source.warnings) scene.warnings.push_back(std::move(d));
-        scene.warnings.push_back({Severity::kWarning, path_, 0, 0,
-                                  "the Sound pass is not run by an image render (render_sound runs it)",
-                                  "toyrun"});
+        scene.warnings.push_back(
+            {Severity::kWarning, path_, 0, 0,
+             "the Sound pass is not run by an image render (render_sound runs it)", "toyrun"});
       }
     }
     // Inputs load in the export's list order, which decides whose wrap a buffer keeps.
