@@ -86,7 +86,9 @@ export async function openBrowser() {
   const page = await browser.newPage();
   await page.route('**/*', (route) => route.abort());  // nothing leaves the machine
   await page.setContent('<!doctype html><meta charset="utf-8"><title>toyrun reference</title>');
-  await page.addScriptTag({ content: fs.readFileSync(path.join(here, 'page', 'renderer.js'), 'utf8') });
+  for (const f of ['media.js', 'renderer.js']) {
+    await page.addScriptTag({ content: fs.readFileSync(path.join(here, 'page', f), 'utf8') });
+  }
   return { browser, page, version: browser.version() };
 }
 
@@ -108,6 +110,7 @@ export async function renderOnce(page, file, opts) {
   return {
     device: result.device,
     translated: result.translated,
+    media: result.media,
     frames: result.frames.map((f) => ({ frame: f.frame, rgba: new Uint8Array(Buffer.from(f.rgba, 'base64')) })),
     width, height,
   };
@@ -133,7 +136,7 @@ async function single(o) {
     if (o.translated) {
       fs.writeFileSync(o.translated, Object.entries(r.translated).map(([k, v]) => `// ---- ${k}\n${v}\n`).join('\n'));
     }
-    if (o.json) console.log(JSON.stringify({ ok: true, chromium: version, device: r.device, written }, null, 2));
+    if (o.json) console.log(JSON.stringify({ ok: true, chromium: version, device: r.device, media: r.media, written }, null, 2));
   } finally {
     await browser.close();
   }

@@ -22,6 +22,14 @@ const FACE_NAMES = [
 // The site's defaults: textures mipmap/repeat/vflip, cube maps mipmap/clamp/no flip, buffers
 // nearest/clamp (never flipped).
 function withDefaults(ch) {
+  if (ch.type === 'music' || ch.type === 'mic') {
+    // The audio texture is LINEAR / CLAMP_TO_EDGE, never flipped, whatever the input says.
+    return { ...ch, filter: 'linear', wrap: 'clamp', vflip: false };
+  }
+  if (ch.type === 'video') {
+    // toyrun's choice for a video input without a sampler (docs/inputs.md).
+    return { ...ch, filter: ch.filter ?? 'linear', wrap: ch.wrap ?? 'clamp', vflip: ch.vflip ?? true };
+  }
   if (ch.type === 'volume') {
     return { ...ch, filter: ch.filter ?? 'mipmap', wrap: ch.wrap ?? 'repeat', vflip: false };
   }
@@ -85,6 +93,24 @@ function readVolume(file) {
   return { width, height, depth, channels, files: [file], faces: [b.subarray(20, 20 + n).toString('base64')] };
 }
 
+// toyrun's media extensions (runner/glsl channel.cpp): a video or an audio file by its name.
+const VIDEO_EXTS = ['.webm', '.ogv', '.mp4', '.mov', '.mkv', '.m4v'];
+const AUDIO_EXTS = ['.mp3', '.ogg', '.oga', '.wav', '.flac', '.m4a', '.opus', '.aac'];
+const MIME = { '.webm': 'video/webm', '.ogv': 'video/ogg', '.mp4': 'video/mp4', '.mov': 'video/quicktime',
+  '.mkv': 'video/x-matroska', '.m4v': 'video/mp4' };
+function mediaTypeOf(file) {
+  const ext = path.extname(file).toLowerCase();
+  return VIDEO_EXTS.includes(ext) ? 'video' : AUDIO_EXTS.includes(ext) ? 'music' : null;
+}
+
+// A video or audio file, handed to the page as its bytes (the page makes a blob: URL for a
+// <video>, or decodes the audio with decodeAudioData).
+function readMedia(file) {
+  if (!isFile(file)) throw new InputError(`cannot read media file '${file}'`);
+  const mime = MIME[path.extname(file).toLowerCase()] ?? 'application/octet-stream';
+  return { files: [file], mime, bytes: fs.readFileSync(file).toString('base64') };
+}
+
 // Decoded images, shared by every channel that names them: {width, height, faces: [base64]}.
 class ImageStore {
   constructor() {
@@ -94,6 +120,7 @@ class ImageStore {
   add(type, source) {
     const key = type + ':' + source;
     if (!this.images[key] && type === 'volume') this.images[key] = readVolume(source);
+    if (!this.images[key] && ['video', 'music', 'mic'].includes(type)) this.images[key] = readMedia(source);
     if (!this.images[key]) {
       const files = type === 'cube' ? resolveCubeFaces(source) : [source];
       const decoded = files.map((f) => {
@@ -172,7 +199,8 @@ function applyDirective(p, option, value, file, lineNo) {
       p.source = path.normalize(path.join(path.dirname(file), p0));
       const ext = lower(path.extname(p.source));
       p.implied = p.source.includes('{}') || isDir(p.source) ? 'cube'
-        : ['.glsl', '.frag', '.fs'].includes(ext) ? 'buffer' : ext === '.bin' ? 'volume' : 'texture';
+        : ['.glsl', '.frag', '.fs'].includes(ext) ? 'buffer' : ext === '.bin' ? 'volume'
+          : mediaTypeOf(p.source) ?? 'texture';
     }
     p.seen = true;
     return;
@@ -228,7 +256,8 @@ export function parseChannelFlag(value, baseDir) {
     const k = lower(part.slice(0, eq).trim()), v = lower(part.slice(eq + 1).trim());
     if (k === 'type') {
       explicit = v === 'cube' || v === 'cubemap' ? 'cube' : v === 'keyboard' ? 'keyboard'
-        : v === '3d' || v === 'volume' ? 'volume' : 'texture';
+        : v === '3d' || v === 'volume' ? 'volume' : v === 'video' ? 'video'
+          : v === 'music' ? 'music' : v === 'mic' ? 'mic' : 'texture';
     }
     else if (k === 'filter') ch.filter = v;
     else if (k === 'wrap') ch.wrap = v;
@@ -241,7 +270,7 @@ export function parseChannelFlag(value, baseDir) {
   if (p.startsWith('file://')) p = p.slice(7);
   const source = path.isAbsolute(p) ? path.normalize(p) : path.normalize(path.join(baseDir, p));
   const type = explicit ?? (source.includes('{}') || isDir(source) ? 'cube'
-    : path.extname(source).toLowerCase() === '.bin' ? 'volume' : 'texture');
+    : path.extname(source).toLowerCase() === '.bin' ? 'volume' : mediaTypeOf(source) ?? 'texture');
   return { ...ch, type, source };
 }
 
@@ -249,7 +278,7 @@ function finishChannels(channels, store) {
   return channels.map((ch) => {
     if (!ch) return null;
     const c = withDefaults(ch);
-    if (c.type === 'texture' || c.type === 'cube' || c.type === 'volume') c.image = store.add(c.type, c.source);
+    if (['texture', 'cube', 'volume', 'video', 'music', 'mic'].includes(c.type)) c.image = store.add(c.type, c.source);
     return c;
   });
 }

@@ -122,7 +122,7 @@
     }
   }
 
-  function render(scene, request) {
+  async function render(scene, request) {
     const canvas = new OffscreenCanvas(scene.width, scene.height);
     const gl = canvas.getContext('webgl2', {
       alpha: true, antialias: false, depth: false, stencil: false,
@@ -364,6 +364,10 @@
       return imageTexture(ch);
     }));
 
+    // Video and audio inputs (page/media.js): a <video> seeked per frame, an OfflineAudioContext
+    // with an AnalyserNode suspended at each frame's time.
+    const media = await window.toyrunMedia.prepare(gl, scene, request.frames, applyFilterWrap);
+
     // The Image pass's RGBA8 target.
     const imageTex = gl.createTexture();
     gl.bindTexture(gl.TEXTURE_2D, imageTex);
@@ -380,7 +384,7 @@
       for (let i = 0; i < 4; i++) {
         gl.activeTexture(gl.TEXTURE0 + i);
         const s = samplers[p][i];
-        const t = inputs[p][i];
+        const t = inputs[p][i] || media.entry(p, i);
         gl.bindTexture(gl.TEXTURE_2D, null);
         gl.bindTexture(gl.TEXTURE_CUBE_MAP, null);
         gl.bindTexture(gl.TEXTURE_3D, null);
@@ -411,7 +415,14 @@
       const u = frame.uniforms;
       if (loc.iResolution) gl.uniform3f(loc.iResolution, w, h, 1.0);
       if (loc.iTime) gl.uniform1f(loc.iTime, u.time);
-      if (loc.iChannelTime) gl.uniform1fv(loc.iChannelTime, new Float32Array(4));
+      if (loc.iChannelTime) {
+        const times = new Float32Array(4);
+        for (let i = 0; i < 4; i++) {
+          const m = media.entry(p, i);
+          if (m) times[i] = media.channelTime(m, u.time);
+        }
+        gl.uniform1fv(loc.iChannelTime, times);
+      }
       if (loc.iMouse) gl.uniform4fv(loc.iMouse, u.mouse);
       if (loc.iDate) gl.uniform4fv(loc.iDate, u.date);
       if (loc.iSampleRate) gl.uniform1f(loc.iSampleRate, 44100.0);
@@ -424,6 +435,7 @@
 
     const captured = [];
     for (const frame of request.frames) {
+      await media.update(frame);
       scene.passes.forEach((pass, p) => {
         if (pass.kind === 'image' && !frame.capture) return;  // nothing reads the Image pass
         gl.useProgram(programs[p].prog);
@@ -474,13 +486,13 @@
     }
     const lose = gl.getExtension('WEBGL_lose_context');
     if (lose) lose.loseContext();
-    return { device, frames: captured, translated };
+    return { device, frames: captured, translated, media: media.log() };
   }
 
   window.toyrunReference = {
-    render(scene, request) {
+    async render(scene, request) {
       try {
-        return { ok: true, ...render(scene, request) };
+        return { ok: true, ...(await render(scene, request)) };
       } catch (e) {
         return { ok: false, error: String(e.message || e), details: e.details || {} };
       }
