@@ -17,6 +17,7 @@ extern "C" {
 #include <vector>
 
 #include "video_plugin_abi.h"
+#include "yuv_colour.hpp"
 
 namespace {
 
@@ -190,10 +191,11 @@ int32_t toyrun_video_reader_frame(ToyrunVideoReader* v, double time, uint8_t* rg
   if (!v->have_current) return fail(error, "the video has no frame");
   if (!v->converted || *index != v->index) {
     const AVFrame* f = v->current;
-    v->sws = sws_getCachedContext(v->sws, f->width, f->height,
-                                  static_cast<AVPixelFormat>(f->format), v->width, v->height,
-                                  AV_PIX_FMT_RGBA, SWS_BICUBIC, nullptr, nullptr, nullptr);
+    v->sws = sws_getCachedContext(
+        v->sws, f->width, f->height, static_cast<AVPixelFormat>(f->format), v->width, v->height,
+        AV_PIX_FMT_RGBA, toyrun_video::kDecodeFlags, nullptr, nullptr, nullptr);
     if (v->sws == nullptr) return fail(error, "no conversion to RGBA");
+    toyrun_video::set_decode_colour(v->sws, f, v->in.dec->codec_id);
     uint8_t* dst[1] = {rgba};
     const int stride[1] = {4 * v->width};
     sws_scale(v->sws, f->data, f->linesize, 0, f->height, dst, stride);

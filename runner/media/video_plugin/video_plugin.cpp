@@ -15,6 +15,7 @@ extern "C" {
 #include <vector>
 
 #include "video_plugin_abi.h"
+#include "yuv_colour.hpp"
 
 namespace {
 
@@ -120,6 +121,7 @@ int32_t toyrun_video_open(const char* path, const char* container, const char* c
   e->codec->time_base = AVRational{fps_den, fps_num};
   e->codec->framerate = AVRational{fps_num, fps_den};
   e->codec->pix_fmt = AV_PIX_FMT_YUV420P;
+  toyrun_video::tag_bt601(e->codec);
   e->codec->gop_size = 60;
   if (e->format->oformat->flags & AVFMT_GLOBALHEADER) {
     e->codec->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
@@ -223,7 +225,9 @@ int32_t toyrun_video_decode(const char* path, int32_t* width, int32_t* height, i
       if (rr == AVERROR(EAGAIN) || rr == AVERROR_EOF) return 0;
       if (rr < 0) return rr;
       c.sws = sws_getCachedContext(c.sws, w, h, static_cast<AVPixelFormat>(c.frame->format), w, h,
-                                   AV_PIX_FMT_RGBA, SWS_BICUBIC, nullptr, nullptr, nullptr);
+                                   AV_PIX_FMT_RGBA, toyrun_video::kDecodeFlags, nullptr, nullptr,
+                                   nullptr);
+      toyrun_video::set_decode_colour(c.sws, c.frame, c.dec->codec_id);
       const size_t at = out.size();
       out.resize(at + static_cast<size_t>(w) * h * 4);
       uint8_t* dst[1] = {out.data() + at};
