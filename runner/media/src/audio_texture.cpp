@@ -81,9 +81,12 @@ double AudioAnalysis::duration() const {
 
 void AudioAnalysis::analyse_at(double time) {
   const AnalyserSettings settings;
-  // The analyser sees what was played up to the last render quantum before `time`.
-  const int64_t end =
-      static_cast<int64_t>(std::floor(time * kAudioSampleRate / kRenderQuantum)) * kRenderQuantum;
+  // The analyser holds what was rendered up to the first render quantum boundary at or after
+  // `time`: where an OfflineAudioContext suspended at `time` stops (Chromium: suspend(0.75)
+  // stops at 33152 = 259 * 128 samples), and, as in a live context, it includes the quantum
+  // being played at `time`.
+  const double frames = time * kAudioSampleRate;
+  const int64_t end = static_cast<int64_t>(std::ceil(frames / kRenderQuantum)) * kRenderQuantum;
   std::vector<float> window(static_cast<size_t>(settings.fft_size), 0.0f);
   const int64_t len = static_cast<int64_t>(samples_.size());
   for (int64_t i = 0; i < settings.fft_size; ++i) {

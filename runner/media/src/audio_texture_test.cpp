@@ -76,11 +76,11 @@ TEST(AudioTexture, AnalysisCarriesSmoothingInFrameOrder) {
   AudioAnalysis analysis(track, true);
   const auto frame5 = analysis.at(5, 5 / 30.0, 30);  // frames 0..5 analysed in order
   EXPECT_EQ(analysis.analyses(), 6);
-  // The same by hand: six windows, each ending at the render quantum before k / 30 s.
+  // The same by hand: six windows, each ending at the render quantum at or after k / 30 s.
   AnalyserState state;
   std::array<uint8_t, 2 * kAudioTextureWidth> expected{};
   for (int k = 0; k <= 5; ++k) {
-    const int64_t end = static_cast<int64_t>(std::floor(k / 30.0 * kAudioSampleRate / 128)) * 128;
+    const int64_t end = static_cast<int64_t>(std::ceil(k / 30.0 * kAudioSampleRate / 128)) * 128;
     std::vector<float> window(kN, 0.0f);
     for (int i = 0; i < kN; ++i) {
       const int64_t at = end - kN + i;
@@ -93,6 +93,23 @@ TEST(AudioTexture, AnalysisCarriesSmoothingInFrameOrder) {
   EXPECT_EQ(analysis.analyses(), 6);
   EXPECT_EQ(analysis.at(2, 2 / 30.0, 30)[100], analysis.at(2, 2 / 30.0, 30)[100]);
   EXPECT_EQ(analysis.analyses(), 6 + 3);  // an earlier frame starts again from frame 0
+}
+
+// An OfflineAudioContext suspended at time t stops at the first render quantum boundary at or
+// after t * 44100 (Chromium 156, measured by scripts/webgl's page: suspend(0.75), 33075 samples,
+// stops at 33152 = 259 * 128; suspend(33024 / 44100) at 33024), so the analyser holds the
+// samples up to there. The track: 0 before sample 31000, 0.5 from there on; the wave row's texel
+// 0 is the window's first sample, end - 2048.
+TEST(AudioTexture, TheWindowEndsAtTheRenderQuantumAtOrAfterTheFrameTime) {
+  std::vector<float> track(40000, 0.0f);
+  std::fill(track.begin() + 31000, track.end(), 0.5f);
+  AudioAnalysis analysis(track, false);
+  const auto& at075 = analysis.at(0, 0.75, 60);  // ends at 33152: starts at 31104, after the step
+  EXPECT_EQ(at075[kAudioTextureWidth], 192);     // floor(128 * 1.5)
+  AudioAnalysis boundary(track, false);
+  const auto& at_quantum = boundary.at(0, 33024.0 / kAudioSampleRate, 60);  // ends at 33024
+  EXPECT_EQ(at_quantum[kAudioTextureWidth + 23], 128);  // sample 30999: before the step
+  EXPECT_EQ(at_quantum[kAudioTextureWidth + 24], 192);  // sample 31000
 }
 
 TEST(AudioTexture, TheTrackLoopsAndSilenceBeforeItsStart) {

@@ -41,7 +41,7 @@ std::array<uint8_t, 2 * kAudioTextureWidth> analyse_audio(const std::vector<floa
                                                           const AnalyserSettings& settings = {});
 
 // The analyser over a whole track for frames in order: frame N's texture is the analysis of the
-// window ending at N's time (rounded down to a render quantum), after frames 0..N-1 were
+// window ending at N's time (rounded up to a render quantum), after frames 0..N-1 were
 // analysed (the smoothing carries over). Asking for an earlier frame starts again at frame 0.
 class AudioAnalysis {
  public:
