@@ -18,7 +18,8 @@ filters=()
 if [ -z "${TOYRUN_WEBGL_LIVE_ALL:-}" ]; then
   for c in uniforms/fragcoord time/f37 mouse/held date/leap_day texture/linear_repeat \
            texture/mipmap_levels cube/linear buffer/chain_f5 buffer/filters_common \
-           semantics/index_clamp semantics/uninit_out undefined/nan; do
+           semantics/index_clamp semantics/uninit_out undefined/nan video/f201_looped \
+           video/bt709_tagged_f75 audio/f45 audio/mic_f100_after_end; do
     filters+=(--filter "$c")
   done
 fi
