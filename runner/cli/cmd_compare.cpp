@@ -1,4 +1,5 @@
 // toyrun compare: the golden metrics and per-image statistics for any two images.
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -81,6 +82,114 @@ int write_compare_page(const CompareFlags& f, bool ok, const std::vector<std::st
   return write_review(page, f.html);
 }
 
+// What run() found: the two images' statistics, the metrics, the checks and FLIP when asked.
+struct CompareResult {
+  ImageStats actual, golden;
+  Comparison metrics;
+  std::vector<CheckOutcome> outcomes;
+  FlipResult flip;
+  bool have_flip = false;
+  bool ok = true;
+};
+
+// Images of different sizes differ: a failed comparison, not a broken input.
+int report_mismatch(const CompareFlags& f, const Error& error) {
+  if (f.json)
+    std::cout << nlohmann::json({{"ok", false}, {"error", error.message}}).dump(2) << "\n";
+  std::cerr << "toyrun: " << terminal_safe(error.message) << "\n";
+  if (!f.html.empty()) {
+    if (int code = write_compare_page(f, false, {error.message}, {}, {}); code != 0) return code;
+  }
+  return static_cast<int>(ExitCode::kTestFailed);
+}
+
+// The heatmap of the file and the review page: FLIP's when asked for and computed, else the
+// absolute difference scaled to the largest one.
+std::optional<Image> compare_heatmap(const CompareFlags& f, const Image& a, const Image& b,
+                                     const CompareResult& r) {
+  if (f.heatmap_metric == "flip" && r.have_flip) return flip_heatmap(r.flip);
+  if (f.heatmap.empty() && f.html.empty()) return std::nullopt;
+  const double scale =
+      f.heatmap_scale > 0 ? f.heatmap_scale : std::max(1.0 / 255.0, r.metrics.max_abs);
+  return difference_heatmap(a, b, std::isfinite(scale) ? scale : 1.0);
+}
+
+nlohmann::json four(const std::array<double, 4>& v) {
+  return {json_number(v[0]), json_number(v[1]), json_number(v[2]), json_number(v[3])};
+}
+
+nlohmann::json compare_json(const CompareFlags& f, const CompareResult& r) {
+  const Comparison& m = r.metrics;
+  nlohmann::json checks_json = nlohmann::json::array();
+  for (const CheckOutcome& o : r.outcomes) {
+    checks_json.push_back(
+        {{"check", o.check.describe()}, {"value", json_number(o.value)}, {"ok", o.ok}});
+  }
+  nlohmann::json j = {{"ok", r.ok},
+                      {"metrics",
+                       {{"max_abs", json_number(m.max_abs)},
+                        {"rmse", json_number(m.rmse)},
+                        {"psnr", json_number(m.psnr)},
+                        {"ssim", json_number(m.ssim)},
+                        {"fraction_over", json_number(m.fraction_over)},
+                        {"threshold", f.threshold},
+                        {"mean_diff", four(m.mean_diff)},
+                        {"stddev_diff", four(m.stddev_diff)},
+                        {"worst_pixel", {m.worst_x, m.worst_y}}}},
+                      {"checks", checks_json},
+                      {"actual", stats_json(r.actual)},
+                      {"golden", stats_json(r.golden)}};
+  if (r.have_flip) {
+    j["metrics"]["flip"] = {{"mean", r.flip.mean},
+                            {"p50", flip_percentile(r.flip, 50)},
+                            {"p95", flip_percentile(r.flip, 95)},
+                            {"p99", flip_percentile(r.flip, 99)},
+                            {"pixels_per_degree", f.ppd}};
+  }
+  return j;
+}
+
+void print_compare(const CompareFlags& f, const CompareResult& r) {
+  const Comparison& m = r.metrics;
+  print_stats("actual", f.actual, r.actual);
+  print_stats("golden", f.golden, r.golden);
+  std::printf(
+      "max_abs        %.6f at (%d, %d)\nrmse           %.6f\npsnr           %.3f dB\n"
+      "ssim           %.6f\nfraction_over  %.6f (> %.5f)\n",
+      m.max_abs, m.worst_x, m.worst_y, m.rmse, m.psnr, m.ssim, m.fraction_over, f.threshold);
+  std::printf("mean_diff      %+.6f %+.6f %+.6f %+.6f\nstddev_diff    %+.6f %+.6f %+.6f %+.6f\n",
+              m.mean_diff[0], m.mean_diff[1], m.mean_diff[2], m.mean_diff[3], m.stddev_diff[0],
+              m.stddev_diff[1], m.stddev_diff[2], m.stddev_diff[3]);
+  if (r.have_flip) {
+    std::printf("flip           %.6f mean, %.6f p50, %.6f p95, %.6f p99 (%.2f px/degree)\n",
+                r.flip.mean, flip_percentile(r.flip, 50), flip_percentile(r.flip, 95),
+                flip_percentile(r.flip, 99), f.ppd);
+  }
+  for (const CheckOutcome& o : r.outcomes) {
+    std::printf("%s  %s\n", o.ok ? "ok  " : "FAIL", o.message().c_str());
+  }
+}
+
+// The checks, and FLIP when a check, --flip or a FLIP heatmap asks for it.
+Status evaluate(const CompareFlags& f, const Image& a, const Image& b,
+                const std::vector<Check>& checks, CompareResult& r) {
+  FlipOptions flip_options;
+  flip_options.pixels_per_degree = f.ppd;
+  auto outcomes = evaluate_checks(a, b, checks, nullptr, flip_options, &r.flip);
+  if (!outcomes) return std::move(outcomes).error();
+  r.outcomes = std::move(outcomes).value();
+  const bool want_flip =
+      f.flip || ((!f.heatmap.empty() || !f.html.empty()) && f.heatmap_metric == "flip");
+  if (want_flip && r.flip.error.empty() && !a.empty()) {
+    auto computed = compute_flip(a, b, flip_options);
+    if (!computed) return std::move(computed).error();
+    r.flip = std::move(*computed);
+  }
+  r.have_flip = !r.flip.error.empty();
+  for (const CheckOutcome& o : r.outcomes) r.ok = r.ok && o.ok;
+  return {};
+}
+
 int run(const CompareFlags& f) {
   std::vector<Check> checks;
   for (const std::string& spec : f.checks) {
@@ -92,114 +201,38 @@ int run(const CompareFlags& f) {
   if (!a) return report_error(a.error(), f.json);
   auto b = read_image(f.golden);
   if (!b) return report_error(b.error(), f.json);
-  const ImageStats sa = compute_stats(*a), sb = compute_stats(*b);
+  CompareResult r;
+  r.actual = compute_stats(*a);
+  r.golden = compute_stats(*b);
   CompareOptions options;
   options.threshold = f.threshold;
   options.include_alpha = f.alpha;
   auto cmp = compare_images(*a, *b, options);
-  if (!cmp) {
-    // Images of different sizes differ: a failed comparison, not a broken input.
-    if (f.json) {
-      std::cout << nlohmann::json({{"ok", false}, {"error", cmp.error().message}}).dump(2) << "\n";
-    }
-    std::cerr << "toyrun: " << terminal_safe(cmp.error().message) << "\n";
-    if (!f.html.empty()) {
-      if (int code = write_compare_page(f, false, {cmp.error().message}, {}, {}); code != 0) {
-        return code;
-      }
-    }
-    return static_cast<int>(ExitCode::kTestFailed);
-  }
-  FlipOptions flip_options;
-  flip_options.pixels_per_degree = f.ppd;
-  FlipResult flip;  // computed only when asked for: a flip check, --flip or a FLIP heatmap
-  auto outcomes = evaluate_checks(*a, *b, checks, nullptr, flip_options, &flip);
-  if (!outcomes) return report_error(outcomes.error(), f.json);
-  const bool want_flip =
-      f.flip || ((!f.heatmap.empty() || !f.html.empty()) && f.heatmap_metric == "flip");
-  if (want_flip && flip.error.empty() && !a->empty()) {
-    auto computed = compute_flip(*a, *b, flip_options);
-    if (!computed) return report_error(computed.error(), f.json);
-    flip = std::move(*computed);
-  }
-  const bool have_flip = !flip.error.empty();
-  bool ok = true;
-  for (const CheckOutcome& o : *outcomes) ok = ok && o.ok;
-  std::optional<Image> heatmap;  // the file's and the review page's
-  if (f.heatmap_metric == "flip" && have_flip) {
-    heatmap = flip_heatmap(flip);
-  } else if (!f.heatmap.empty() || !f.html.empty()) {
-    const double scale =
-        f.heatmap_scale > 0 ? f.heatmap_scale : std::max(1.0 / 255.0, cmp->max_abs);
-    heatmap = difference_heatmap(*a, *b, std::isfinite(scale) ? scale : 1.0);
-  }
+  if (!cmp) return report_mismatch(f, cmp.error());
+  r.metrics = *cmp;
+  if (Status s = evaluate(f, *a, *b, checks, r); !s) return report_error(s.error(), f.json);
+  std::optional<Image> heatmap = compare_heatmap(f, *a, *b, r);
   if (!f.heatmap.empty()) {
     if (Status s = write_image(f.heatmap, *heatmap); !s) return report_error(s.error(), f.json);
   }
-  const Comparison& m = *cmp;
   if (!f.html.empty()) {
+    const Comparison& m = r.metrics;
     char buf[512];
     std::snprintf(buf, sizeof buf,
                   "max_abs %.6f at (%d, %d); rmse %.6f; psnr %.3f dB; ssim %.6f; "
                   "fraction_over %.6f (> %.5f)",
                   m.max_abs, m.worst_x, m.worst_y, m.rmse, m.psnr, m.ssim, m.fraction_over,
                   f.threshold);
-    if (int code = write_compare_page(f, ok, {buf}, *outcomes, std::move(heatmap)); code != 0) {
+    if (int code = write_compare_page(f, r.ok, {buf}, r.outcomes, std::move(heatmap)); code != 0) {
       return code;
     }
   }
   if (f.json) {
-    nlohmann::json checks_json = nlohmann::json::array();
-    for (const CheckOutcome& o : *outcomes) {
-      checks_json.push_back(
-          {{"check", o.check.describe()}, {"value", json_number(o.value)}, {"ok", o.ok}});
-    }
-    nlohmann::json j = {{"ok", ok},
-                        {"metrics",
-                         {{"max_abs", json_number(m.max_abs)},
-                          {"rmse", json_number(m.rmse)},
-                          {"psnr", json_number(m.psnr)},
-                          {"ssim", json_number(m.ssim)},
-                          {"fraction_over", json_number(m.fraction_over)},
-                          {"threshold", f.threshold},
-                          {"mean_diff",
-                           {json_number(m.mean_diff[0]), json_number(m.mean_diff[1]), json_number(m.mean_diff[2]),
-                            json_number(m.mean_diff[3])}},
-                          {"stddev_diff",
-                           {json_number(m.stddev_diff[0]), json_number(m.stddev_diff[1]),
-                            json_number(m.stddev_diff[2]), json_number(m.stddev_diff[3])}},
-                          {"worst_pixel", {m.worst_x, m.worst_y}}}},
-                        {"checks", checks_json},
-                        {"actual", stats_json(sa)},
-                        {"golden", stats_json(sb)}};
-    if (have_flip) {
-      j["metrics"]["flip"] = {{"mean", flip.mean},
-                              {"p50", flip_percentile(flip, 50)},
-                              {"p95", flip_percentile(flip, 95)},
-                              {"p99", flip_percentile(flip, 99)},
-                              {"pixels_per_degree", f.ppd}};
-    }
-    std::cout << j.dump(2) << "\n";
+    std::cout << compare_json(f, r).dump(2) << "\n";
   } else {
-    print_stats("actual", f.actual, sa);
-    print_stats("golden", f.golden, sb);
-    std::printf(
-        "max_abs        %.6f at (%d, %d)\nrmse           %.6f\npsnr           %.3f dB\n"
-        "ssim           %.6f\nfraction_over  %.6f (> %.5f)\n",
-        m.max_abs, m.worst_x, m.worst_y, m.rmse, m.psnr, m.ssim, m.fraction_over, f.threshold);
-    std::printf("mean_diff      %+.6f %+.6f %+.6f %+.6f\nstddev_diff    %+.6f %+.6f %+.6f %+.6f\n",
-                m.mean_diff[0], m.mean_diff[1], m.mean_diff[2], m.mean_diff[3], m.stddev_diff[0],
-                m.stddev_diff[1], m.stddev_diff[2], m.stddev_diff[3]);
-    if (have_flip) {
-      std::printf("flip           %.6f mean, %.6f p50, %.6f p95, %.6f p99 (%.2f px/degree)\n",
-                  flip.mean, flip_percentile(flip, 50), flip_percentile(flip, 95),
-                  flip_percentile(flip, 99), f.ppd);
-    }
-    for (const CheckOutcome& o : *outcomes) {
-      std::printf("%s  %s\n", o.ok ? "ok  " : "FAIL", o.message().c_str());
-    }
+    print_compare(f, r);
   }
-  return ok ? 0 : static_cast<int>(ExitCode::kTestFailed);
+  return r.ok ? 0 : static_cast<int>(ExitCode::kTestFailed);
 }
 
 }  // namespace
