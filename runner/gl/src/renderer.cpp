@@ -238,23 +238,21 @@ void Renderer::Impl::bind_buffer_input(Pass& pass, int channel, int buffer, cons
   gl.SamplerParameteri(id, GL_TEXTURE_WRAP_R, wrap);
 }
 
-Result<CompileReport> Renderer::load(const Scene& scene, double timeout_s) {
-  Impl& m = *impl_;
-  if (scene.passes.empty()) return make_error(ErrorKind::kInput, "the scene has no pass");
-  CompileReport report;
-  auto t0 = Clock::now();
+// Every pass's program, under one time limit: the compile can blow up in glslang or in the
+// driver's GLSL compiler (before llvmpipe's code generation, which the first draw's watchdog
+// times). Warnings and WebGL notes go into `report`.
+Result<std::vector<Pass>> Renderer::Impl::compile_passes(const Scene& scene, double timeout_s,
+                                                         CompileReport& report) {
   std::vector<Pass> passes;
-  // The compile can blow up in glslang or in the driver's GLSL compiler (before llvmpipe's code
-  // generation, which the first draw's watchdog times): both run under one limit.
   char timeout_msg[512] = "";
   if (timeout_s > 0) {
     const PassDesc& image = scene.passes.back();
-    if (!m.watchdog) m.watchdog.emplace();
+    if (!watchdog) watchdog.emplace();
     std::snprintf(timeout_msg, sizeof timeout_msg,
                   "%s: the shader did not compile within %.3g s (stage: compile and link)",
                   image.source.files.empty() ? image.name.c_str() : image.source.files[0].c_str(),
                   timeout_s);
-    m.watchdog->arm(timeout_s, timeout_msg);
+    watchdog->arm(timeout_s, timeout_msg);
   }
   struct DisarmOnExit {
     std::optional<Watchdog>& watchdog;
@@ -262,9 +260,9 @@ Result<CompileReport> Renderer::load(const Scene& scene, double timeout_s) {
     ~DisarmOnExit() {
       if (armed) watchdog->disarm();
     }
-  } guard{m.watchdog, timeout_s > 0};
+  } guard{watchdog, timeout_s > 0};
   for (const PassDesc& desc : scene.passes) {
-    auto program = m.compile(desc, scene);
+    auto program = compile(desc, scene);
     if (!program) return std::move(program).error();
     Pass pass;
     pass.kind = desc.kind;
@@ -276,22 +274,23 @@ Result<CompileReport> Renderer::load(const Scene& scene, double timeout_s) {
   }
   if (guard.armed) {
     guard.armed = false;
-    if (m.watchdog->disarm()) return make_error(ErrorKind::kTimeout, timeout_msg);
+    if (watchdog->disarm()) return make_error(ErrorKind::kTimeout, timeout_msg);
   }
-  report.compile_ms = ms_since(t0);
-  report.reflection_ok = passes.back().program->front_ok;
-  report.reflection = passes.back().program->front_uniforms;
-  auto t1 = Clock::now();
+  return passes;
+}
+
+// Each pass's channels: buffers bound, media decoded and uploaded. A channel the program never
+// reads is not decoded or uploaded (a warning says so), except a buffer channel that another
+// pass reads: in a .glsl scene its directive may be there only to give the buffers their order
+// (ssao.glsl). A video or audio channel gives its iChannelTime even where nothing samples it.
+Status Renderer::Impl::bind_channels(const Scene& scene, std::vector<Pass>& passes,
+                                     CompileReport& report) {
   for (size_t p = 0; p < passes.size(); ++p) {
     const PassDesc& desc = scene.passes[p];
     const ShaderUsage& usage = passes[p].program->usage;
     for (int i = 0; i < kChannelCount; ++i) {
       const ChannelSpec& spec = desc.channels[i];
       if (spec.empty()) continue;
-      // A channel the program never reads is not decoded or uploaded. A buffer channel that
-      // another pass reads is no waste: in a .glsl scene its directive may be there only to give
-      // the buffers their order (ssao.glsl), so it is not warned about.
-      // A video or audio channel gives its iChannelTime even where the shader samples nothing.
       const bool reads_time = usage.channel_time && is_time_based(spec.type);
       if (!usage.channels[i] && !usage.channel_resolution && !reads_time) {
         if (spec.type == ChannelType::kBuffer &&
@@ -311,14 +310,30 @@ Result<CompileReport> Renderer::load(const Scene& scene, double timeout_s) {
           return make_error(ErrorKind::kInput,
                             spec.origin + ": '" + spec.source + "' is not a buffer pass");
         }
-        m.bind_buffer_input(passes[p], i, b, spec.sampler());
+        bind_buffer_input(passes[p], i, b, spec.sampler());
         continue;
       }
-      auto tex = m.texture_for(spec);
+      auto tex = texture_for(spec);
       if (!tex) return std::move(tex).error();
       passes[p].inputs[i] = *tex;
     }
   }
+  return {};
+}
+
+Result<CompileReport> Renderer::load(const Scene& scene, double timeout_s) {
+  Impl& m = *impl_;
+  if (scene.passes.empty()) return make_error(ErrorKind::kInput, "the scene has no pass");
+  CompileReport report;
+  auto t0 = Clock::now();
+  auto compiled = m.compile_passes(scene, timeout_s, report);
+  if (!compiled) return std::move(compiled).error();
+  std::vector<Pass> passes = std::move(compiled).value();
+  report.compile_ms = ms_since(t0);
+  report.reflection_ok = passes.back().program->front_ok;
+  report.reflection = passes.back().program->front_uniforms;
+  auto t1 = Clock::now();
+  if (Status s = m.bind_channels(scene, passes, report); !s) return std::move(s).error();
   report.upload_ms = ms_since(t1);
   schedule_passes(passes, scene);
   report.usage = scene_usage(passes);

@@ -140,6 +140,10 @@ struct Renderer::Impl {
   // build_program is the GL compile + link of one text; reflect reads the active uniforms and
   // their locations of a linked program.
   Result<std::shared_ptr<Program>> compile(const PassDesc& pass, const Scene& scene);
+  // Renderer::load's two steps: every pass's program under one time limit, then its channels.
+  Result<std::vector<Pass>> compile_passes(const Scene& scene, double timeout_s,
+                                           CompileReport& report);
+  Status bind_channels(const Scene& scene, std::vector<Pass>& passes, CompileReport& report);
   struct BuiltProgram {
     GlHandle program;
     std::string log;  // compile log, then link log
