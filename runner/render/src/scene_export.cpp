@@ -209,6 +209,71 @@ class Exporter {
     return r;
   }
 
+  // A buffer (or Cube A) input; a buffer no pass writes reads zeros, as on the site.
+  Result<Json> buffer_input(const std::string& where, const ChannelSpec& spec) {
+    const int b = scene_.pass_index(spec.source);
+    if (b < 0) {
+      const std::string& n = spec.source;
+      if (n.size() == 8 && n.rfind("Buffer ", 0) == 0 && n[7] >= 'A' && n[7] <= 'D') {
+        warn(where + ": reads " + n + ", which no pass writes; it reads zeros, as on the site");
+        return Json{{"id", kFirstBufferId + (n[7] - 'A')}, {"src", ""}, {"ctype", "buffer"}};
+      }
+      return make_error(ErrorKind::kInput,
+                        where + ": reads '" + spec.source + "', which is no pass of the scene");
+    }
+    const bool cube = scene_.passes[b].kind == PassKind::kCubeMap;
+    if (scene_.passes[b].kind == PassKind::kImage) {
+      return make_error(ErrorKind::kInput, where + ": reads the Image pass (the site cannot)");
+    }
+    if (!cube) wraps_[b].push_back({where, spec.sampler().wrap});
+    return Json{{"id", output_id(static_cast<size_t>(b))},
+                {"src", ""},
+                {"ctype", cube ? "cubemap" : "buffer"}};
+  }
+
+  // A texture or cube map: toyrun's builtin or a file, named as the src to be picked again.
+  Json image_input(const std::string& where, int c, const ChannelSpec& spec) {
+    const bool cube = spec.type == ChannelType::kCubeMap;
+    std::string src;
+    if (is_builtin_source(spec.source)) {
+      src = spec.source;
+      warn(where + ": " + src +
+           " is toyrun's own input and shadertoy.com has none like it; the "
+           "export names it as the src: after pasting, pick a " +
+           (cube ? "cube map" : "texture") + " for iChannel" + std::to_string(c) +
+           " on the site (the scene will look different)" +
+           (src == "builtin://noise" ? "; the nearest is the site's RGBA Noise Medium "
+                                       "(256x256 RGBA noise, other values)"
+                                     : ""));
+    } else {
+      src = media_src(spec.source);
+      warn(where + ": the file " + src +
+           " is not one of shadertoy.com's media; the export names it as the src: after "
+           "pasting, pick or upload a " +
+           (cube ? "cube map" : "texture") + " for iChannel" + std::to_string(c) + " on the site");
+    }
+    return Json{{"id", 0}, {"src", src}, {"ctype", cube ? "cubemap" : "texture"}};
+  }
+
+  // A volume, video, webcam, music or microphone input: the site's own ctype; a file is named
+  // as the src, to be picked again on the site.
+  Json media_input(const std::string& where, int c, const ChannelSpec& spec) {
+    if (spec.type == ChannelType::kVolume) {
+      const std::string src = media_src(spec.source);
+      warn(where + ": the file " + src +
+           " is not one of shadertoy.com's media; the export names it as the src: after "
+           "pasting, pick a volume for iChannel" +
+           std::to_string(c) + " on the site");
+      return Json{{"id", 0}, {"src", src}, {"ctype", "volume"}};
+    }
+    const std::string src = spec.source.empty() ? "" : media_src(spec.source);
+    if (!src.empty()) {
+      warn(where + ": the file " + src +
+           " is not one of shadertoy.com's media; the export names it as the src");
+    }
+    return Json{{"id", 0}, {"src", src}, {"ctype", to_string(spec.type)}};
+  }
+
   Result<Json> inputs_json(size_t pass) {
     Json inputs = Json::array();
     for (int c = 0; c < kChannelCount; ++c) {
@@ -219,80 +284,25 @@ class Exporter {
         case ChannelType::kNone:
           continue;
         case ChannelType::kBuffer: {
-          const int b = scene_.pass_index(spec.source);
-          if (b < 0) {
-            // An export's input naming a buffer no pass writes: the site reads zeros there too.
-            const std::string& n = spec.source;
-            if (n.size() == 8 && n.rfind("Buffer ", 0) == 0 && n[7] >= 'A' && n[7] <= 'D') {
-              warn(where + ": reads " + n +
-                   ", which no pass writes; it reads zeros, as on the site");
-              input = {{"id", kFirstBufferId + (n[7] - 'A')}, {"src", ""}, {"ctype", "buffer"}};
-              break;
-            }
-            return make_error(ErrorKind::kInput, where + ": reads '" + spec.source +
-                                                     "', which is no pass of the scene");
-          }
-          const bool cube = scene_.passes[b].kind == PassKind::kCubeMap;
-          if (scene_.passes[b].kind == PassKind::kImage) {
-            return make_error(ErrorKind::kInput,
-                              where + ": reads the Image pass (the site cannot)");
-          }
-          input = {{"id", output_id(static_cast<size_t>(b))},
-                   {"src", ""},
-                   {"ctype", cube ? "cubemap" : "buffer"}};
-          if (!cube) wraps_[b].push_back({where, spec.sampler().wrap});
+          auto buffer = buffer_input(where, spec);
+          if (!buffer) return std::move(buffer).error();
+          input = std::move(buffer).value();
           break;
         }
         case ChannelType::kKeyboard:
           input = {{"id", kKeyboardId}, {"src", kKeyboardSrc}, {"ctype", "keyboard"}};
           break;
         case ChannelType::kTexture2D:
-        case ChannelType::kCubeMap: {
-          const bool cube = spec.type == ChannelType::kCubeMap;
-          std::string src;
-          if (is_builtin_source(spec.source)) {
-            src = spec.source;
-            warn(where + ": " + src +
-                 " is toyrun's own input and shadertoy.com has none like it; the "
-                 "export names it as the src: after pasting, pick a " +
-                 (cube ? "cube map" : "texture") + " for iChannel" + std::to_string(c) +
-                 " on the site (the scene will look different)" +
-                 (src == "builtin://noise" ? "; the nearest is the site's RGBA Noise Medium "
-                                             "(256x256 RGBA noise, other values)"
-                                           : ""));
-          } else {
-            src = media_src(spec.source);
-            warn(where + ": the file " + src +
-                 " is not one of shadertoy.com's media; the export names it as the src: after "
-                 "pasting, pick or upload a " +
-                 (cube ? "cube map" : "texture") + " for iChannel" + std::to_string(c) +
-                 " on the site");
-          }
-          input = {{"id", 0}, {"src", src}, {"ctype", cube ? "cubemap" : "texture"}};
+        case ChannelType::kCubeMap:
+          input = image_input(where, c, spec);
           break;
-        }
-        case ChannelType::kVolume: {
-          const std::string src = media_src(spec.source);
-          warn(where + ": the file " + src +
-               " is not one of shadertoy.com's media; the export names it as the src: after "
-               "pasting, pick a volume for iChannel" +
-               std::to_string(c) + " on the site");
-          input = {{"id", 0}, {"src", src}, {"ctype", "volume"}};
-          break;
-        }
+        case ChannelType::kVolume:
         case ChannelType::kVideo:
         case ChannelType::kWebcam:
         case ChannelType::kMusic:
-        case ChannelType::kMicrophone: {
-          // The site's own ctype; a file is named as the src, to be picked again on the site.
-          const std::string src = spec.source.empty() ? "" : media_src(spec.source);
-          if (!src.empty()) {
-            warn(where + ": the file " + src +
-                 " is not one of shadertoy.com's media; the export names it as the src");
-          }
-          input = {{"id", 0}, {"src", src}, {"ctype", to_string(spec.type)}};
+        case ChannelType::kMicrophone:
+          input = media_input(where, c, spec);
           break;
-        }
       }
       input["channel"] = c;
       input["sampler"] = sampler_json(spec.sampler());
