@@ -1,4 +1,6 @@
 // toyrun render: one shader to PNG/EXR, a frame or a sequence.
+#include "cmd_render.hpp"
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -9,7 +11,6 @@
 #include <memory>
 
 #include "cli_common.hpp"
-#include "cmd_render.hpp"
 #include "toyrun/clock.hpp"
 #include "toyrun/contact_sheet.hpp"
 #include "toyrun/harness/batch.hpp"
@@ -207,61 +208,42 @@ int run_contact_sheet(const RenderFlags& f) {
   return 0;
 }
 
-int run(RenderFlags& f) {
-  if (f.shaders.empty() && f.batch.empty()) {
-    return report_error(make_error(ErrorKind::kUsage, "render needs a shader (or --batch FILE)"),
-                        f.json);
-  }
+// The rules between render's flags (which outputs go together), before anything is read.
+Status check_render_flags(const RenderFlags& f) {
+  const auto usage = [](const char* text) -> Status { return make_error(ErrorKind::kUsage, text); };
+  const bool many = f.shaders.size() > 1 || !f.batch.empty();
+  if (f.shaders.empty() && f.batch.empty()) return usage("render needs a shader (or --batch FILE)");
   if (!f.sound.empty() && !f.contact_sheet.empty()) {
-    return report_error(
-        make_error(ErrorKind::kUsage, "--sound and --contact-sheet are separate runs"), f.json);
+    return usage("--sound and --contact-sheet are separate runs");
   }
   if ((!f.pass.empty() || !f.pointcloud.empty()) &&
       (!f.sound.empty() || !f.contact_sheet.empty())) {
-    return report_error(make_error(ErrorKind::kUsage,
-                                   "--pass and --pointcloud are for images (-o), not --sound or "
-                                   "--contact-sheet"),
-                        f.json);
+    return usage("--pass and --pointcloud are for images (-o), not --sound or --contact-sheet");
   }
   if (!f.contact_sheet.empty()) {
-    if (f.shaders.size() > 1 || !f.batch.empty() || !f.output.empty()) {
-      return report_error(make_error(ErrorKind::kUsage,
-                                     "--contact-sheet takes one shader and writes the sheet "
-                                     "alone (no -o, no batch)"),
-                          f.json);
+    if (many || !f.output.empty()) {
+      return usage("--contact-sheet takes one shader and writes the sheet alone (no -o, no batch)");
     }
-    f.shader = f.shaders.front();
-    return run_contact_sheet(f);
+    return {};
   }
   if (!f.sound.empty()) {
-    if (f.shaders.size() > 1 || !f.batch.empty()) {
-      return report_error(make_error(ErrorKind::kUsage, "--sound takes one shader, not a batch"),
-                          f.json);
-    }
+    if (many) return usage("--sound takes one shader, not a batch");
     if (!f.output.empty()) {
-      return report_error(make_error(ErrorKind::kUsage,
-                                     "--sound writes the WAV alone: render the images (-o) in "
-                                     "a run of their own"),
-                          f.json);
+      return usage("--sound writes the WAV alone: render the images (-o) in a run of their own");
     }
-    f.shader = f.shaders.front();
-    return run_sound(f);
+    return {};
   }
   if (f.output.empty() && f.pointcloud.empty()) {
-    return report_error(make_error(ErrorKind::kUsage,
-                                   "render needs -o FILE (or --sound FILE.wav, --contact-sheet "
-                                   "FILE.png, --pointcloud FILE.ply)"),
-                        f.json);
+    return usage(
+        "render needs -o FILE (or --sound FILE.wav, --contact-sheet FILE.png, --pointcloud "
+        "FILE.ply)");
   }
-  if ((f.shaders.size() > 1 || !f.batch.empty()) && !f.pointcloud.empty()) {
-    return report_error(make_error(ErrorKind::kUsage, "--pointcloud takes one shader, not a batch"),
-                        f.json);
-  }
-  // --index, --shard, --resume and --list make even one shader a batch (of one).
-  if (f.shaders.size() > 1 || !f.batch.empty() || !f.index.empty() || !f.shard.empty() ||
-      f.resume || f.list) {
-    return run_render_batch(f);
-  }
+  if (many && !f.pointcloud.empty()) return usage("--pointcloud takes one shader, not a batch");
+  return {};
+}
+
+// One shader to -o (and --pointcloud): the job, its progress line on a terminal, its result.
+int run_single(RenderFlags& f) {
   f.shader = f.shaders.front();
   if (harness::has_name_conversion(f.output)) {
     f.output = harness::expand_output_name(f.output, f.shader);
@@ -294,6 +276,52 @@ int run(RenderFlags& f) {
   return 0;
 }
 
+int run(RenderFlags& f) {
+  if (Status s = check_render_flags(f); !s) return report_error(s.error(), f.json);
+  if (!f.contact_sheet.empty()) {
+    f.shader = f.shaders.front();
+    return run_contact_sheet(f);
+  }
+  if (!f.sound.empty()) {
+    f.shader = f.shaders.front();
+    return run_sound(f);
+  }
+  // --index, --shard, --resume and --list make even one shader a batch (of one).
+  if (f.shaders.size() > 1 || !f.batch.empty() || !f.index.empty() || !f.shard.empty() ||
+      f.resume || f.list) {
+    return run_render_batch(f);
+  }
+  return run_single(f);
+}
+
+// The flags of the frames drawn: time, frame, sequence, fps, inputs, date, time limit.
+void add_frame_flags(CLI::App& cmd, RenderFlags& f) {
+  cmd.add_option("--time", f.time, "iTime in seconds (default: frame / fps)")
+      ->check(real_in(0, kMaxTimeSeconds));
+  cmd.add_option("--frame", f.frame, "iFrame (default 0, or floor(time * fps))")
+      ->check(integer_in(0, kMaxFrameIndex));
+  cmd.add_option("--frames", f.frames,
+                 "Render a sequence: FIRST:LAST (inclusive); --contact-sheet takes FIRST:LAST:STEP")
+      ->check(not_empty("FIRST:LAST"));
+  cmd.add_option("--fps", f.fps, "Frames per second of the fixed timestep")
+      ->check(real_in(kMinFps, kMaxFps))
+      ->capture_default_str();
+  cmd.add_option("--mouse", f.mouse, "iMouse as x,y,z,w in pixels, bottom-left origin")
+      ->check(not_empty("x,y or x,y,z,w"));
+  cmd.add_option("--input", f.input,
+                 "Mouse and keyboard events per frame (JSON: {\"events\": [{\"frame\": 0, "
+                 "\"mouse\": \"down\", \"x\": 10, \"y\": 20}, {\"frame\": 2, \"key\": 65, "
+                 "\"down\": true}, ...]}; what view --record writes)")
+      ->check(not_empty("FILE.json"));
+  cmd.add_option("--date", f.date,
+                 "iDate as YYYY-MM-DD[THH:MM:SS[.fff]] (default 2025-01-01, advancing with iTime)")
+      ->check(not_empty("YYYY-MM-DD[THH:MM:SS[.fff]]"));
+  cmd.add_option("--timeout", f.timeout,
+                 "Seconds a frame may take before the render is stopped (0: no limit)")
+      ->check(real_in(0, kMaxTimeoutSeconds))
+      ->capture_default_str();
+}
+
 }  // namespace
 
 void register_render(CLI::App& app, int& exit_code) {
@@ -315,31 +343,7 @@ void register_render(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   add_render_batch_flags(*cmd, *flags);
   add_scene_flags(*cmd, flags->scene);
-  cmd->add_option("--time", flags->time, "iTime in seconds (default: frame / fps)")
-      ->check(real_in(0, kMaxTimeSeconds));
-  cmd->add_option("--frame", flags->frame, "iFrame (default 0, or floor(time * fps))")
-      ->check(integer_in(0, kMaxFrameIndex));
-  cmd->add_option(
-         "--frames", flags->frames,
-         "Render a sequence: FIRST:LAST (inclusive); --contact-sheet takes FIRST:LAST:STEP")
-      ->check(not_empty("FIRST:LAST"));
-  cmd->add_option("--fps", flags->fps, "Frames per second of the fixed timestep")
-      ->check(real_in(kMinFps, kMaxFps))
-      ->capture_default_str();
-  cmd->add_option("--mouse", flags->mouse, "iMouse as x,y,z,w in pixels, bottom-left origin")
-      ->check(not_empty("x,y or x,y,z,w"));
-  cmd->add_option("--input", flags->input,
-                  "Mouse and keyboard events per frame (JSON: {\"events\": [{\"frame\": 0, "
-                  "\"mouse\": \"down\", \"x\": 10, \"y\": 20}, {\"frame\": 2, \"key\": 65, "
-                  "\"down\": true}, ...]}; what view --record writes)")
-      ->check(not_empty("FILE.json"));
-  cmd->add_option("--date", flags->date,
-                  "iDate as YYYY-MM-DD[THH:MM:SS[.fff]] (default 2025-01-01, advancing with iTime)")
-      ->check(not_empty("YYYY-MM-DD[THH:MM:SS[.fff]]"));
-  cmd->add_option("--timeout", flags->timeout,
-                  "Seconds a frame may take before the render is stopped (0: no limit)")
-      ->check(real_in(0, kMaxTimeoutSeconds))
-      ->capture_default_str();
+  add_frame_flags(*cmd, *flags);
   cmd->add_option("--opt", flags->opt,
                   "How the driver compiles: auto (GALLIVM_PERF=nopt, unless 60 frames or more "
                   "are drawn and full optimisation compiles within 2 s), full, fast "
