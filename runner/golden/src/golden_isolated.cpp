@@ -1,23 +1,17 @@
 // `toyrun test` with its cases in a worker process (golden.hpp, run_golden_suite_isolated): the
 // parent keeps the report; a hung or crashed case is recorded and a fresh worker goes on.
-#include <signal.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "toyrun/clock.hpp"
 #include "toyrun/harness/golden.hpp"
 #include "toyrun/harness/json_number.hpp"
-#include "toyrun/harness/worker.hpp"
+#include "toyrun/harness/worker_pool.hpp"
 #include "toyrun/render_spec.hpp"
-#include "toyrun/watchdog.hpp"
 
 namespace toyrun {
 namespace {
@@ -25,16 +19,17 @@ namespace {
 using nlohmann::json;
 
 json comparison_json(const Comparison& m) {
-  return {
-      json_number(m.max_abs),
-      json_number(m.rmse),
-      json_number(m.psnr),
-      json_number(m.ssim),
-      json_number(m.fraction_over),
-      {json_number(m.mean_diff[0]), json_number(m.mean_diff[1]), json_number(m.mean_diff[2]), json_number(m.mean_diff[3])},
-      {json_number(m.stddev_diff[0]), json_number(m.stddev_diff[1]), json_number(m.stddev_diff[2]), json_number(m.stddev_diff[3])},
-      m.worst_x,
-      m.worst_y};
+  return {json_number(m.max_abs),
+          json_number(m.rmse),
+          json_number(m.psnr),
+          json_number(m.ssim),
+          json_number(m.fraction_over),
+          {json_number(m.mean_diff[0]), json_number(m.mean_diff[1]), json_number(m.mean_diff[2]),
+           json_number(m.mean_diff[3])},
+          {json_number(m.stddev_diff[0]), json_number(m.stddev_diff[1]),
+           json_number(m.stddev_diff[2]), json_number(m.stddev_diff[3])},
+          m.worst_x,
+          m.worst_y};
 }
 
 Comparison comparison_from(const json& j) {
@@ -53,11 +48,6 @@ Comparison comparison_from(const json& j) {
   return m;
 }
 
-// The worker's state its timeout handler reads: which case runs, where to answer.
-std::atomic<int> g_case{-1};
-int g_out = -1;
-const std::vector<GoldenCase>* g_cases = nullptr;
-
 CaseReport error_report(const GoldenCase& c, const std::string& message) {
   CaseReport r;
   r.name = c.name;
@@ -69,39 +59,30 @@ CaseReport error_report(const GoldenCase& c, const std::string& message) {
   return r;
 }
 
+// The worker: requests "INDEX ATTEMPT", answered with encode_case_answer's line.
 [[noreturn]] void serve_cases(const std::vector<GoldenCase>& cases, const SuiteOptions& options,
                               int in_fd, int out_fd) {
-  g_out = out_fd;
-  g_cases = &cases;
-  // A frame past its limit cannot be interrupted: answer for the case, then end the process.
-  set_timeout_handler([](const TimeoutEvent& e) {
-    const int index = g_case.load();
-    if (index >= 0 && g_cases) {
-      CaseReport r = error_report((*g_cases)[static_cast<size_t>(index)], "timeout: " + e.message);
-      json j = json::parse(encode_case_answer(r, {}));
-      j["worker_ends"] = true;
-      harness::write_all(g_out, j.dump() + "\n");
-    }
-    _exit(static_cast<int>(ExitCode::kTimeout));
-  });
   SuiteOptions worker_options = options;  // the callbacks belong to the parent
   worker_options.on_case_start = nullptr;
   worker_options.on_case = nullptr;
   SessionPool sessions;
   GoldenCaseRunner runner(sessions, worker_options);
   SuiteReport suite;
-  harness::LineReader in(in_fd);
-  while (auto line = in.next_blocking()) {
-    // "INDEX ATTEMPT"
-    int index = -1, attempt = 0;
-    if (std::sscanf(line->c_str(), "%d %d", &index, &attempt) < 1) break;
-    if (index < 0 || static_cast<size_t>(index) >= cases.size()) break;
-    g_case.store(index);
+  harness::WorkerService service;
+  service.jobs = cases.size();
+  service.answer = [&](int index, const std::string& request) {
+    int attempt = 0;
+    std::sscanf(request.c_str(), "%*d %d", &attempt);
     CaseReport r = runner.run(cases[static_cast<size_t>(index)], suite, attempt);
-    g_case.store(-1);
-    harness::write_all(out_fd, encode_case_answer(r, suite.devices) + "\n");
-  }
-  _exit(0);  // as main() does: no library teardown
+    return encode_case_answer(r, suite.devices);
+  };
+  service.timeout_answer = [&cases](int index, const TimeoutEvent& e) {
+    CaseReport r = error_report(cases[static_cast<size_t>(index)], "timeout: " + e.message);
+    json j = json::parse(encode_case_answer(r, {}));
+    j["worker_ends"] = true;
+    return j.dump();
+  };
+  harness::serve_requests(in_fd, out_fd, service);
 }
 
 // The parent's limit for one case, beyond the worker's own watchdog: 0 = none.
@@ -119,7 +100,8 @@ std::string encode_case_answer(const CaseReport& r,
   json checks = json::array();
   for (const CheckOutcome& o : r.checks) {
     checks.push_back({static_cast<int>(o.check.metric), static_cast<int>(o.check.channel),
-                      json_number(o.check.bound), json_number(o.check.threshold), json_number(o.value), o.ok});
+                      json_number(o.check.bound), json_number(o.check.threshold),
+                      json_number(o.value), o.ok});
   }
   json devs = json::object();
   for (const auto& [name, d] : devices) {
@@ -211,68 +193,78 @@ std::optional<CaseReport> decode_case_answer(const std::string& line,
   }
 }
 
+namespace {
+
+// The report of an attempt whose worker never answered.
+CaseReport lost_report(const GoldenCase& c, const harness::LostJob& lost) {
+  switch (lost.loss) {
+    case harness::JobLoss::kNoWorker:
+      return error_report(c, std::string("crash: no worker process could be started: ") +
+                                 std::strerror(lost.error));
+    case harness::JobLoss::kDeadline: {
+      char why[160];
+      std::snprintf(why, sizeof why, "timeout: no answer within %.3g s; the worker was stopped",
+                    lost.limit_s);
+      return error_report(c, why);
+    }
+    case harness::JobLoss::kUnreadable:
+      return error_report(c, harness::crash_message(lost.wait_status, lost.stderr_tail) +
+                                 " (its answer was unreadable)");
+    case harness::JobLoss::kEnded:
+      break;
+  }
+  return error_report(c, harness::crash_message(lost.wait_status, lost.stderr_tail));
+}
+
+// Attempt `n` of case `i` in the pool's worker (a retry in a fresh one: nothing the failed
+// attempt left, caches or GL state, stays); a skipped case needs no worker.
+CaseReport run_attempt(harness::WorkerPool& pool, const GoldenCase& c, size_t i, int n,
+                       const SuiteOptions& options, SuiteReport& suite) {
+  const auto started = Clock::now();
+  CaseReport r;
+  if (c.error.empty() && !c.skip_reason.empty()) {  // as the runner would
+    r = error_report(c, "skipped: " + c.skip_reason);
+    r.result = CaseResult::kSkipped;
+    return r;
+  }
+  harness::PoolCallbacks callbacks;
+  callbacks.on_answer = [&](size_t, const std::string& line, Clock::time_point) {
+    std::optional<CaseReport> answer = decode_case_answer(line, &suite.devices);
+    if (!answer) return harness::AnswerUse::kUnreadable;
+    r = std::move(*answer);
+    return json::parse(line, nullptr, false).value("worker_ends", false)
+               ? harness::AnswerUse::kDoneWorkerEnds
+               : harness::AnswerUse::kDone;
+  };
+  callbacks.on_lost = [&](size_t, const harness::LostJob& lost) { r = lost_report(c, lost); };
+  pool.run({{std::to_string(i) + " " + std::to_string(n), parent_limit_s(c, options), n > 0}},
+           callbacks);
+  if (r.time_ms == 0) r.time_ms = ms_since(started);
+  return r;
+}
+
+void run_cases(const std::vector<GoldenCase>& cases, const SuiteOptions& options,
+               SuiteReport& suite) {
+  harness::WorkerPool pool(
+      [&cases, &options](int in_fd, int out_fd) { serve_cases(cases, options, in_fd, out_fd); },
+      harness::PoolOptions{});
+  for (size_t i = 0; i < cases.size(); ++i) {
+    const GoldenCase& c = cases[i];
+    if (options.on_case_start) options.on_case_start(c);
+    CaseReport r = run_with_retries(
+        c, options, [&](int n) { return run_attempt(pool, c, i, n, options, suite); });
+    suite.cases.push_back(std::move(r));
+    if (options.on_case) options.on_case(suite.cases.back());
+  }
+}
+
+}  // namespace
+
 SuiteReport run_golden_suite_isolated(const std::vector<GoldenCase>& cases,
                                       const SuiteOptions& options) {
   const auto t0 = Clock::now();
   SuiteReport suite;
-  // A write to a worker that just died must not end the parent.
-  struct sigaction ignore {
-  }, old{};
-  ignore.sa_handler = SIG_IGN;
-  sigaction(SIGPIPE, &ignore, &old);
-
-  harness::WorkerProcess worker(
-      [&cases, &options](int in_fd, int out_fd) { serve_cases(cases, options, in_fd, out_fd); });
-  for (size_t i = 0; i < cases.size(); ++i) {
-    const GoldenCase& c = cases[i];
-    if (options.on_case_start) options.on_case_start(c);
-    auto attempt = [&](int n) {
-      const auto started = Clock::now();
-      CaseReport r;
-      if (c.error.empty() && !c.skip_reason.empty()) {  // as the runner would: no worker needed
-        r = error_report(c, "skipped: " + c.skip_reason);
-        r.result = CaseResult::kSkipped;
-        return r;
-      }
-      // A retry gets a fresh worker: nothing the failed attempt left (caches, GL state) stays.
-      if (n > 0 && worker.alive()) worker.stop(true);
-      if (!worker.alive() && !worker.start()) {
-        r = error_report(
-            c, std::string("crash: no worker process could be started: ") + std::strerror(errno));
-      } else {
-        worker.send(std::to_string(i) + " " + std::to_string(n));
-        const double limit_s = parent_limit_s(c, options);
-        std::string line;
-        const auto wait = worker.wait_line(line, limit_s > 0 ? limit_s * 1000.0 : -1.0);
-        std::optional<CaseReport> answer;
-        if (wait == harness::WorkerProcess::Wait::kLine) {
-          answer = decode_case_answer(line, &suite.devices);
-        }
-        if (answer) {
-          r = std::move(*answer);
-          if (json::parse(line, nullptr, false).value("worker_ends", false)) worker.stop(true);
-        } else if (wait == harness::WorkerProcess::Wait::kDeadline) {
-          worker.stop(true);
-          char why[160];
-          std::snprintf(why, sizeof why, "timeout: no answer within %.3g s; the worker was stopped",
-                        limit_s);
-          r = error_report(c, why);
-        } else {
-          const int status = worker.stop(true);
-          std::string why = harness::crash_message(status, worker.stderr_tail());
-          if (wait == harness::WorkerProcess::Wait::kLine) why += " (its answer was unreadable)";
-          r = error_report(c, why);
-        }
-      }
-      if (r.time_ms == 0) r.time_ms = ms_since(started);
-      return r;
-    };
-    CaseReport r = run_with_retries(c, options, attempt);
-    suite.cases.push_back(std::move(r));
-    if (options.on_case) options.on_case(suite.cases.back());
-  }
-  worker.stop(false);
-  sigaction(SIGPIPE, &old, nullptr);
+  run_cases(cases, options, suite);  // its worker is gone when it returns
   suite.wall_ms = ms_since(t0);
   return suite;
 }

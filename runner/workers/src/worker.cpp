@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <initializer_list>
 
 namespace toyrun::harness {
 
@@ -99,38 +100,46 @@ std::string TailBuffer::text() const {
   return out;
 }
 
+namespace {
+
+void close_all(std::initializer_list<int> fds) {
+  for (int fd : fds) {
+    if (fd >= 0) close(fd);
+  }
+}
+
+}  // namespace
+
 bool WorkerProcess::start() {
   stop(true);
-  int to[2], from[2], err[2];
+  const bool piped_stderr = stderr_mode_ != WorkerStderr::kInherit;
+  int to[2], from[2], err[2] = {-1, -1};
   if (pipe(to) != 0) return false;
   if (pipe(from) != 0) {
-    close(to[0]);
-    close(to[1]);
+    close_all({to[0], to[1]});
     return false;
   }
-  if (pipe(err) != 0) {
-    for (int fd : {to[0], to[1], from[0], from[1]}) close(fd);
+  if (piped_stderr && pipe(err) != 0) {
+    close_all({to[0], to[1], from[0], from[1]});
     return false;
   }
   std::fflush(nullptr);
   pid_t pid = fork();
   if (pid < 0) {
-    for (int fd : {to[0], to[1], from[0], from[1], err[0], err[1]}) close(fd);
+    close_all({to[0], to[1], from[0], from[1], err[0], err[1]});
     return false;
   }
   if (pid == 0) {
-    close(to[1]);
-    close(from[0]);
-    close(err[0]);
-    dup2(err[1], STDERR_FILENO);
-    close(err[1]);
+    close_all({to[1], from[0], err[0]});
+    if (piped_stderr) {
+      dup2(err[1], STDERR_FILENO);
+      close(err[1]);
+    }
     signal(SIGPIPE, SIG_DFL);
     serve_(to[0], from[1]);
     _exit(0);
   }
-  close(to[0]);
-  close(from[1]);
-  close(err[1]);
+  close_all({to[0], from[1], err[1]});
   pid_ = pid;
   to_ = to[1];
   from_ = from[0];
@@ -140,9 +149,17 @@ bool WorkerProcess::start() {
   return true;
 }
 
+void WorkerProcess::close_in_child() {
+  close_all({to_, from_, err_});
+  to_ = from_ = err_ = -1;
+  pid_ = -1;  // not this process's child: nothing to wait for
+}
+
 void WorkerProcess::send(const std::string& line) {
   if (to_ >= 0) write_all(to_, line + "\n");
 }
+
+bool WorkerProcess::read_answers() { return reader_ && reader_->fill(); }
 
 void WorkerProcess::drain_stderr(bool until_eof) {
   if (err_ < 0) return;
@@ -160,14 +177,16 @@ void WorkerProcess::drain_stderr(bool until_eof) {
       return;
     }
     tail_.append(chunk, static_cast<size_t>(n));
-    if (forward_stderr_) write_all(STDERR_FILENO, std::string(chunk, static_cast<size_t>(n)));
+    if (stderr_mode_ == WorkerStderr::kForward) {
+      write_all(STDERR_FILENO, std::string(chunk, static_cast<size_t>(n)));
+    }
   }
 }
 
 WorkerProcess::Wait WorkerProcess::wait_line(std::string& line, double limit_ms) {
   const auto t0 = Clock::now();
   for (;;) {
-    if (auto l = reader_ ? reader_->take() : std::nullopt) {
+    if (auto l = take_line()) {
       line = std::move(*l);
       return Wait::kLine;
     }
@@ -185,14 +204,12 @@ WorkerProcess::Wait WorkerProcess::wait_line(std::string& line, double limit_ms)
     if (n < 0 && errno != EINTR) return Wait::kEnded;
     if (n <= 0) continue;
     if (count == 2 && (fds[1].revents & (POLLIN | POLLHUP | POLLERR))) drain_stderr(false);
-    if (fds[0].revents & (POLLIN | POLLHUP | POLLERR)) {
-      if (!reader_->fill()) {
-        if (auto l = reader_->take()) {
-          line = std::move(*l);
-          return Wait::kLine;
-        }
-        return Wait::kEnded;
+    if ((fds[0].revents & (POLLIN | POLLHUP | POLLERR)) && !read_answers()) {
+      if (auto l = take_line()) {
+        line = std::move(*l);
+        return Wait::kLine;
       }
+      return Wait::kEnded;
     }
   }
 }

@@ -57,13 +57,21 @@ class TailBuffer {
   std::string buf_;
 };
 
+// Where a worker's stderr goes: through a pipe, kept for stderr_tail() and copied to this
+// process's stderr (kForward) or only kept (kKeep); or straight to this process's (kInherit: no
+// tail).
+enum class WorkerStderr { kForward, kKeep, kInherit };
+
 // One worker process. `serve(in_fd, out_fd)` runs in the child (its stderr already on the pipe)
 // and must not return normally without _exit; start() returns false when pipe() or fork() fails.
 class WorkerProcess {
  public:
   using Serve = std::function<void(int in_fd, int out_fd)>;
+  WorkerProcess(Serve serve, WorkerStderr stderr_mode)
+      : serve_(std::move(serve)), stderr_mode_(stderr_mode) {}
   explicit WorkerProcess(Serve serve, bool forward_stderr = true)
-      : serve_(std::move(serve)), forward_stderr_(forward_stderr) {}
+      : WorkerProcess(std::move(serve),
+                      forward_stderr ? WorkerStderr::kForward : WorkerStderr::kKeep) {}
   ~WorkerProcess() { stop(true); }
   WorkerProcess(const WorkerProcess&) = delete;
   WorkerProcess& operator=(const WorkerProcess&) = delete;
@@ -81,11 +89,23 @@ class WorkerProcess {
   int stop(bool kill_it);
   std::string stderr_tail() const { return tail_.text(); }
 
+  // For a caller that polls several workers at once (WorkerPool): the answer pipe and the
+  // stderr pipe to poll (-1 when closed or not a pipe), and what to do when they are ready.
+  int answer_fd() const { return from_; }
+  int stderr_fd() const { return err_; }
+  // One answer line already read, without reading.
+  std::optional<std::string> take_line() { return reader_ ? reader_->take() : std::nullopt; }
+  bool read_answers();  // one read() of the answer pipe; false at its end of file
+  void read_stderr() { drain_stderr(false); }
+  // In a child forked by another worker's start(): closes this worker's pipe ends, so that the
+  // copies do not hide their end of file from this worker and from the parent.
+  void close_in_child();
+
  private:
   void drain_stderr(bool until_eof);
 
   Serve serve_;
-  bool forward_stderr_;
+  WorkerStderr stderr_mode_;
   pid_t pid_ = -1;
   int to_ = -1, from_ = -1, err_ = -1;
   std::optional<LineReader> reader_;
