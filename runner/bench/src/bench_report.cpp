@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "toyrun/harness/bench.hpp"
+#include "toyrun/harness/json_number.hpp"
 #include "toyrun/image_io.hpp"
 
 namespace toyrun {
@@ -26,11 +27,6 @@ std::string num(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.6g", v);
   return buf;
-}
-
-// JSON has no infinity: PSNR of identical images is written as null.
-nlohmann::json finite_or_null(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
 }
 
 // bench_json's fields read back with their types checked: a field of another type throws
@@ -225,7 +221,7 @@ std::string bench_json(const BenchResult& r) {
                         {"max_abs", p.error.max_abs},
                         {"ssim", p.error.ssim},
                         {"fraction_over", p.error.fraction_over},
-                        {"psnr", finite_or_null(p.error.psnr)},
+                        {"psnr", json_number_or_null(p.error.psnr)},
                         {"flip", flip}}},
                       {"non_finite",
                        {{"nan", p.non_finite.nan_count},

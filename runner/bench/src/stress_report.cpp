@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "toyrun/harness/json_number.hpp"
 #include "toyrun/harness/stress.hpp"
 #include "toyrun/image_io.hpp"
 
@@ -12,7 +13,7 @@ namespace {
 nlohmann::json figures_json(const Figures& f) {
   nlohmann::json j = nlohmann::json::object();
   for (const auto& [k, v] : f)
-    j[k] = std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+    j[k] = json_number_or_null(v);
   return j;
 }
 

@@ -11,6 +11,10 @@ nlohmann::json json_number(double v) {
   return v > 0 ? "inf" : "-inf";
 }
 
+nlohmann::json json_number_or_null(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
+
 double number_from_json(const nlohmann::json& j) {
   if (j.is_number()) return j.get<double>();
   if (j.is_string()) {

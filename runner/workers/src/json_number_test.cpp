@@ -22,6 +22,15 @@ TEST(JsonNumber, NonFiniteValuesAreStringsAndComeBack) {
   EXPECT_TRUE(std::isnan(number_from_json(json_number(std::nan("")))));
 }
 
+TEST(JsonNumber, OrNullWritesNonFiniteValuesAsNull) {
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(json_number_or_null(0.5), nlohmann::json(0.5));
+  EXPECT_EQ(json_number_or_null(-1e300), nlohmann::json(-1e300));
+  for (double v : {inf, -inf, std::nan("")}) {
+    EXPECT_TRUE(json_number_or_null(v).is_null()) << v;
+  }
+}
+
 TEST(JsonNumber, AnythingElseIsNaN) {
   for (const char* text : {"null", "\"infinity\"", "true", "[1]", "{}"}) {
     EXPECT_TRUE(std::isnan(number_from_json(nlohmann::json::parse(text)))) << text;
