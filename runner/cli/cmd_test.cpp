@@ -1,5 +1,7 @@
 // toyrun test: render the cases of golden manifests and check them against their goldens.
+#include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -114,6 +116,22 @@ int list_cases(const std::vector<GoldenCase>& cases, const SuiteReport& suite) {
   return code;
 }
 
+// A test seam, for the tests of --retries only (tests/golden/baselines_test.cpp, docs/golden.md):
+// TOYRUN_TEST_FAIL_ATTEMPTS=N[:crash], the value given here, fails the first N attempts of every
+// case after their render, or kills the process rendering them with SIGKILL. The library reads
+// no environment: this is the hook it is given (SuiteOptions::fail_attempt); none when unset.
+std::function<std::optional<std::string>(int)> test_fail_hook(const char* value) {
+  const FailHook hook = parse_fail_hook(value);
+  if (hook.attempts == 0) return {};
+  return [hook](int attempt) -> std::optional<std::string> {
+    if (attempt >= hook.attempts) return std::nullopt;
+    if (hook.crash) std::raise(SIGKILL);
+    std::string message = "failed by the test hook TOYRUN_TEST_FAIL_ATTEMPTS on attempt ";
+    message += std::to_string(attempt + 1);
+    return message;
+  };
+}
+
 int run(const TestFlags& f) {
   if (f.add_baseline && !f.update) {
     std::cerr << "toyrun: --add-baseline adds an accepted baseline while writing goldens: give "
@@ -198,6 +216,7 @@ int run(const TestFlags& f) {
   options.require_renderer = f.require_renderer;
   options.version = TOYRUN_VERSION_STRING;
   options.chaos_perturb = f.chaos_check && !f.update ? f.chaos_perturb : 0;
+  options.fail_attempt = test_fail_hook(std::getenv("TOYRUN_TEST_FAIL_ATTEMPTS"));
   const bool quiet = f.quiet;
   if (!f.no_isolate) {
     // The cases run in a worker process: a hung or crashed case is an error of its own and the

@@ -5,9 +5,7 @@
 #include <cctype>
 #include <chrono>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -256,11 +254,8 @@ class SuiteRunner {
                     ".5) (set allow_non_finite to accept them)");
       }
     }
-    if (const FailHook hook = parse_fail_hook(std::getenv("TOYRUN_TEST_FAIL_ATTEMPTS"));
-        attempt_ < hook.attempts && !options_.update) {
-      if (hook.crash) std::raise(SIGKILL);
-      return fail(r, "failed by the test hook TOYRUN_TEST_FAIL_ATTEMPTS on attempt " +
-                         std::to_string(attempt_ + 1));
+    if (options_.fail_attempt && !options_.update) {  // a test seam (SuiteOptions)
+      if (auto message = options_.fail_attempt(attempt_)) return fail(r, *message);
     }
     const std::string golden = c.golden_path();
     if (options_.update && !written_.count(golden)) {

@@ -78,6 +78,11 @@ struct SuiteOptions {
   double chaos_perturb = 0;
   std::function<void(const GoldenCase&)> on_case_start;  // called before each case
   std::function<void(const CaseReport&)> on_case;        // called after each case
+  // A test seam, none by default: called after each attempt's render (in the process that
+  // renders: the worker when isolated) with the attempt (0 first); a message fails the attempt
+  // with it. Never called with update. toyrun test sets it for the tests of --retries
+  // (runner/cli/cmd_test.cpp, from FailHook).
+  std::function<std::optional<std::string>(int attempt)> fail_attempt;
 };
 
 // Which part of a suite a run is (`toyrun test --shard`), for `toyrun report merge` to check
@@ -140,9 +145,10 @@ int allowed_retries(const GoldenCase& c, const SuiteOptions& options);
 CaseReport run_with_retries(const GoldenCase& c, const SuiteOptions& options,
                             const std::function<CaseReport(int attempt)>& attempt);
 
-// The test hook TOYRUN_TEST_FAIL_ATTEMPTS=N[:crash] (docs/golden.md): the first N attempts of
-// every case fail after their render ("fail", the default) or kill their process with SIGKILL
-// ("crash"); for the tests of --retries only. {0, false} when unset or unreadable.
+// The value of the CLI's test seam TOYRUN_TEST_FAIL_ATTEMPTS=N[:crash] (docs/golden.md), read
+// by toyrun test into SuiteOptions::fail_attempt: the first N attempts of every case fail after
+// their render ("fail", the default) or kill their process with SIGKILL ("crash"); for the
+// tests of --retries only. {0, false} when null or unreadable.
 struct FailHook {
   int attempts = 0;
   bool crash = false;
