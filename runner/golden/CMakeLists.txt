@@ -3,9 +3,10 @@
 toyrun_library(golden
   SOURCES src/golden_baselines.cpp src/golden_chaos.cpp src/golden_check.cpp
           src/golden_lock.cpp
-          src/golden_isolated.cpp src/golden_manifest.cpp src/golden_report.cpp
-          src/golden_runner.cpp src/report_fields.cpp src/report_merge.cpp src/review_page.cpp
-          src/xml.cpp
+          src/golden_isolated.cpp src/golden_manifest.cpp src/golden_manifest_entry.cpp
+          src/golden_report.cpp
+          src/golden_runner.cpp src/golden_suite.cpp src/report_fields.cpp src/report_merge.cpp
+          src/review_page.cpp src/xml.cpp
   PUBLIC toyrun_workers
   PRIVATE nlohmann_json::nlohmann_json
   TESTS src/ci_shard_test.cpp src/golden_baselines_test.cpp src/golden_check_test.cpp
