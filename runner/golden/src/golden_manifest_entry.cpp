@@ -163,6 +163,67 @@ std::optional<FieldError> check_entry(const json& entry, const std::string& base
   return std::nullopt;
 }
 
+namespace {
+
+// The entry's input timeline and date.
+std::optional<FieldError> parse_input_and_date(const json& e, const fs::path& dir, GoldenCase& c) {
+  if (e.contains("input")) {       // an input timeline (input_timeline.hpp), inline or a file
+    if (e["input"].is_string()) {  // a path relative to the manifest (what view --record writes)
+      auto t =
+          load_input_timeline((dir / e["input"].get<std::string>()).lexically_normal().string());
+      if (!t) return FieldError{"input", t.error().message};
+      c.spec.input = std::move(t).value();
+    } else if (e["input"].is_object()) {
+      auto t = parse_input_timeline(e["input"].dump(), "input");
+      if (!t) return FieldError{"input", t.error().message.substr(std::string("input: ").size())};
+      c.spec.input = std::move(t).value();
+    } else {
+      return FieldError{"input", "expected {\"events\": [...]} or the path of such a file"};
+    }
+  }
+  if (e.contains("date")) {
+    if (!e["date"].is_string()) return FieldError{"date", "expected \"YYYY-MM-DD[THH:MM:SS]\""};
+    auto d = parse_date(e["date"].get<std::string>());
+    if (!d) return FieldError{"date", d.error().message};
+    c.spec.date = *d;
+  }
+  return std::nullopt;
+}
+
+// The entry's -D defines and channel overrides.
+std::optional<FieldError> parse_defines_and_channels(const json& e, const fs::path& dir,
+                                                     GoldenCase& c) {
+  if (e.contains("defines")) {
+    if (!e["defines"].is_array()) return FieldError{"defines", "expected an array of strings"};
+    for (const json& d : e["defines"]) {
+      if (!d.is_string()) return FieldError{"defines", "expected \"NAME\" or \"NAME=VALUE\""};
+      auto def = parse_define(d.get<std::string>());
+      if (!def) return FieldError{"defines", def.error().message};
+      c.spec.scene.defines.push_back(*def);
+      c.define_flags.push_back(d.get<std::string>());
+    }
+  }
+  if (e.contains("channels")) {
+    if (!e["channels"].is_object()) {
+      return FieldError{"channels", "expected an object {\"0\": SPEC, ..., \"3\": SPEC}"};
+    }
+    for (const auto& [key, v] : e["channels"].items()) {
+      const std::string field = "channels." + key;
+      if (key.size() != 1 || key[0] < '0' || key[0] >= '0' + kChannelCount) {
+        return FieldError{field, "channel keys are \"0\" to \"3\""};
+      }
+      if (!v.is_string()) return FieldError{field, "expected a --channelN style string"};
+      auto spec = parse_channel_flag(v.get<std::string>(), dir.string(), c.manifest + ": " + field);
+      if (!spec) return FieldError{field, spec.error().message};
+      c.spec.scene.channel_overrides[key[0] - '0'] = *spec;
+      c.channel_flags.push_back(key + ":" + v.get<std::string>());
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 // Fills everything but the expanded dimensions (size, time/frame, backend).
 std::optional<FieldError> parse_common(const json& e, const fs::path& dir, GoldenCase& c) {
   if (!e.contains("shader") || !e["shader"].is_string()) {
@@ -207,52 +268,8 @@ std::optional<FieldError> parse_common(const json& e, const fs::path& dir, Golde
     if (!m) return FieldError{"mouse", m.error().message};
     c.spec.mouse = *m;
   }
-  if (e.contains("input")) {       // an input timeline (input_timeline.hpp), inline or a file
-    if (e["input"].is_string()) {  // a path relative to the manifest (what view --record writes)
-      auto t =
-          load_input_timeline((dir / e["input"].get<std::string>()).lexically_normal().string());
-      if (!t) return FieldError{"input", t.error().message};
-      c.spec.input = std::move(t).value();
-    } else if (e["input"].is_object()) {
-      auto t = parse_input_timeline(e["input"].dump(), "input");
-      if (!t) return FieldError{"input", t.error().message.substr(std::string("input: ").size())};
-      c.spec.input = std::move(t).value();
-    } else {
-      return FieldError{"input", "expected {\"events\": [...]} or the path of such a file"};
-    }
-  }
-  if (e.contains("date")) {
-    if (!e["date"].is_string()) return FieldError{"date", "expected \"YYYY-MM-DD[THH:MM:SS]\""};
-    auto d = parse_date(e["date"].get<std::string>());
-    if (!d) return FieldError{"date", d.error().message};
-    c.spec.date = *d;
-  }
-  if (e.contains("defines")) {
-    if (!e["defines"].is_array()) return FieldError{"defines", "expected an array of strings"};
-    for (const json& d : e["defines"]) {
-      if (!d.is_string()) return FieldError{"defines", "expected \"NAME\" or \"NAME=VALUE\""};
-      auto def = parse_define(d.get<std::string>());
-      if (!def) return FieldError{"defines", def.error().message};
-      c.spec.scene.defines.push_back(*def);
-      c.define_flags.push_back(d.get<std::string>());
-    }
-  }
-  if (e.contains("channels")) {
-    if (!e["channels"].is_object()) {
-      return FieldError{"channels", "expected an object {\"0\": SPEC, ..., \"3\": SPEC}"};
-    }
-    for (const auto& [key, v] : e["channels"].items()) {
-      const std::string field = "channels." + key;
-      if (key.size() != 1 || key[0] < '0' || key[0] >= '0' + kChannelCount) {
-        return FieldError{field, "channel keys are \"0\" to \"3\""};
-      }
-      if (!v.is_string()) return FieldError{field, "expected a --channelN style string"};
-      auto spec = parse_channel_flag(v.get<std::string>(), dir.string(), c.manifest + ": " + field);
-      if (!spec) return FieldError{field, spec.error().message};
-      c.spec.scene.channel_overrides[key[0] - '0'] = *spec;
-      c.channel_flags.push_back(key + ":" + v.get<std::string>());
-    }
-  }
+  if (auto err = parse_input_and_date(e, dir, c)) return err;
+  if (auto err = parse_defines_and_channels(e, dir, c)) return err;
   if (e.contains("checks")) {
     if (auto err = parse_checks(e["checks"], c.checks)) return err;
   }

@@ -70,6 +70,81 @@ std::string summary_table(const SuiteReport& report) {
   return out;
 }
 
+namespace {
+
+// One case of the --json report; `report_dir` (the report's folder, or empty) for the
+// artifacts relative to it.
+json case_json(const CaseReport& c, const std::filesystem::path& report_dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  json checks = json::array();
+  for (const CheckOutcome& o : c.checks) {
+    checks.push_back({{"metric", metric_name(o.check)},
+                      {"channel", to_string(o.check.channel)},
+                      {is_lower_bound(o.check.metric) ? "min" : "max", json_number(o.check.bound)},
+                      {"threshold", json_number(o.check.threshold)},
+                      {"value", json_number(o.value)},
+                      {"ok", o.ok},
+                      {"budget_used", json_number(o.budget_used())}});
+  }
+  json j = {{"name", c.name},
+            {"result", to_string(c.result)},
+            {"manifest", c.manifest},
+            {"golden", c.golden},
+            {"backend", c.backend},
+            {"renderer", c.renderer},
+            {"time_ms", c.time_ms},
+            {"reused_render", c.reused},
+            {"messages", c.messages},
+            {"checks", checks},
+            {"artifacts", c.artifacts},
+            {"compile_ms", c.compile_ms},
+            {"draw_ms", c.draw_ms},
+            {"simulate_ms", c.simulate_ms},
+            {"frames_simulated", c.frames_simulated}};
+  if (!c.warnings.empty()) j["warnings"] = c.warnings;
+  j["attempts"] = c.attempts;
+  if (!c.retry_notes.empty()) j["retry_notes"] = c.retry_notes;
+  if (!c.known_flaky.empty()) j["known_flaky"] = c.known_flaky;
+  if (!c.baseline_file.empty()) {
+    json b = {{"file", c.baseline_file}, {"kind", c.accepted ? "accepted" : "primary"}};
+    if (c.accepted) {
+      b["renderer"] = c.accepted->renderer;
+      b["cpu_vendor"] = c.accepted->cpu_vendor;
+      b["accepted"] = c.accepted->accepted;
+    }
+    j["baseline"] = b;
+  }
+  // For the review page (review_page.hpp): the artifacts by kind, relative to the report's
+  // folder, and the command that rewrites a failed case's golden.
+  if (!report_dir.empty() && !c.artifacts.empty()) {
+    json rel = json::object();
+    for (const std::string& a : c.artifacts) {
+      const fs::path abs = fs::absolute(a, ec).lexically_normal();
+      rel[fs::path(a).stem().string()] = abs.lexically_relative(report_dir).generic_string();
+    }
+    j["artifacts_relative"] = rel;
+  }
+  if (c.result == CaseResult::kFail && !c.manifest.empty()) {
+    j["update_command"] =
+        "toyrun test " + shell_quote(c.manifest) + " --update --case " + shell_quote(c.name);
+  }
+  if (c.comparison) {
+    const Comparison& m = *c.comparison;
+    j["metrics"] = {{"max_abs", json_number(m.max_abs)},
+                    {"rmse", json_number(m.rmse)},
+                    {"psnr", json_number(m.psnr)},
+                    {"ssim", json_number(m.ssim)},
+                    {"fraction_over_1_255", json_number(m.fraction_over)},
+                    {"mean_diff", four(m.mean_diff)},
+                    {"stddev_diff", four(m.stddev_diff)},
+                    {"worst_pixel", {m.worst_x, m.worst_y}}};
+  }
+  return j;
+}
+
+}  // namespace
+
 std::string report_json(const SuiteReport& report, const std::string& report_path) {
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -77,70 +152,7 @@ std::string report_json(const SuiteReport& report, const std::string& report_pat
       report_path.empty() ? fs::path() : fs::absolute(report_path, ec).parent_path();
   json cases = json::array();
   for (const CaseReport& c : report.cases) {
-    json checks = json::array();
-    for (const CheckOutcome& o : c.checks) {
-      checks.push_back({{"metric", metric_name(o.check)},
-                        {"channel", to_string(o.check.channel)},
-                        {is_lower_bound(o.check.metric) ? "min" : "max", json_number(o.check.bound)},
-                        {"threshold", json_number(o.check.threshold)},
-                        {"value", json_number(o.value)},
-                        {"ok", o.ok},
-                        {"budget_used", json_number(o.budget_used())}});
-    }
-    json j = {{"name", c.name},
-              {"result", to_string(c.result)},
-              {"manifest", c.manifest},
-              {"golden", c.golden},
-              {"backend", c.backend},
-              {"renderer", c.renderer},
-              {"time_ms", c.time_ms},
-              {"reused_render", c.reused},
-              {"messages", c.messages},
-              {"checks", checks},
-              {"artifacts", c.artifacts},
-              {"compile_ms", c.compile_ms},
-              {"draw_ms", c.draw_ms},
-              {"simulate_ms", c.simulate_ms},
-              {"frames_simulated", c.frames_simulated}};
-    if (!c.warnings.empty()) j["warnings"] = c.warnings;
-    j["attempts"] = c.attempts;
-    if (!c.retry_notes.empty()) j["retry_notes"] = c.retry_notes;
-    if (!c.known_flaky.empty()) j["known_flaky"] = c.known_flaky;
-    if (!c.baseline_file.empty()) {
-      json b = {{"file", c.baseline_file}, {"kind", c.accepted ? "accepted" : "primary"}};
-      if (c.accepted) {
-        b["renderer"] = c.accepted->renderer;
-        b["cpu_vendor"] = c.accepted->cpu_vendor;
-        b["accepted"] = c.accepted->accepted;
-      }
-      j["baseline"] = b;
-    }
-    // For the review page (review_page.hpp): the artifacts by kind, relative to the report's
-    // folder, and the command that rewrites a failed case's golden.
-    if (!report_dir.empty() && !c.artifacts.empty()) {
-      json rel = json::object();
-      for (const std::string& a : c.artifacts) {
-        const fs::path abs = fs::absolute(a, ec).lexically_normal();
-        rel[fs::path(a).stem().string()] = abs.lexically_relative(report_dir).generic_string();
-      }
-      j["artifacts_relative"] = rel;
-    }
-    if (c.result == CaseResult::kFail && !c.manifest.empty()) {
-      j["update_command"] =
-          "toyrun test " + shell_quote(c.manifest) + " --update --case " + shell_quote(c.name);
-    }
-    if (c.comparison) {
-      const Comparison& m = *c.comparison;
-      j["metrics"] = {{"max_abs", json_number(m.max_abs)},
-                      {"rmse", json_number(m.rmse)},
-                      {"psnr", json_number(m.psnr)},
-                      {"ssim", json_number(m.ssim)},
-                      {"fraction_over_1_255", json_number(m.fraction_over)},
-                      {"mean_diff", four(m.mean_diff)},
-                      {"stddev_diff", four(m.stddev_diff)},
-                      {"worst_pixel", {m.worst_x, m.worst_y}}};
-    }
-    cases.push_back(std::move(j));
+    cases.push_back(case_json(c, report_dir));
   }
   json devices = json::object();
   for (const auto& [name, d] : report.devices) {
