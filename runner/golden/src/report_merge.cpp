@@ -149,18 +149,8 @@ std::string shard_text(const Parsed& p) {
   return std::to_string(p.shard.index) + "/" + std::to_string(p.shard.count);
 }
 
-}  // namespace
-
-Result<MergedReport> merge_reports(const std::vector<ReportInput>& inputs) {
-  if (inputs.empty()) return make_error(ErrorKind::kUsage, "no report to merge");
-  std::vector<Parsed> parsed;
-  std::vector<std::vector<CaseReport>> cases(inputs.size());
-  for (size_t i = 0; i < inputs.size(); ++i) {
-    auto p = parse_report(inputs[i], cases[i]);
-    if (!p) return std::move(p).error();
-    parsed.push_back(std::move(*p));
-  }
-  // A report without "shard" (an older toyrun) is taken as the whole suite, shard 1/1.
+// The reports are shards of one suite, each once; `order` gets them in shard order.
+std::optional<Error> check_shards(const std::vector<Parsed>& parsed, std::vector<size_t>& order) {
   const Parsed& first = parsed.front();
   for (const Parsed& p : parsed) {
     if (p.shard.count != first.shard.count) {
@@ -180,7 +170,7 @@ Result<MergedReport> merge_reports(const std::vector<ReportInput>& inputs) {
     }
   }
   // Shard order; a shard given twice is an error before its cases are.
-  std::vector<size_t> order(parsed.size());
+  order.resize(parsed.size());
   for (size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
     return parsed[a].shard.index < parsed[b].shard.index;
@@ -193,6 +183,13 @@ Result<MergedReport> merge_reports(const std::vector<ReportInput>& inputs) {
                         a.path + " and " + b.path + " are both shard " + shard_text(a));
     }
   }
+  return std::nullopt;
+}
+
+// No case is in two reports (or twice in one).
+std::optional<Error> check_case_owners(const std::vector<Parsed>& parsed,
+                                       const std::vector<std::vector<CaseReport>>& cases,
+                                       const std::vector<size_t>& order) {
   std::unordered_map<std::string, size_t> owner;  // case name -> input
   for (size_t i : order) {
     for (const CaseReport& c : cases[i]) {
@@ -206,6 +203,48 @@ Result<MergedReport> merge_reports(const std::vector<ReportInput>& inputs) {
       }
     }
   }
+  return std::nullopt;
+}
+
+// The shards no report was given for, and a case count short of the suite's, as manifest
+// errors after the shards' own.
+void note_missing_cases(MergedReport& m, const ShardInfo& shard,
+                        const std::vector<std::string>& manifest_errors) {
+  const size_t suite_cases = shard.suite_cases;
+  for (int k = 1; k <= m.shard_count; ++k) {
+    if (std::find(m.shards.begin(), m.shards.end(), k) == m.shards.end()) {
+      m.missing_shards.push_back(k);
+    }
+  }
+  m.suite.manifest_errors = manifest_errors;
+  for (int k : m.missing_shards) {
+    m.suite.manifest_errors.push_back("shard " + std::to_string(k) + "/" +
+                                      std::to_string(m.shard_count) +
+                                      ": no report among the merged files");
+  }
+  if (m.missing_shards.empty() && !shard.suite_id.empty() && m.suite.cases.size() != suite_cases) {
+    // A shard that stopped early (a --no-isolate run ended by a timeout) reports fewer cases.
+    m.suite.manifest_errors.push_back("the shards report " + std::to_string(m.suite.cases.size()) +
+                                      " cases of the suite's " + std::to_string(suite_cases));
+  }
+}
+
+}  // namespace
+
+Result<MergedReport> merge_reports(const std::vector<ReportInput>& inputs) {
+  if (inputs.empty()) return make_error(ErrorKind::kUsage, "no report to merge");
+  std::vector<Parsed> parsed;
+  std::vector<std::vector<CaseReport>> cases(inputs.size());
+  for (size_t i = 0; i < inputs.size(); ++i) {
+    auto p = parse_report(inputs[i], cases[i]);
+    if (!p) return std::move(p).error();
+    parsed.push_back(std::move(*p));
+  }
+  // A report without "shard" (an older toyrun) is taken as the whole suite, shard 1/1.
+  const Parsed& first = parsed.front();
+  std::vector<size_t> order;
+  if (auto e = check_shards(parsed, order)) return *e;
+  if (auto e = check_case_owners(parsed, cases, order)) return *e;
 
   MergedReport m;
   m.shard_count = first.shard.count;
@@ -241,24 +280,8 @@ Result<MergedReport> merge_reports(const std::vector<ReportInput>& inputs) {
                           {"wall_ms", wall},
                           {"exit_code", p.doc.value("exit_code", 0)}});
   }
-  for (int k = 1; k <= m.shard_count; ++k) {
-    if (std::find(m.shards.begin(), m.shards.end(), k) == m.shards.end()) {
-      m.missing_shards.push_back(k);
-    }
-  }
-  m.suite.manifest_errors = manifest_errors;
-  for (int k : m.missing_shards) {
-    m.suite.manifest_errors.push_back("shard " + std::to_string(k) + "/" +
-                                      std::to_string(m.shard_count) +
-                                      ": no report among the merged files");
-  }
+  note_missing_cases(m, first.shard, manifest_errors);
   const size_t suite_cases = first.shard.suite_cases;
-  if (m.missing_shards.empty() && !first.shard.suite_id.empty() &&
-      m.suite.cases.size() != suite_cases) {
-    // A shard that stopped early (a --no-isolate run ended by a timeout) reports fewer cases.
-    m.suite.manifest_errors.push_back("the shards report " + std::to_string(m.suite.cases.size()) +
-                                      " cases of the suite's " + std::to_string(suite_cases));
-  }
   m.suite.wall_ms = wall_max;  // the shards ran side by side
 
   json missing = json::array();
