@@ -150,6 +150,69 @@ std::string base64_encode(const std::string& bytes) {
   return out;
 }
 
+namespace {
+
+// One case of the page from its report entry (its fields already checked).
+ReviewCase review_case(const json& c, const fs::path& report_dir) {
+  ReviewCase r;
+  r.name = c["name"].get<std::string>();
+  r.result = c["result"].get<std::string>();
+  if (c.contains("time_ms") && c["time_ms"].is_number()) r.time_ms = c["time_ms"].get<double>();
+  if (c.contains("messages") && c["messages"].is_array()) {
+    for (const json& m : c["messages"]) {
+      if (m.is_string()) r.messages.push_back(m.get<std::string>());
+    }
+  }
+  if (c.contains("warnings") && c["warnings"].is_array()) {
+    for (const json& w : c["warnings"]) {
+      if (w.is_string()) r.messages.push_back("warning: " + w.get<std::string>());
+    }
+  }
+  double worst_budget = -1;
+  std::string worst;
+  if (c.contains("checks") && c["checks"].is_array()) {
+    for (const json& k : c["checks"]) {
+      if (!k.is_object()) continue;
+      r.checks.push_back(check_from_json(k));
+      const double used = number_from_json(k.value("budget_used", json()));
+      if (!std::isnan(used) && used > worst_budget) {
+        worst_budget = used;
+        worst = r.checks.back().text;
+      }
+    }
+  }
+  if (r.result == "pass" && !worst.empty()) {
+    r.headline = worst;
+  } else if (!r.messages.empty()) {
+    r.headline = r.messages.front();
+  }
+  // Images: paths relative to the report (newer reports), else as the run wrote them.
+  auto set_image = [&r](const std::string& stem, const std::string& path) {
+    if (stem == "actual") r.actual.path = path;
+    if (stem == "golden") r.golden.path = path;
+    if (stem == "diff") r.diff.path = path;
+  };
+  if (c.contains("artifacts_relative") && c["artifacts_relative"].is_object()) {
+    for (const auto& [stem, rel] : c["artifacts_relative"].items()) {
+      if (rel.is_string()) set_image(stem, (report_dir / rel.get<std::string>()).string());
+    }
+  } else if (c.contains("artifacts") && c["artifacts"].is_array()) {
+    for (const json& a : c["artifacts"]) {
+      if (a.is_string()) set_image(fs::path(a.get<std::string>()).stem().string(), a);
+    }
+  }
+  if (c.contains("update_command") && c["update_command"].is_string()) {
+    r.update_command = c["update_command"].get<std::string>();
+  } else if (r.result == "fail" && c.contains("manifest") && c["manifest"].is_string() &&
+             !c["manifest"].get<std::string>().empty()) {
+    r.update_command = "toyrun test " + shell_quote(c["manifest"].get<std::string>()) +
+                       " --update --case " + shell_quote(r.name);
+  }
+  return r;
+}
+
+}  // namespace
+
 Result<ReviewPage> review_from_report_json(const std::string& json_text,
                                            const std::string& report_path) {
   json doc = json::parse(json_text, nullptr, false);
@@ -175,61 +238,7 @@ Result<ReviewPage> review_from_report_json(const std::string& json_text,
       return make_error(ErrorKind::kInput, where + ".result: expected a string");
     }
     if (Status s = check_case_fields(c, where); !s) return std::move(s).error();
-    ReviewCase r;
-    r.name = c["name"].get<std::string>();
-    r.result = c["result"].get<std::string>();
-    if (c.contains("time_ms") && c["time_ms"].is_number()) r.time_ms = c["time_ms"].get<double>();
-    if (c.contains("messages") && c["messages"].is_array()) {
-      for (const json& m : c["messages"]) {
-        if (m.is_string()) r.messages.push_back(m.get<std::string>());
-      }
-    }
-    if (c.contains("warnings") && c["warnings"].is_array()) {
-      for (const json& w : c["warnings"]) {
-        if (w.is_string()) r.messages.push_back("warning: " + w.get<std::string>());
-      }
-    }
-    double worst_budget = -1;
-    std::string worst;
-    if (c.contains("checks") && c["checks"].is_array()) {
-      for (const json& k : c["checks"]) {
-        if (!k.is_object()) continue;
-        r.checks.push_back(check_from_json(k));
-        const double used = number_from_json(k.value("budget_used", json()));
-        if (!std::isnan(used) && used > worst_budget) {
-          worst_budget = used;
-          worst = r.checks.back().text;
-        }
-      }
-    }
-    if (r.result == "pass" && !worst.empty()) {
-      r.headline = worst;
-    } else if (!r.messages.empty()) {
-      r.headline = r.messages.front();
-    }
-    // Images: paths relative to the report (newer reports), else as the run wrote them.
-    auto set_image = [&r](const std::string& stem, const std::string& path) {
-      if (stem == "actual") r.actual.path = path;
-      if (stem == "golden") r.golden.path = path;
-      if (stem == "diff") r.diff.path = path;
-    };
-    if (c.contains("artifacts_relative") && c["artifacts_relative"].is_object()) {
-      for (const auto& [stem, rel] : c["artifacts_relative"].items()) {
-        if (rel.is_string()) set_image(stem, (report_dir / rel.get<std::string>()).string());
-      }
-    } else if (c.contains("artifacts") && c["artifacts"].is_array()) {
-      for (const json& a : c["artifacts"]) {
-        if (a.is_string()) set_image(fs::path(a.get<std::string>()).stem().string(), a);
-      }
-    }
-    if (c.contains("update_command") && c["update_command"].is_string()) {
-      r.update_command = c["update_command"].get<std::string>();
-    } else if (r.result == "fail" && c.contains("manifest") && c["manifest"].is_string() &&
-               !c["manifest"].get<std::string>().empty()) {
-      r.update_command = "toyrun test " + shell_quote(c["manifest"].get<std::string>()) +
-                         " --update --case " + shell_quote(r.name);
-    }
-    page.cases.push_back(std::move(r));
+    page.cases.push_back(review_case(c, report_dir));
   }
   int counts[kRanks] = {};
   for (const ReviewCase& r : page.cases) ++counts[rank(r.result)];
