@@ -159,30 +159,12 @@ Status check_bench_options(const BenchOptions& o) {
   return {};
 }
 
-Result<BenchResult> run_bench(Session& session, const Scene& scene, const BenchOptions& o,
-                              const BenchProgress& progress) {
-  if (Status st = check_bench_options(o); !st) return std::move(st).error();
-  Renderer& renderer = session.renderer();
-  renderer.set_redraw_every_frame(o.all_passes);
-  struct Restore {
-    Renderer& r;
-    ~Restore() { r.set_redraw_every_frame(false); }
-  } restore{renderer};
+namespace {
 
-  BenchResult result;
-  result.all_passes = o.all_passes;
-  result.shader = o.spec.shader;
-  result.device = renderer.device();
-  result.metric = o.metric;
-  result.threshold = o.threshold;
-  result.size = o.sizes.front();
-  result.warnings = scene.warnings;
-  for (const SweepAxis& a : o.sweeps) result.axes.push_back(a.name);
-
-  BenchState s{renderer, scene, frame_input(o.spec, std::nullopt), o.spec};
-
-  // The reference, per output size.
-  std::map<std::pair<int, int>, Image> references;
+// The reference image of each output size: read from a file, or rendered from another shader's
+// scene or the benchmarked one with the reference defines and supersampling.
+Status make_references(BenchState& s, const BenchOptions& o, BenchResult& result,
+                       std::map<std::pair<int, int>, Image>& references) {
   if (!o.reference_image.empty()) {
     auto img = read_image(o.reference_image, ReadAs::kRGBA8);
     if (!img) return std::move(img).error();
@@ -200,13 +182,13 @@ Result<BenchResult> run_bench(Session& session, const Scene& scene, const BenchO
     std::optional<BenchState> other;
     if (!o.reference_shader.empty()) {
       SceneOptions ref_options;
-      ref_options.webgl = scene.webgl;
-      ref_options.no_unroll = scene.no_unroll;
+      ref_options.webgl = s.scene.webgl;
+      ref_options.no_unroll = s.scene.no_unroll;
       ref_options.load_timeout_s = o.spec.timeout_s;
       auto ref_scene = load_scene(o.reference_shader, ref_options);
       if (!ref_scene) return std::move(ref_scene).error();
       for (const Diagnostic& d : ref_scene->warnings) result.warnings.push_back(d);
-      other.emplace(BenchState{renderer, std::move(ref_scene).value(), s.input, o.spec});
+      other.emplace(BenchState{s.renderer, std::move(ref_scene).value(), s.input, o.spec});
     }
     BenchState& rs = other ? *other : s;
     for (const auto& [w, h] : o.sizes) {
@@ -240,6 +222,78 @@ Result<BenchResult> run_bench(Session& session, const Scene& scene, const BenchO
     }
     if (other) s.frames_simulated += other->frames_simulated;
   }
+  return {};
+}
+
+// One configuration's point: its compile time, frame times and error against the reference;
+// the configuration's load warnings go to `warnings` when given.
+Status measure_point(BenchState& s, const BenchOptions& o,
+                     const std::map<std::pair<int, int>, Image>& references, BenchPoint& p,
+                     std::vector<Diagnostic>* warnings) {
+  auto report = load_config(s, p.config);
+  if (!report) return std::move(report).error();
+  if (warnings) {
+    for (const Diagnostic& d : report->warnings) warnings->push_back(d);
+  }
+  p.compile_ms = report->compile_ms;
+  auto samples = time_frames(s, p.config, o);
+  if (!samples) return std::move(samples).error();
+  p.first_frame_ms = samples->first_ms;
+  p.frame_ms = summarize_times(std::move(samples->samples));
+  // The timed draws ran a feedback scene on past its frame: render that frame again.
+  auto img = s.renderer.usage().feedback ? render_frame(s, p.config, false)
+                                         : s.renderer.read_pixels(PixelFormat::kRGBA8);
+  if (!img) return std::move(img).error();
+  Image out = s.renderer.usage().feedback ? std::move(img).value()
+                                          : box_downsample(*img, p.config.supersample);
+  const Image& ref = references.count({p.config.width, p.config.height})
+                         ? references.at({p.config.width, p.config.height})
+                         : references.begin()->second;
+  CompareOptions co;
+  co.threshold = o.threshold;
+  co.flip = o.flip || o.metric == ErrorMetric::kFlip;
+  auto cmp = compare_images(out, ref, co);
+  if (!cmp) return std::move(cmp).error();
+  p.error = *cmp;
+  auto fimg = render_frame(s, p.config, true);
+  if (!fimg) return std::move(fimg).error();
+  p.non_finite = compute_stats(*fimg).non_finite;
+  // The float render was downsampled: count over the full-resolution frame instead.
+  if (p.config.supersample > 1) {
+    auto full = s.renderer.read_pixels(PixelFormat::kRGBA32F);
+    if (!full) return std::move(full).error();
+    p.non_finite = compute_stats(*full).non_finite;
+  }
+  return {};
+}
+
+}  // namespace
+
+Result<BenchResult> run_bench(Session& session, const Scene& scene, const BenchOptions& o,
+                              const BenchProgress& progress) {
+  if (Status st = check_bench_options(o); !st) return std::move(st).error();
+  Renderer& renderer = session.renderer();
+  renderer.set_redraw_every_frame(o.all_passes);
+  struct Restore {
+    Renderer& r;
+    ~Restore() { r.set_redraw_every_frame(false); }
+  } restore{renderer};
+
+  BenchResult result;
+  result.all_passes = o.all_passes;
+  result.shader = o.spec.shader;
+  result.device = renderer.device();
+  result.metric = o.metric;
+  result.threshold = o.threshold;
+  result.size = o.sizes.front();
+  result.warnings = scene.warnings;
+  for (const SweepAxis& a : o.sweeps) result.axes.push_back(a.name);
+
+  BenchState s{renderer, scene, frame_input(o.spec, std::nullopt), o.spec};
+
+  // The reference, per output size.
+  std::map<std::pair<int, int>, Image> references;
+  if (Status st = make_references(s, o, result, references); !st) return std::move(st).error();
 
   auto expanded = expand_configs(o.spec.scene.defines, o.sweeps, o.sizes, o.supersample);
   if (!expanded) return std::move(expanded).error();
@@ -251,39 +305,8 @@ Result<BenchResult> run_bench(Session& session, const Scene& scene, const BenchO
     p.config = configs[i];
     p.label = p.config.label(result.axes, show_size, show_ss);
     if (progress.start) progress.start(i, n, p.label);
-    auto report = load_config(s, p.config);
-    if (!report) return std::move(report).error();
-    if (i == 0) {
-      for (const Diagnostic& d : report->warnings) result.warnings.push_back(d);
-    }
-    p.compile_ms = report->compile_ms;
-    auto samples = time_frames(s, p.config, o);
-    if (!samples) return std::move(samples).error();
-    p.first_frame_ms = samples->first_ms;
-    p.frame_ms = summarize_times(std::move(samples->samples));
-    // The timed draws ran a feedback scene on past its frame: render that frame again.
-    auto img = renderer.usage().feedback ? render_frame(s, p.config, false)
-                                         : s.renderer.read_pixels(PixelFormat::kRGBA8);
-    if (!img) return std::move(img).error();
-    Image out = renderer.usage().feedback ? std::move(img).value()
-                                          : box_downsample(*img, p.config.supersample);
-    const Image& ref = references.count({p.config.width, p.config.height})
-                           ? references[{p.config.width, p.config.height}]
-                           : references.begin()->second;
-    CompareOptions co;
-    co.threshold = o.threshold;
-    co.flip = o.flip || o.metric == ErrorMetric::kFlip;
-    auto cmp = compare_images(out, ref, co);
-    if (!cmp) return std::move(cmp).error();
-    p.error = *cmp;
-    auto fimg = render_frame(s, p.config, true);
-    if (!fimg) return std::move(fimg).error();
-    p.non_finite = compute_stats(*fimg).non_finite;
-    // The float render was downsampled: count over the full-resolution frame instead.
-    if (p.config.supersample > 1) {
-      auto full = s.renderer.read_pixels(PixelFormat::kRGBA32F);
-      if (!full) return std::move(full).error();
-      p.non_finite = compute_stats(*full).non_finite;
+    if (Status st = measure_point(s, o, references, p, i == 0 ? &result.warnings : nullptr); !st) {
+      return std::move(st).error();
     }
     result.points.push_back(std::move(p));
     if (progress.done) progress.done(i, n, result.points.back());
