@@ -67,50 +67,146 @@ struct PlotText {
 const char* const kSeriesColours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd",
                                       "#8c564b", "#e377c2", "#17becf", "#7f7f7f"};
 
-std::string plot_svg(const std::vector<PlotPoint>& points, const PlotText& text) {
-  const bool multi = text.series.size() > 1;
-  const double pw = kWidth - kLeft - kRight, ph = kHeight - kTop - kBottom;
+// The plot's frame: the points' times and errors as drawn (0 on a floor below the smallest
+// error) and the two log axes over them.
+struct PlotFrame {
+  double pw = kWidth - kLeft - kRight, ph = kHeight - kTop - kBottom;
   std::vector<double> times, errors;
+  double floor_v = 1e-6;
+  bool any_nonzero = false, value_scale = false, multi = false;
+  LogAxis xa{1, 10}, ya{1, 10};
+  double X(double v) const { return kLeft + xa.frac(v) * pw; }
+  double Y(double v) const { return kTop + (1 - ya.frac(v)) * ph; }
+};
+
+PlotFrame plot_frame(const std::vector<PlotPoint>& points, const PlotText& text) {
+  PlotFrame f;
+  f.multi = text.series.size() > 1;
   double min_nonzero = 1;
-  bool any_nonzero = false;
   for (const PlotPoint& p : points) {
-    times.push_back(std::max(p.median, 1e-3));
-    errors.push_back(p.error);
+    f.times.push_back(std::max(p.median, 1e-3));
+    f.errors.push_back(p.error);
     if (p.error > 0) {
-      min_nonzero = any_nonzero ? std::min(min_nonzero, p.error) : p.error;
-      any_nonzero = true;
+      min_nonzero = f.any_nonzero ? std::min(min_nonzero, p.error) : p.error;
+      f.any_nonzero = true;
     }
   }
   // A log axis cannot show 0: identical images sit on a floor below the smallest error.
-  double floor_v = any_nonzero ? min_nonzero / 4 : 1e-6;
-  for (double& e : errors) e = std::max(e, floor_v);
-  bool value_scale = text.metric == ErrorMetric::kRmse || text.metric == ErrorMetric::kMaxAbs;
-  double e_hi = errors.empty() ? 1 : *std::max_element(errors.begin(), errors.end());
-  double e_lo = floor_v;
-  if (value_scale) {
+  f.floor_v = f.any_nonzero ? min_nonzero / 4 : 1e-6;
+  for (double& e : f.errors) e = std::max(e, f.floor_v);
+  f.value_scale = text.metric == ErrorMetric::kRmse || text.metric == ErrorMetric::kMaxAbs;
+  double e_hi = f.errors.empty() ? 1 : *std::max_element(f.errors.begin(), f.errors.end());
+  double e_lo = f.floor_v;
+  if (f.value_scale) {
     e_hi = std::max(e_hi, text.threshold * 1.5);
     e_lo = std::min(e_lo, text.threshold / 1.5);
   }
-  double t_lo = times.empty() ? 1 : *std::min_element(times.begin(), times.end());
-  double t_hi = times.empty() ? 10 : *std::max_element(times.begin(), times.end());
+  double t_lo = f.times.empty() ? 1 : *std::min_element(f.times.begin(), f.times.end());
+  double t_hi = f.times.empty() ? 10 : *std::max_element(f.times.begin(), f.times.end());
   for (const PlotPoint& p : points) {
     t_lo = std::min(t_lo, std::max(p.p10, 1e-3));
     t_hi = std::max(t_hi, p.p90);
   }
   if (t_hi <= t_lo) t_hi = t_lo * 2;
   if (e_hi <= e_lo) e_hi = e_lo * 10;
-  LogAxis xa(t_lo, t_hi), ya(e_lo, e_hi);
-  auto X = [&](double v) { return kLeft + xa.frac(v) * pw; };
-  auto Y = [&](double v) { return kTop + (1 - ya.frac(v)) * ph; };
+  f.xa = LogAxis(t_lo, t_hi);
+  f.ya = LogAxis(e_lo, e_hi);
+  return f;
+}
+
+// The grid, ticks, axis titles, the 1/255 line, the note on identical images and the legend.
+void write_axes(std::ostringstream& s, const PlotFrame& f, const std::vector<PlotPoint>& points,
+                const PlotText& text) {
+  for (double t : f.xa.ticks()) {
+    double x = f.X(t);
+    s << "<line x1=\"" << fmt(x) << "\" y1=\"" << kTop << "\" x2=\"" << fmt(x) << "\" y2=\""
+      << kTop + f.ph << "\" stroke=\"#e4e4e4\"/>\n"
+      << "<text x=\"" << fmt(x) << "\" y=\"" << kTop + f.ph + 16 << "\" text-anchor=\"middle\">"
+      << fmt(t, "%g") << "</text>\n";
+  }
+  for (double e : f.ya.ticks()) {
+    double y = f.Y(e);
+    s << "<line x1=\"" << kLeft << "\" y1=\"" << fmt(y) << "\" x2=\"" << kLeft + f.pw << "\" y2=\""
+      << fmt(y) << "\" stroke=\"#e4e4e4\"/>\n"
+      << "<text x=\"" << kLeft - 6 << "\" y=\"" << fmt(y + 4) << "\" text-anchor=\"end\">"
+      << fmt(e, "%g") << "</text>\n";
+  }
+  s << "<rect x=\"" << kLeft << "\" y=\"" << kTop << "\" width=\"" << f.pw << "\" height=\"" << f.ph
+    << "\" fill=\"none\" stroke=\"#444\"/>\n";
+  s << "<text x=\"" << kLeft + f.pw / 2 << "\" y=\"" << kHeight - 18
+    << "\" text-anchor=\"middle\">median frame time (ms, log)</text>\n";
+  s << "<text transform=\"translate(18," << kTop + f.ph / 2
+    << ") rotate(-90)\" text-anchor=\"middle\">" << to_string(text.metric)
+    << " against the reference (log)</text>\n";
+  if (f.value_scale) {
+    double y = f.Y(text.threshold);
+    s << "<line x1=\"" << kLeft << "\" y1=\"" << fmt(y) << "\" x2=\"" << kLeft + f.pw << "\" y2=\""
+      << fmt(y) << "\" stroke=\"#3a7\" stroke-dasharray=\"6,4\"/>\n"
+      << "<text x=\"" << kLeft + f.pw - 4 << "\" y=\"" << fmt(y - 4)
+      << "\" text-anchor=\"end\" fill=\"#3a7\">1/255</text>\n";
+  }
+  if (f.any_nonzero &&
+      std::any_of(points.begin(), points.end(), [](const PlotPoint& p) { return p.error == 0; })) {
+    s << "<text x=\"" << kLeft + 4 << "\" y=\"" << fmt(f.Y(f.floor_v) - 8)
+      << "\" fill=\"#666\">identical to the reference (0)</text>\n";
+  }
+  if (f.multi) {  // the legend, top right inside the frame
+    for (size_t k = 0; k < text.series.size(); ++k) {
+      const double y = kTop + 16 + 16 * static_cast<double>(k);
+      s << "<circle cx=\"" << fmt(kLeft + f.pw - 150) << "\" cy=\"" << fmt(y - 4)
+        << "\" r=\"5\" fill=\"" << kSeriesColours[k % std::size(kSeriesColours)] << "\"/>\n"
+        << "<text x=\"" << fmt(kLeft + f.pw - 140) << "\" y=\"" << fmt(y) << "\">"
+        << xml_escape(text.series[k]) << "</text>\n";
+    }
+  }
+}
+
+// Time spread (p10..p90) and points; the front on top, joined and labelled.
+void write_points(std::ostringstream& s, const PlotFrame& f, const std::vector<PlotPoint>& points,
+                  const PlotText& text) {
   auto colour = [&](const PlotPoint& p) -> std::string {
-    if (!multi) return p.front ? "#d33" : "#999";
+    if (!f.multi) return p.front ? "#d33" : "#999";
     return kSeriesColours[p.series % std::size(kSeriesColours)];
   };
   auto tooltip = [&](const PlotPoint& p) {
     return xml_escape(p.label) + ": " + fmt(p.median) + " ms, " + to_string(text.metric) + " " +
            fmt(p.error);
   };
+  std::vector<size_t> front;
+  for (size_t i = 0; i < points.size(); ++i) {
+    const PlotPoint& p = points[i];
+    double y = f.Y(f.errors[i]);
+    s << "<line x1=\"" << fmt(f.X(std::max(p.p10, 1e-3))) << "\" y1=\"" << fmt(y) << "\" x2=\""
+      << fmt(f.X(std::max(p.p90, 1e-3))) << "\" y2=\"" << fmt(y) << "\" stroke=\"#bbb\"/>\n";
+    if (p.front) {
+      front.push_back(i);
+      continue;
+    }
+    s << "<circle cx=\"" << fmt(f.X(f.times[i])) << "\" cy=\"" << fmt(y) << "\" r=\"4\" fill=\""
+      << colour(p) << "\"" << (f.multi ? " fill-opacity=\"0.45\"" : "") << "><title>" << tooltip(p)
+      << "</title></circle>\n";
+  }
+  std::sort(front.begin(), front.end(),
+            [&](size_t a, size_t b) { return f.times[a] < f.times[b]; });
+  if (front.size() > 1) {
+    s << "<polyline fill=\"none\" stroke=\"" << (f.multi ? "#222" : "#d33")
+      << "\" stroke-width=\"1.5\" points=\"";
+    for (size_t i : front) s << fmt(f.X(f.times[i])) << "," << fmt(f.Y(f.errors[i])) << " ";
+    s << "\"/>\n";
+  }
+  for (size_t i : front) {
+    const PlotPoint& p = points[i];
+    double x = f.X(f.times[i]), y = f.Y(f.errors[i]);
+    s << "<circle cx=\"" << fmt(x) << "\" cy=\"" << fmt(y) << "\" r=\"5\" fill=\"" << colour(p)
+      << "\"" << (f.multi ? " stroke=\"#222\"" : "") << "><title>" << tooltip(p)
+      << "</title></circle>\n"
+      << "<text x=\"" << fmt(x + 7) << "\" y=\"" << fmt(y - 6) << "\" font-size=\"10\" fill=\""
+      << (f.multi ? "#222" : "#a22") << "\">" << xml_escape(p.label) << "</text>\n";
+  }
+}
 
+std::string plot_svg(const std::vector<PlotPoint>& points, const PlotText& text) {
+  const PlotFrame f = plot_frame(points, text);
   std::ostringstream s;
   s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << kWidth << "\" height=\"" << kHeight
     << "\" viewBox=\"0 0 " << kWidth << " " << kHeight
@@ -120,80 +216,8 @@ std::string plot_svg(const std::vector<PlotPoint>& points, const PlotText& text)
     << "</text>\n";
   s << "<text x=\"" << kLeft << "\" y=\"40\" fill=\"#666\">" << xml_escape(text.subtitle)
     << "</text>\n";
-  // Grid and ticks.
-  for (double t : xa.ticks()) {
-    double x = X(t);
-    s << "<line x1=\"" << fmt(x) << "\" y1=\"" << kTop << "\" x2=\"" << fmt(x) << "\" y2=\""
-      << kTop + ph << "\" stroke=\"#e4e4e4\"/>\n"
-      << "<text x=\"" << fmt(x) << "\" y=\"" << kTop + ph + 16 << "\" text-anchor=\"middle\">"
-      << fmt(t, "%g") << "</text>\n";
-  }
-  for (double e : ya.ticks()) {
-    double y = Y(e);
-    s << "<line x1=\"" << kLeft << "\" y1=\"" << fmt(y) << "\" x2=\"" << kLeft + pw << "\" y2=\""
-      << fmt(y) << "\" stroke=\"#e4e4e4\"/>\n"
-      << "<text x=\"" << kLeft - 6 << "\" y=\"" << fmt(y + 4) << "\" text-anchor=\"end\">"
-      << fmt(e, "%g") << "</text>\n";
-  }
-  s << "<rect x=\"" << kLeft << "\" y=\"" << kTop << "\" width=\"" << pw << "\" height=\"" << ph
-    << "\" fill=\"none\" stroke=\"#444\"/>\n";
-  s << "<text x=\"" << kLeft + pw / 2 << "\" y=\"" << kHeight - 18
-    << "\" text-anchor=\"middle\">median frame time (ms, log)</text>\n";
-  s << "<text transform=\"translate(18," << kTop + ph / 2
-    << ") rotate(-90)\" text-anchor=\"middle\">" << to_string(text.metric)
-    << " against the reference (log)</text>\n";
-  if (value_scale) {
-    double y = Y(text.threshold);
-    s << "<line x1=\"" << kLeft << "\" y1=\"" << fmt(y) << "\" x2=\"" << kLeft + pw << "\" y2=\""
-      << fmt(y) << "\" stroke=\"#3a7\" stroke-dasharray=\"6,4\"/>\n"
-      << "<text x=\"" << kLeft + pw - 4 << "\" y=\"" << fmt(y - 4)
-      << "\" text-anchor=\"end\" fill=\"#3a7\">1/255</text>\n";
-  }
-  if (any_nonzero &&
-      std::any_of(points.begin(), points.end(), [](const PlotPoint& p) { return p.error == 0; })) {
-    s << "<text x=\"" << kLeft + 4 << "\" y=\"" << fmt(Y(floor_v) - 8)
-      << "\" fill=\"#666\">identical to the reference (0)</text>\n";
-  }
-  if (multi) {  // the legend, top right inside the frame
-    for (size_t k = 0; k < text.series.size(); ++k) {
-      const double y = kTop + 16 + 16 * static_cast<double>(k);
-      s << "<circle cx=\"" << fmt(kLeft + pw - 150) << "\" cy=\"" << fmt(y - 4)
-        << "\" r=\"5\" fill=\"" << kSeriesColours[k % std::size(kSeriesColours)] << "\"/>\n"
-        << "<text x=\"" << fmt(kLeft + pw - 140) << "\" y=\"" << fmt(y) << "\">"
-        << xml_escape(text.series[k]) << "</text>\n";
-    }
-  }
-  // Time spread (p10..p90) and points; the front on top.
-  std::vector<size_t> front;
-  for (size_t i = 0; i < points.size(); ++i) {
-    const PlotPoint& p = points[i];
-    double y = Y(errors[i]);
-    s << "<line x1=\"" << fmt(X(std::max(p.p10, 1e-3))) << "\" y1=\"" << fmt(y) << "\" x2=\""
-      << fmt(X(std::max(p.p90, 1e-3))) << "\" y2=\"" << fmt(y) << "\" stroke=\"#bbb\"/>\n";
-    if (p.front) {
-      front.push_back(i);
-      continue;
-    }
-    s << "<circle cx=\"" << fmt(X(times[i])) << "\" cy=\"" << fmt(y) << "\" r=\"4\" fill=\""
-      << colour(p) << "\"" << (multi ? " fill-opacity=\"0.45\"" : "") << "><title>" << tooltip(p)
-      << "</title></circle>\n";
-  }
-  std::sort(front.begin(), front.end(), [&](size_t a, size_t b) { return times[a] < times[b]; });
-  if (front.size() > 1) {
-    s << "<polyline fill=\"none\" stroke=\"" << (multi ? "#222" : "#d33")
-      << "\" stroke-width=\"1.5\" points=\"";
-    for (size_t i : front) s << fmt(X(times[i])) << "," << fmt(Y(errors[i])) << " ";
-    s << "\"/>\n";
-  }
-  for (size_t i : front) {
-    const PlotPoint& p = points[i];
-    double x = X(times[i]), y = Y(errors[i]);
-    s << "<circle cx=\"" << fmt(x) << "\" cy=\"" << fmt(y) << "\" r=\"5\" fill=\"" << colour(p)
-      << "\"" << (multi ? " stroke=\"#222\"" : "") << "><title>" << tooltip(p)
-      << "</title></circle>\n"
-      << "<text x=\"" << fmt(x + 7) << "\" y=\"" << fmt(y - 6) << "\" font-size=\"10\" fill=\""
-      << (multi ? "#222" : "#a22") << "\">" << xml_escape(p.label) << "</text>\n";
-  }
+  write_axes(s, f, points, text);
+  write_points(s, f, points, text);
   s << "</svg>\n";
   return s.str();
 }
