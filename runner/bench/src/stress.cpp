@@ -127,62 +127,41 @@ StressCheck check_non_finite(Ctx& ctx) {
   return c;
 }
 
-Result<StressCheck> check_time(Ctx& ctx) {
+// A static shader: every iTime's picture against the first's.
+Status check_static_time(Ctx& ctx, const std::vector<double>& times, const Image& first,
+                         StressCheck& c) {
   const StressOptions& o = ctx.options;
   const StressThresholds& t = o.thresholds;
-  StressCheck c;
-  c.name = "time";
+  double worst = -1;
+  for (double time : times) {
+    auto img = render(ctx, o.spec.target.width, o.spec.target.height, input_at(time));
+    if (!img) return std::move(img).error();
+    auto cmp = compare_images(*img, first);
+    if (!cmp) return std::move(cmp).error();
+    c.rows.push_back(
+        {fmt("iTime=%g", time),
+         {{"time", time}, {"max_abs", cmp->max_abs}, {"fraction_over", cmp->fraction_over}},
+         ""});
+    if (cmp->max_abs > worst) {
+      worst = cmp->max_abs;
+      c.heatmap = difference_heatmap(*img, first, 0.1);
+    }
+    if (cmp->max_abs > t.time_change) worsen(c.verdict, Verdict::kFail);
+  }
+  c.figures = {{"max_abs", worst}};
+  c.summary = c.verdict == Verdict::kPass
+                  ? "static shader: identical output at every iTime tested (up to " +
+                        fmt("%g", times.empty() ? 0 : times.back()) + " s)"
+                  : "static shader changes with iTime: max |f(t) - f(0)| = " + fmt("%.4g", worst);
+  return {};
+}
+
+// An animated shader: how many pixels change over one 1/60 s step at each iTime, relative to
+// the change at the first.
+Status check_motion(Ctx& ctx, const std::vector<double>& times, StressCheck& c) {
+  const StressOptions& o = ctx.options;
+  const StressThresholds& t = o.thresholds;
   const double dt = 1.0 / 60.0;
-  bool animated = ctx.renderer.usage().animated();
-  // A feedback scene's frame at iTime t needs t * 60 frames run before it: times past the cap
-  // are left out, and said so.
-  std::vector<double> times;
-  std::string skipped;
-  for (double time : o.times) {
-    if (!ctx.renderer.usage().feedback ||
-        input_at(time + dt).timing.frame <= o.max_simulated_frames) {
-      times.push_back(time);
-    } else {
-      skipped += (skipped.empty() ? "" : ", ") + fmt("%g", time);
-    }
-  }
-  if (!skipped.empty()) {
-    c.rows.push_back({"skipped",
-                      {},
-                      "iTime " + skipped +
-                          ": the buffers read their last frame, and reaching it "
-                          "would need more than " +
-                          std::to_string(o.max_simulated_frames) +
-                          " frames (--max-simulated-frames)"});
-  }
-  auto first = render(ctx, o.spec.target.width, o.spec.target.height,
-                      input_at(times.empty() ? 0 : times[0]));
-  if (!first) return std::move(first).error();
-  if (!animated) {
-    double worst = -1;
-    for (double time : times) {
-      auto img = render(ctx, o.spec.target.width, o.spec.target.height, input_at(time));
-      if (!img) return std::move(img).error();
-      auto cmp = compare_images(*img, *first);
-      if (!cmp) return std::move(cmp).error();
-      c.rows.push_back(
-          {fmt("iTime=%g", time),
-           {{"time", time}, {"max_abs", cmp->max_abs}, {"fraction_over", cmp->fraction_over}},
-           ""});
-      if (cmp->max_abs > worst) {
-        worst = cmp->max_abs;
-        c.heatmap = difference_heatmap(*img, *first, 0.1);
-      }
-      if (cmp->max_abs > t.time_change) worsen(c.verdict, Verdict::kFail);
-    }
-    c.figures = {{"max_abs", worst}};
-    c.summary = c.verdict == Verdict::kPass
-                    ? "static shader: identical output at every iTime tested (up to " +
-                          fmt("%g", times.empty() ? 0 : times.back()) + " s)"
-                    : "static shader changes with iTime: max |f(t) - f(0)| = " + fmt("%.4g", worst);
-    return c;
-  }
-  // Animated: how many pixels change over one 1/60 s step, relative to the change at t = 0.
   double base_changed = -1, worst_ratio = 2;
   std::string first_loss;
   for (double time : times) {
@@ -222,6 +201,44 @@ Result<StressCheck> check_time(Ctx& ctx) {
                 fmt("%.0f%%", worst_ratio * 100) + " of the change at iTime=0; fail within " +
                 fmt("%g", t.time_horizon) + " s)";
   }
+  return {};
+}
+
+Result<StressCheck> check_time(Ctx& ctx) {
+  const StressOptions& o = ctx.options;
+  StressCheck c;
+  c.name = "time";
+  const double dt = 1.0 / 60.0;
+  bool animated = ctx.renderer.usage().animated();
+  // A feedback scene's frame at iTime t needs t * 60 frames run before it: times past the cap
+  // are left out, and said so.
+  std::vector<double> times;
+  std::string skipped;
+  for (double time : o.times) {
+    if (!ctx.renderer.usage().feedback ||
+        input_at(time + dt).timing.frame <= o.max_simulated_frames) {
+      times.push_back(time);
+    } else {
+      skipped += (skipped.empty() ? "" : ", ") + fmt("%g", time);
+    }
+  }
+  if (!skipped.empty()) {
+    c.rows.push_back({"skipped",
+                      {},
+                      "iTime " + skipped +
+                          ": the buffers read their last frame, and reaching it "
+                          "would need more than " +
+                          std::to_string(o.max_simulated_frames) +
+                          " frames (--max-simulated-frames)"});
+  }
+  auto first = render(ctx, o.spec.target.width, o.spec.target.height,
+                      input_at(times.empty() ? 0 : times[0]));
+  if (!first) return std::move(first).error();
+  if (!animated) {
+    if (Status st = check_static_time(ctx, times, *first, c); !st) return std::move(st).error();
+    return c;
+  }
+  if (Status st = check_motion(ctx, times, c); !st) return std::move(st).error();
   return c;
 }
 
@@ -269,6 +286,37 @@ Verdict StressReport::overall() const {
   for (const StressCheck& c : checks) worsen(v, c.verdict);
   return v;
 }
+
+namespace {
+
+// The axes the knob checks sweep, each with the knob's default: the -D sweeps, or without them
+// (and with auto_knobs) every knob of the image pass that no define overrides.
+std::vector<std::pair<SweepAxis, std::string>> knob_axes(const Scene& scene,
+                                                         const StressOptions& o) {
+  std::vector<Knob> knobs = find_knobs(scene.passes.back().source);
+  std::vector<std::pair<SweepAxis, std::string>> axes;
+  auto default_of = [&](const std::string& name) {
+    for (const Define& d : o.spec.scene.defines) {
+      if (d.name == name) return d.value;
+    }
+    for (const Knob& k : knobs) {
+      if (k.name == name) return k.value;
+    }
+    return std::string();
+  };
+  for (const SweepAxis& a : o.sweeps) axes.emplace_back(a, default_of(a.name));
+  if (o.sweeps.empty() && o.auto_knobs) {
+    for (const Knob& k : knobs) {
+      bool overridden = std::any_of(o.spec.scene.defines.begin(), o.spec.scene.defines.end(),
+                                    [&](const Define& d) { return d.name == k.name; });
+      std::vector<std::string> values = auto_sweep_values(k);
+      if (!values.empty() && !overridden) axes.push_back({{k.name, values}, k.value});
+    }
+  }
+  return axes;
+}
+
+}  // namespace
 
 Result<StressReport> run_stress(Session& session, const Scene& scene, const StressOptions& o,
                                 const StressProgressFn& progress) {
@@ -319,26 +367,7 @@ Result<StressReport> run_stress(Session& session, const Scene& scene, const Stre
     report.checks.push_back(std::move(chaos).value());
   }
 
-  std::vector<Knob> knobs = find_knobs(scene.passes.back().source);
-  std::vector<std::pair<SweepAxis, std::string>> axes;  // with the knob's default
-  auto default_of = [&](const std::string& name) {
-    for (const Define& d : o.spec.scene.defines) {
-      if (d.name == name) return d.value;
-    }
-    for (const Knob& k : knobs) {
-      if (k.name == name) return k.value;
-    }
-    return std::string();
-  };
-  for (const SweepAxis& a : o.sweeps) axes.emplace_back(a, default_of(a.name));
-  if (o.sweeps.empty() && o.auto_knobs) {
-    for (const Knob& k : knobs) {
-      bool overridden = std::any_of(o.spec.scene.defines.begin(), o.spec.scene.defines.end(),
-                                    [&](const Define& d) { return d.name == k.name; });
-      std::vector<std::string> values = auto_sweep_values(k);
-      if (!values.empty() && !overridden) axes.push_back({{k.name, values}, k.value});
-    }
-  }
+  const std::vector<std::pair<SweepAxis, std::string>> axes = knob_axes(scene, o);
   for (const auto& [axis, def] : axes) {
     // The knobs' own values too: every define goes through the one check.
     if (Status s = check_sweep(axis); !s) return std::move(s).error();
