@@ -10,10 +10,6 @@
 #include "toyrun/harness/review_page.hpp"  // shell_quote
 #include "toyrun/harness/xml.hpp"
 
-#ifndef TOYRUN_VERSION
-#define TOYRUN_VERSION "unknown"
-#endif
-
 namespace toyrun {
 namespace {
 
@@ -203,18 +199,14 @@ std::string junit_xml(const SuiteReport& report) {
   // skipped="N" only when a case was skipped: the attributes of a run without are as before.
   const std::string skipped_attr =
       skipped > 0 ? " skipped=\"" + std::to_string(skipped) + "\"" : std::string();
-  std::snprintf(buf, sizeof buf,
-                "<testsuites name=\"toyrun golden\" tests=\"%zu\" failures=\"%d\" errors=\"%d\"%s "
-                "time=\"%.3f\">\n",
-                report.cases.size() + report.manifest_errors.size(), failures, errors,
-                skipped_attr.c_str(), report.wall_ms / 1000.0);
-  out += buf;
-  std::snprintf(buf, sizeof buf,
-                "  <testsuite name=\"golden\" tests=\"%zu\" failures=\"%d\" errors=\"%d\"%s "
-                "time=\"%.3f\">\n",
-                report.cases.size() + report.manifest_errors.size(), failures, errors,
-                skipped_attr.c_str(), report.wall_ms / 1000.0);
-  out += buf;
+  // The <testsuites> element and its one <testsuite>, with the same counts.
+  for (const char* open : {"<testsuites name=\"toyrun golden\"", "  <testsuite name=\"golden\""}) {
+    std::snprintf(buf, sizeof buf,
+                  "%s tests=\"%zu\" failures=\"%d\" errors=\"%d\"%s time=\"%.3f\">\n", open,
+                  report.cases.size() + report.manifest_errors.size(), failures, errors,
+                  skipped_attr.c_str(), report.wall_ms / 1000.0);
+    out += buf;
+  }
   for (const CaseReport& c : report.cases) {
     // classname: the entry (the part before the first '/'), so CI tools group the expansions.
     const std::string classname = "golden." + c.name.substr(0, c.name.find('/'));

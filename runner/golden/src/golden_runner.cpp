@@ -20,10 +20,6 @@
 #include "toyrun/strict_number.hpp"
 #include "toyrun/webgl_semantics.hpp"
 
-#ifndef TOYRUN_VERSION
-#define TOYRUN_VERSION "unknown"
-#endif
-
 namespace toyrun {
 namespace {
 

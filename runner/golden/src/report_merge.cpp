@@ -9,10 +9,6 @@
 #include "report_fields.hpp"
 #include "toyrun/input_file.hpp"
 
-#ifndef TOYRUN_VERSION
-#define TOYRUN_VERSION "unknown"
-#endif
-
 namespace toyrun {
 namespace {
 
