@@ -193,7 +193,7 @@ Status evaluate(const CompareFlags& f, const Image& a, const Image& b,
 int run(const CompareFlags& f) {
   std::vector<Check> checks;
   for (const std::string& spec : f.checks) {
-    auto c = parse_check_spec(spec);
+    auto c = from_flag(parse_check_spec(spec), "--check");
     if (!c) return report_error(c.error(), f.json);
     checks.push_back(*c);
   }

@@ -85,7 +85,7 @@ void print_report(const StressReport& r) {
                 c.verdict == Verdict::kPass   ? "pass"
                 : c.verdict == Verdict::kWarn ? "WARN"
                                               : "FAIL",
-                c.name.c_str(), c.summary.c_str());
+                c.name.c_str(), with_flag_names(c.summary).c_str());
     for (const StressRow& row : c.rows) {
       std::string figs;
       for (const auto& [k, v] : row.figures) {
@@ -94,7 +94,7 @@ void print_report(const StressReport& r) {
         figs += buf;
       }
       std::printf("        %-22s%s%s%s\n", row.label.c_str(), figs.c_str(),
-                  row.note.empty() ? "" : "  # ", row.note.c_str());
+                  row.note.empty() ? "" : "  # ", with_flag_names(row.note).c_str());
     }
   }
   if (r.frames_simulated > 0) {

@@ -48,7 +48,18 @@ Status plan_cases_compile(const TestFlags& f, std::vector<GoldenCase>& cases) {
 }
 
 // Writes the --json and --junit files; 0 or the exit code of a write error.
-int write_reports(const SuiteReport& run, const TestFlags& f) {
+// A case's texts as the command line says them: the harness names SuiteOptions fields, the
+// report (terminal, JSON, JUnit, review page) names the flags.
+CaseReport case_with_flag_names(CaseReport c) {
+  for (std::string& m : c.messages) m = with_flag_names(std::move(m));
+  for (std::string& w : c.warnings) w = with_flag_names(std::move(w));
+  for (std::string& n : c.retry_notes) n = with_flag_names(std::move(n));
+  return c;
+}
+
+int write_reports(const SuiteReport& report, const TestFlags& f) {
+  SuiteReport run = report;
+  for (CaseReport& c : run.cases) c = case_with_flag_names(std::move(c));  // idempotent
   int code = 0;
   if (!f.json.empty()) {
     if (Status s = write_file_atomic(f.json, report_json(run, f.json)); !s) {
@@ -81,12 +92,14 @@ int write_reports(const SuiteReport& run, const TestFlags& f) {
 int finish_run(SuiteReport& run, const SuiteReport& loaded, const TestFlags& f) {
   run.manifest_errors = loaded.manifest_errors;
   run.shard = loaded.shard;
+  for (CaseReport& c : run.cases) c = case_with_flag_names(std::move(c));
   std::cerr << "\n" << terminal_safe(summary_table(run));
   const int code = write_reports(run, f);
   return code == 0 ? run.exit_code() : code;
 }
 
-void print_case(const CaseReport& c, bool quiet) {
+void print_case(const CaseReport& report, bool quiet) {
+  const CaseReport c = case_with_flag_names(report);
   if (c.result == CaseResult::kPass && quiet && c.warnings.empty()) return;
   // Names, driver messages and shader text reach the terminal with control bytes escaped.
   std::fprintf(stderr, "%-7s %s (%.0f ms)\n", to_string(c.result), terminal_safe(c.name).c_str(),
@@ -110,7 +123,7 @@ int list_cases(const std::vector<GoldenCase>& cases, const SuiteReport& suite) {
   for (const GoldenCase& c : cases) {
     std::cout << terminal_safe(c.name) << "\n";
     if (c.error.empty()) continue;
-    std::cerr << "toyrun: " << terminal_safe(c.error) << "\n";
+    std::cerr << "toyrun: " << terminal_safe(with_flag_names(c.error)) << "\n";
     if (code == 0) code = static_cast<int>(ExitCode::kTestFailed);
   }
   return code;

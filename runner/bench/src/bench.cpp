@@ -103,8 +103,8 @@ Result<ErrorMetric> parse_error_metric(const std::string& name) {
                         ErrorMetric::kFractionOver, ErrorMetric::kFlip}) {
     if (name == to_string(m)) return m;
   }
-  return make_error(ErrorKind::kUsage,
-                    "--metric " + name + ": expected rmse, max_abs, ssim, fraction_over or flip");
+  return make_error(ErrorKind::kUsage, "BenchOptions.metric " + name +
+                                           ": expected rmse, max_abs, ssim, fraction_over or flip");
 }
 
 double error_value(const Comparison& c, ErrorMetric metric) {
@@ -134,9 +134,10 @@ void mark_pareto(std::vector<BenchPoint>& points, ErrorMetric metric) {
 Status check_bench_options(const BenchOptions& o) {
   auto usage = [](const std::string& m) { return Status(make_error(ErrorKind::kUsage, m)); };
   if (!o.reference_image.empty() && !o.reference_shader.empty()) {
-    return usage("--reference-image and --reference-shader exclude each other");
+    return usage(
+        "BenchOptions.reference_image and BenchOptions.reference_shader exclude each other");
   }
-  if (o.sizes.empty()) return usage("bench: no --size");
+  if (o.sizes.empty()) return usage("bench: no BenchOptions.sizes");
   for (const SweepAxis& a : o.sweeps) {
     if (Status s = check_sweep(a); !s) return s;
   }
@@ -145,16 +146,16 @@ Status check_bench_options(const BenchOptions& o) {
     return std::move(n).error();
   }
   for (int ss : o.supersample) {
-    if (ss < 1 || ss > 16) return usage("--supersample: factors must be 1..16");
+    if (ss < 1 || ss > 16) return usage("BenchOptions.supersample: factors must be 1..16");
   }
   if (o.reference_supersample < 1 || o.reference_supersample > 16) {
-    return usage("--reference-supersample must be 1..16");
+    return usage("BenchOptions.reference_supersample must be 1..16");
   }
   if (o.min_repeats < 1 || o.max_repeats < o.min_repeats) {
-    return usage("--min-repeats must be >= 1 and <= --max-repeats");
+    return usage("BenchOptions.min_repeats must be >= 1 and <= BenchOptions.max_repeats");
   }
   if (o.warmup_frames < 0 || !(o.budget_s >= 0)) {
-    return usage("--warmup and --budget must be >= 0");
+    return usage("BenchOptions.warmup_frames and BenchOptions.budget_s must be >= 0");
   }
   return {};
 }
@@ -170,8 +171,8 @@ Status make_references(BenchState& s, const BenchOptions& o, BenchResult& result
     if (!img) return std::move(img).error();
     for (const auto& [w, h] : o.sizes) {
       if (w != img->width || h != img->height) {
-        return make_error(ErrorKind::kUsage, "--reference-image " + o.reference_image + " is " +
-                                                 size_text(img->width, img->height) +
+        return make_error(ErrorKind::kUsage, "BenchOptions.reference_image " + o.reference_image +
+                                                 " is " + size_text(img->width, img->height) +
                                                  " but a configuration is " + size_text(w, h));
       }
     }

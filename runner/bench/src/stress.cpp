@@ -229,7 +229,7 @@ Result<StressCheck> check_time(Ctx& ctx) {
                           ": the buffers read their last frame, and reaching it "
                           "would need more than " +
                           std::to_string(o.max_simulated_frames) +
-                          " frames (--max-simulated-frames)"});
+                          " frames (StressOptions.max_simulated_frames)"});
   }
   auto first = render(ctx, o.spec.target.width, o.spec.target.height,
                       input_at(times.empty() ? 0 : times[0]));

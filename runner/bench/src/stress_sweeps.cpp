@@ -164,7 +164,7 @@ Result<StressCheck> check_resolution(Ctx& ctx) {
     sizes.push_back({dev.max_width, dev.max_height, false, "the driver's largest"});
   } else {
     cap_note = "; full " + std::to_string(dev.max_width) + "x" + std::to_string(dev.max_height) +
-               " not tried (over --max-pixels " + std::to_string(t.max_pixels) + ")";
+               " not tried (over StressThresholds.max_pixels " + std::to_string(t.max_pixels) + ")";
   }
   for (const Size& s : sizes) {
     StressRow row{std::to_string(s.w) + "x" + std::to_string(s.h), {}, s.what};

@@ -25,12 +25,13 @@ Result<SweepAxis> parse_sweep(const std::string& flag) {
   auto eq = flag.find('=');
   auto name = parse_define(flag.substr(0, eq));
   if (!name || eq == std::string::npos) {
-    return make_error(ErrorKind::kUsage,
-                      "--sweep " + flag + ": expected NAME=V1,V2,... (e.g. MAX_STEPS=16,32,64)");
+    return make_error(ErrorKind::kUsage, "BenchOptions.sweeps " + flag +
+                                             ": expected NAME=V1,V2,... (e.g. MAX_STEPS=16,32,64)");
   }
   SweepAxis axis{name->name, split_top_level(flag.substr(eq + 1))};
   for (const std::string& v : axis.values) {
-    if (v.empty()) return make_error(ErrorKind::kUsage, "--sweep " + flag + ": an empty value");
+    if (v.empty())
+      return make_error(ErrorKind::kUsage, "BenchOptions.sweeps " + flag + ": an empty value");
   }
   if (Status s = check_sweep(axis); !s) return std::move(s).error();
   return axis;
@@ -38,7 +39,7 @@ Result<SweepAxis> parse_sweep(const std::string& flag) {
 
 Status check_sweep(const SweepAxis& axis) {
   for (size_t i = 0; i < axis.values.size(); ++i) {
-    const std::string what = "--sweep " + axis.name + " value " + std::to_string(i + 1);
+    const std::string what = "BenchOptions.sweeps " + axis.name + " value " + std::to_string(i + 1);
     if (Status s = check_define({axis.name, axis.values[i]}, what); !s) return s;
   }
   return Status::success();

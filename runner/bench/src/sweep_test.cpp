@@ -19,14 +19,14 @@ TEST(ParseSweep, NameAndValues) {
 // would inject a directive, and a final backslash, which would join the prelude's next line.
 TEST(ParseSweep, ValuesPassTheDefineCheck) {
   EXPECT_EQ(parse_sweep("K=1,2\n#error x").error().message,
-            "--sweep K value 2: the value may not contain a line break (CR or LF)");
+            "BenchOptions.sweeps K value 2: the value may not contain a line break (CR or LF)");
   EXPECT_EQ(parse_sweep("K=1\r#define iTime 0.0,2").error().message,
-            "--sweep K value 1: the value may not contain a line break (CR or LF)");
+            "BenchOptions.sweeps K value 1: the value may not contain a line break (CR or LF)");
   const auto splice = parse_sweep("K=1,2\\ ");
   ASSERT_FALSE(splice.ok());
   EXPECT_EQ(splice.error().kind, ErrorKind::kUsage);
   EXPECT_EQ(splice.error().message,
-            "--sweep K value 2: the value may not end in a backslash (it would join the next "
+            "BenchOptions.sweeps K value 2: the value may not end in a backslash (it would join the next "
             "line)");
   EXPECT_TRUE(parse_sweep("K=a\\b,vec2(1\\,2)").ok());  // a backslash inside is allowed
   // Axes made in code (bench and stress check theirs) pass the same check.

@@ -56,19 +56,19 @@ TEST(CiShard, GitLabJobWithoutParallelIsTheWholeSuite) {
       std::pair(3, 4));
   EXPECT_EQ(error({{"CI_NODE_TOTAL", "3"}}), "CI_NODE_TOTAL=3 is set but CI_NODE_INDEX is not");
   EXPECT_EQ(error({{"CI_NODE_INDEX", "2"}}),
-            "CI_NODE_INDEX=2 is set but CI_NODE_TOTAL is not (nor --shard-count)");
+            "CI_NODE_INDEX=2 is set but CI_NODE_TOTAL is not (nor CiShard.count)");
   EXPECT_EQ(error({{"CI_NODE_TOTAL", "1"}}, 3),
-            "--shard-count 3 conflicts with CI_NODE_TOTAL=1 (a GitLab job without parallel:)");
+            "CiShard.count 3 conflicts with CI_NODE_TOTAL=1 (a GitLab job without parallel:)");
 }
 
 TEST(CiShard, KubernetesIndexIsZeroBasedAndNeedsTheCount) {
   EXPECT_EQ(shard({{"JOB_COMPLETION_INDEX", "0"}}, 3), std::pair(1, 3));
   EXPECT_EQ(shard({{"JOB_COMPLETION_INDEX", "2"}}, 3), std::pair(3, 3));
   EXPECT_EQ(error({{"JOB_COMPLETION_INDEX", "2"}}),
-            "JOB_COMPLETION_INDEX=2 has no shard count: give --shard-count N (the Indexed Job's "
+            "JOB_COMPLETION_INDEX=2 has no shard count: give CiShard.count N (the Indexed Job's "
             "completions)");
   EXPECT_EQ(error({{"JOB_COMPLETION_INDEX", "3"}}, 3),
-            "JOB_COMPLETION_INDEX=3: out of range for --shard-count 3 (Kubernetes counts from 0: "
+            "JOB_COMPLETION_INDEX=3: out of range for CiShard.count 3 (Kubernetes counts from 0: "
             "0 to 2)");
 }
 
@@ -103,15 +103,15 @@ TEST(CiShard, SlurmIndexCountsFromTheArraysMinimum) {
             "SLURM_ARRAY_TASK_ID=25: out of range for SLURM_ARRAY_TASK_MIN=10, "
             "SLURM_ARRAY_TASK_STEP=10 and 4 tasks (10 to 40 in steps of 10)");
   EXPECT_EQ(error({{"SLURM_ARRAY_TASK_ID", "1"}}),
-            "SLURM_ARRAY_TASK_ID=1 is set but SLURM_ARRAY_TASK_COUNT is not (nor --shard-count)");
+            "SLURM_ARRAY_TASK_ID=1 is set but SLURM_ARRAY_TASK_COUNT is not (nor CiShard.count)");
   EXPECT_EQ(shard({{"SLURM_ARRAY_TASK_ID", "1"}}, 2), std::pair(2, 2));
 }
 
 TEST(CiShard, NoVariableIsAnErrorNamingWhatIsRead) {
   EXPECT_EQ(error({}),
             "no CI shard variables are set (GitLab CI_NODE_INDEX and CI_NODE_TOTAL, Kubernetes "
-            "JOB_COMPLETION_INDEX with --shard-count, Slurm SLURM_ARRAY_TASK_ID and "
-            "SLURM_ARRAY_TASK_COUNT); GitHub Actions has none: give --shard K/N from the matrix");
+            "JOB_COMPLETION_INDEX with CiShard.count, Slurm SLURM_ARRAY_TASK_ID and "
+            "SLURM_ARRAY_TASK_COUNT); GitHub Actions has none: give CiShard.index/count K/N from the matrix");
   // An empty variable is unset (a YAML `VAR: ""`, an `export VAR=` in a script).
   EXPECT_EQ(error({{"CI_NODE_INDEX", ""}, {"JOB_COMPLETION_INDEX", ""}}), error({}));
   // --shard-count alone names no shard.
@@ -145,7 +145,7 @@ TEST(CiShard, TwoSourcesThatDisagreeAreAnError) {
       shard({{"CI_NODE_INDEX", "2"}, {"CI_NODE_TOTAL", "3"}, {"JOB_COMPLETION_INDEX", "1"}}, 3),
       std::pair(2, 3));
   EXPECT_EQ(error({{"CI_NODE_INDEX", "2"}, {"CI_NODE_TOTAL", "3"}}, 4),
-            "--shard-count 4 conflicts with CI_NODE_TOTAL=3");
+            "CiShard.count 4 conflicts with CI_NODE_TOTAL=3");
 }
 
 // Each CI's N jobs together select every case once (the split is the hash of --shard K/N).

@@ -185,7 +185,7 @@ Result<Check> parse_check_spec(const std::string& text) {
   const bool lower = text.find(">=") != std::string::npos;
   const size_t op = lower ? text.find(">=") : text.find("<=");
   auto bad = [&](const std::string& why) {
-    return make_error(ErrorKind::kUsage, "--check " + text + ": " + why +
+    return make_error(ErrorKind::kUsage, text + ": " + why +
                                              " (expected METRIC[.CHANNEL][@THRESHOLD]<=VALUE or "
                                              ">=VALUE, e.g. ssim>=0.99)");
   };

@@ -89,7 +89,7 @@ TEST(GoldenCheck, ParsesFlipAndItsPercentiles) {
     EXPECT_EQ(c.error().kind, ErrorKind::kUsage);
   }
   EXPECT_EQ(parse_check_spec("flip_p101<=0.1").error().message,
-            "--check flip_p101<=0.1: unknown metric 'flip_p101': a FLIP percentile is flip_pNN "
+            "flip_p101<=0.1: unknown metric 'flip_p101': a FLIP percentile is flip_pNN "
             "with NN an integer 0-100, e.g. flip_p95 (expected METRIC[.CHANNEL][@THRESHOLD]<=VALUE "
             "or >=VALUE, e.g. ssim>=0.99)");
   // "flip_p" alone is no metric name: to_string's label is internal.

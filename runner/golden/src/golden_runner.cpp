@@ -81,8 +81,9 @@ class SuiteRunner {
     // Case names have no ".." parts (the manifest refuses them); a symbolic link inside the
     // golden folder must not lead the write elsewhere either.
     if (!path_is_inside(c.golden_path(), c.golden_dir)) {
-      return make_error(ErrorKind::kInput, "--update: " + c.golden_path() + " is outside " +
-                                               c.golden_dir + " (the manifest's golden folder)");
+      return make_error(ErrorKind::kInput, "SuiteOptions.update: " + c.golden_path() +
+                                               " is outside " + c.golden_dir +
+                                               " (the manifest's golden folder)");
     }
     std::error_code ec;
     fs::create_directories(fs::path(c.golden_path()).parent_path(), ec);
@@ -157,7 +158,7 @@ class SuiteRunner {
     if (!options_.require_renderer.empty() &&
         r.renderer.find(options_.require_renderer) == std::string::npos) {
       error(r, "GL_RENDERER is '" + r.renderer + "', not " + options_.require_renderer +
-                   " (--require-renderer)");
+                   " (SuiteOptions.require_renderer)");
       return std::nullopt;
     }
     auto scene = load_spec_scene(c.spec);
@@ -442,7 +443,7 @@ class SuiteRunner {
     }
     const std::string path = (dir / b.file).string();
     if (!path_is_inside(path, c.golden_dir)) {
-      return error(r, "--add-baseline: " + path + " is outside " + c.golden_dir +
+      return error(r, "SuiteOptions.add_baseline: " + path + " is outside " + c.golden_dir +
                           " (the manifest's golden folder)");
     }
     if (same >= 0) {
@@ -479,9 +480,10 @@ class SuiteRunner {
       if (path_is_inside(path, c.golden_dir) && fs::remove(path, ec)) ++removed;
     }
     if (path_is_inside(index_path, c.golden_dir)) fs::remove(index_path, ec);
-    r.messages.push_back("removed " + std::to_string(removed) + " accepted baseline" +
-                         (removed == 1 ? "" : "s") + " and " + index_path +
-                         " (they showed the old image; add them again with --add-baseline)");
+    r.messages.push_back(
+        "removed " + std::to_string(removed) + " accepted baseline" + (removed == 1 ? "" : "s") +
+        " and " + index_path +
+        " (they showed the old image; add them again with SuiteOptions.add_baseline)");
   }
 
   SessionPool& sessions_;

@@ -130,7 +130,7 @@ Result<std::vector<std::string>> batch_outputs(const std::string& pattern,
                                                const std::vector<std::string>& shaders) {
   if (shaders.size() > 1 && !has_name_conversion(pattern)) {
     return make_error(ErrorKind::kUsage,
-                      "-o " + pattern +
+                      "RenderJob.output " + pattern +
                           ": several shaders need a name pattern such as out/%s.png (%s: the "
                           "shader's file name without its extension)");
   }
@@ -141,8 +141,9 @@ Result<std::vector<std::string>> batch_outputs(const std::string& pattern,
     std::string key = std::filesystem::path(outputs.back()).lexically_normal().string();
     auto [it, fresh] = seen.emplace(key, i);
     if (!fresh) {
-      return make_error(ErrorKind::kUsage, "-o " + pattern + ": " + shaders[it->second] + " and " +
-                                               shaders[i] + " would both write " + outputs.back() +
+      return make_error(ErrorKind::kUsage, "RenderJob.output " + pattern + ": " +
+                                               shaders[it->second] + " and " + shaders[i] +
+                                               " would both write " + outputs.back() +
                                                "; each shader needs its own file name");
     }
   }

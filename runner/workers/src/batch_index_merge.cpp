@@ -134,9 +134,10 @@ std::string merged_index_summary(const MergedIndex& m) {
     out += "shard " + shard_text(k, m.shard_count) + " has no index\n";
   }
   if (m.unrecorded > 0) {
-    out += std::to_string(m.unrecorded) + " shader" + (m.unrecorded == 1 ? "" : "s") +
-           " of the batch ha" + (m.unrecorded == 1 ? "s" : "ve") +
-           " no record (a shard killed before it finished: run it again with --resume)\n";
+    out +=
+        std::to_string(m.unrecorded) + " shader" + (m.unrecorded == 1 ? "" : "s") +
+        " of the batch ha" + (m.unrecorded == 1 ? "s" : "ve") +
+        " no record (a shard killed before it finished: run it again, resuming from its index)\n";
   }
   return out;
 }

@@ -47,7 +47,7 @@ TEST(BatchOutputs, SeveralShadersNeedThePattern) {
   auto o = batch_outputs("out.png", {"a.glsl", "b.glsl"});
   ASSERT_FALSE(o.ok());
   EXPECT_EQ(o.error().kind, ErrorKind::kUsage);
-  EXPECT_NE(o.error().message.find("-o out.png"), std::string::npos) << o.error().message;
+  EXPECT_NE(o.error().message.find("RenderJob.output out.png"), std::string::npos) << o.error().message;
   auto one = batch_outputs("out.png", {"a.glsl"});
   ASSERT_TRUE(one.ok());
   EXPECT_EQ(*one, (std::vector<std::string>{"out.png"}));

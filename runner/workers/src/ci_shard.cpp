@@ -58,7 +58,7 @@ Result<int> pick_count(const std::string& name, std::optional<long long> from_en
                  std::to_string(kMaxShardCount));
   }
   if (from_env && count_flag > 0 && *from_env != count_flag) {
-    return usage("--shard-count " + std::to_string(count_flag) + " conflicts with " +
+    return usage("CiShard.count " + std::to_string(count_flag) + " conflicts with " +
                  var(name, *from_env));
   }
   if (from_env) return static_cast<int>(*from_env);
@@ -87,12 +87,12 @@ Result<std::optional<Found>> gitlab(const Reader& r, int count_flag) {
   }
   auto count = pick_count(
       "CI_NODE_TOTAL", total, count_flag,
-      var("CI_NODE_INDEX", *index) + " is set but CI_NODE_TOTAL is not (nor --shard-count)");
+      var("CI_NODE_INDEX", *index) + " is set but CI_NODE_TOTAL is not (nor CiShard.count)");
   if (!count) return std::move(count).error();
   f.vars = var("CI_NODE_INDEX", *index);
   if (total) f.vars.append(1, ' ').append(var("CI_NODE_TOTAL", *total));
   const std::string of =
-      total ? var("CI_NODE_TOTAL", *total) : "--shard-count " + std::to_string(*count);
+      total ? var("CI_NODE_TOTAL", *total) : "CiShard.count " + std::to_string(*count);
   if (*index < 1 || *index > *count) {
     return usage(var("CI_NODE_INDEX", *index) + ": out of range for " + of +
                  " (GitLab counts from 1: 1 to " + std::to_string(*count) + ")");
@@ -107,11 +107,11 @@ Result<std::optional<Found>> kubernetes(const Reader& r, int count_flag) {
   if (!index) return std::optional<Found>{};
   auto count = pick_count("", std::nullopt, count_flag,
                           var("JOB_COMPLETION_INDEX", *index) +
-                              " has no shard count: give --shard-count N (the Indexed Job's "
+                              " has no shard count: give CiShard.count N (the Indexed Job's "
                               "completions)");
   if (!count) return std::move(count).error();
   if (*index >= *count) {
-    return usage(var("JOB_COMPLETION_INDEX", *index) + ": out of range for --shard-count " +
+    return usage(var("JOB_COMPLETION_INDEX", *index) + ": out of range for CiShard.count " +
                  std::to_string(*count) + " (Kubernetes counts from 0: 0 to " +
                  std::to_string(*count - 1) + ")");
   }
@@ -131,7 +131,7 @@ Result<std::optional<Found>> slurm(const Reader& r, int count_flag) {
   TRY_NUMBER(step_v, r, "SLURM_ARRAY_TASK_STEP");
   auto count = pick_count("SLURM_ARRAY_TASK_COUNT", task_count, count_flag,
                           var("SLURM_ARRAY_TASK_ID", *id) +
-                              " is set but SLURM_ARRAY_TASK_COUNT is not (nor --shard-count)");
+                              " is set but SLURM_ARRAY_TASK_COUNT is not (nor CiShard.count)");
   if (!count) return std::move(count).error();
   const long long min = min_v.value_or(0);
   const long long step = step_v.value_or(1);
@@ -170,7 +170,7 @@ Result<std::pair<int, int>> parse_shard(const std::string& text) {
   char extra = 0;
   if (std::sscanf(text.c_str(), "%d/%d%c", &k, &n, &extra) != 2 || n < 1 || k < 1 || k > n) {
     return make_error(ErrorKind::kUsage,
-                      "--shard " + text + ": expected K/N with 1 <= K <= N, or auto");
+                      "CiShard.index/count " + text + ": expected K/N with 1 <= K <= N, or auto");
   }
   return std::pair{k, n};
 }
@@ -211,8 +211,9 @@ Result<CiShard> shard_from_env(const EnvLookup& env, int count_flag) {
   if (found.empty()) {
     return usage(
         "no CI shard variables are set (GitLab CI_NODE_INDEX and CI_NODE_TOTAL, Kubernetes "
-        "JOB_COMPLETION_INDEX with --shard-count, Slurm SLURM_ARRAY_TASK_ID and "
-        "SLURM_ARRAY_TASK_COUNT); GitHub Actions has none: give --shard K/N from the matrix");
+        "JOB_COMPLETION_INDEX with CiShard.count, Slurm SLURM_ARRAY_TASK_ID and "
+        "SLURM_ARRAY_TASK_COUNT); GitHub Actions has none: give CiShard.index/count K/N from the "
+        "matrix");
   }
   for (size_t i = 1; i < found.size(); ++i) {
     if (found[i].index != found[0].index || found[i].count != found[0].count) {
@@ -222,7 +223,7 @@ Result<CiShard> shard_from_env(const EnvLookup& env, int count_flag) {
   }
   const Found& f = found.front();
   if (f.weak && count_flag > 0 && count_flag != 1) {
-    return usage("--shard-count " + std::to_string(count_flag) + " conflicts with " + f.vars +
+    return usage("CiShard.count " + std::to_string(count_flag) + " conflicts with " + f.vars +
                  " (a GitLab job without parallel:)");
   }
   CiShard out;
