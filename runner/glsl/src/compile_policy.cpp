@@ -1,9 +1,14 @@
 #include "toyrun/compile_policy.hpp"
 
 #include <cctype>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
+#include <string_view>
+#include <vector>
+
+#include "toyrun/glsl_scan.hpp"
 
 namespace toyrun {
 
@@ -39,8 +44,8 @@ std::string to_string(const CompileMode& mode) {
 // =============================================================================================
 namespace {
 
-bool is_qualifier(const std::string& s) {
-  static const std::set<std::string> kQualifiers = {
+bool is_qualifier(std::string_view s) {
+  static const std::set<std::string_view> kQualifiers = {
       "const", "uniform", "in",     "out",      "inout",     "highp",     "mediump",
       "lowp",  "flat",    "smooth", "centroid", "invariant", "precision", "layout"};
   return kQualifiers.count(s) != 0;
@@ -59,126 +64,74 @@ bool has_flag(const std::string& list, const std::string& flag) {
 
 }  // namespace
 
+namespace {
+
+// The initialiser of a loop counter declared in a `for`: `for ( [qualifiers] TYPE NAME = E`
+// with TYPE int, uint or float, E ending at a ',' or ';' outside brackets. Tokens are glsl_scan's
+// (comments and directives are not among them), `f` the index of the `for`.
+struct LoopInit {
+  std::string_view type;
+  size_t begin = 0;  // offset of E's first character
+  size_t end = 0;    // after E's last character before the ',' or ';' (blanks dropped)
+};
+
+std::optional<LoopInit> loop_init(std::string_view code, const std::vector<glsl::Token>& t,
+                                  size_t f) {
+  auto text = [&](size_t i) {
+    return i < t.size() ? glsl::token_text(code, t[i]) : std::string_view();
+  };
+  size_t k = f + 1;
+  if (text(k) != "(") return std::nullopt;
+  ++k;
+  while (k < t.size() && t[k].kind == glsl::TokenKind::kIdentifier && is_qualifier(text(k))) ++k;
+  LoopInit init;
+  init.type = text(k);
+  if (init.type != "int" && init.type != "uint" && init.type != "float") return std::nullopt;
+  if (k + 1 >= t.size() || t[k + 1].kind != glsl::TokenKind::kIdentifier) return std::nullopt;
+  if (text(k + 2) != "=" || k + 3 >= t.size()) return std::nullopt;
+  const size_t first = k + 3;
+  int depth = 0;
+  size_t j = first;
+  for (; j < t.size(); ++j) {
+    const std::string_view q = text(j);
+    if (q == "(" || q == "[") ++depth;
+    if (q == ")" || q == "]") --depth;
+    if (depth < 0 || (depth == 0 && (q == "," || q == ";"))) break;
+  }
+  if (j >= t.size() || depth != 0 || j == first) return std::nullopt;
+  init.begin = t[first].offset;
+  init.end = t[j].offset;
+  while (init.end > init.begin && std::isspace(static_cast<unsigned char>(code[init.end - 1]))) {
+    --init.end;
+  }
+  return init;
+}
+
+}  // namespace
+
 UnrollDefeat defeat_unrolling(const std::string& code) {
   UnrollDefeat r;
-  std::string& out = r.code;
-  out.reserve(code.size() + 64);
-  size_t i = 0, n = code.size();
-  bool line_start = true;
-  auto ident_char = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
-  auto skip_space_and_comments = [&](size_t k) {
-    while (k < n) {
-      if (std::isspace(static_cast<unsigned char>(code[k]))) {
-        ++k;
-      } else if (code.compare(k, 2, "//") == 0) {
-        while (k < n && code[k] != '\n') ++k;
-      } else if (code.compare(k, 2, "/*") == 0) {
-        size_t e = code.find("*/", k + 2);
-        k = e == std::string::npos ? n : e + 2;
-      } else {
-        break;
-      }
-    }
-    return k;
-  };
-  auto read_ident = [&](size_t k, std::string* id) {
-    size_t s = k;
-    while (k < n && ident_char(code[k])) ++k;
-    *id = code.substr(s, k - s);
-    return k;
-  };
-  while (i < n) {
-    char c = code[i];
-    if (c == '\n') {
-      line_start = true;
-      out += c;
-      ++i;
+  r.code.reserve(code.size() + 64);
+  // Every token, in #if branches taken or not: the rewrite keeps the values the same either way.
+  const std::vector<glsl::Token> tokens = glsl::scan(code).tokens;
+  size_t from = 0;
+  for (size_t i = 0; i < tokens.size(); ++i) {
+    if (tokens[i].kind != glsl::TokenKind::kIdentifier || glsl::token_text(code, tokens[i]) != "for")
       continue;
-    }
-    if (line_start && std::isspace(static_cast<unsigned char>(c))) {
-      out += c;
-      ++i;
-      continue;
-    }
-    if (line_start && c == '#') {  // a directive, with its continuation lines
-      while (i < n && code[i] != '\n') {
-        if (code[i] == '\\' && i + 1 < n && code[i + 1] == '\n') out += code[i++];
-        out += code[i++];
-      }
-      continue;
-    }
-    line_start = false;
-    if (code.compare(i, 2, "//") == 0) {
-      while (i < n && code[i] != '\n') out += code[i++];
-      continue;
-    }
-    if (code.compare(i, 2, "/*") == 0) {
-      size_t e = code.find("*/", i + 2);
-      e = e == std::string::npos ? n : e + 2;
-      out.append(code, i, e - i);
-      i = e;
-      continue;
-    }
-    if (!ident_char(c)) {
-      out += c;
-      ++i;
-      continue;
-    }
-    std::string word;
-    size_t after = read_ident(i, &word);
-    bool is_for = word == "for" && (i == 0 || !ident_char(code[i - 1]));
-    size_t paren = is_for ? skip_space_and_comments(after) : n;
-    if (!is_for || paren >= n || code[paren] != '(') {
-      out.append(code, i, after - i);
-      i = after;
-      continue;
-    }
-    // for ( [qualifiers] TYPE NAME = E [, ...] ; ...
-    size_t k = skip_space_and_comments(paren + 1);
-    std::string type, name;
-    for (;;) {
-      std::string w;
-      size_t e = read_ident(k, &w);
-      if (w.empty() || !(is_qualifier(w))) break;
-      k = skip_space_and_comments(e);
-    }
-    size_t type_end = read_ident(k, &type);
-    size_t name_at = skip_space_and_comments(type_end);
-    size_t name_end = read_ident(name_at, &name);
-    size_t eq = skip_space_and_comments(name_end);
-    bool ok = (type == "int" || type == "uint" || type == "float") && !name.empty() && eq < n &&
-              code[eq] == '=' && (eq + 1 >= n || code[eq + 1] != '=');
-    size_t expr_begin = ok ? skip_space_and_comments(eq + 1) : n;
-    size_t expr_end = expr_begin;
-    if (ok) {  // up to ',' or ';' at depth 0
-      int depth = 0;
-      while (expr_end < n) {
-        char q = code[expr_end];
-        if (q == '(' || q == '[') ++depth;
-        if (q == ')' || q == ']') --depth;
-        if (depth < 0 || (depth == 0 && (q == ',' || q == ';'))) break;
-        ++expr_end;
-      }
-      while (expr_end > expr_begin && std::isspace(static_cast<unsigned char>(code[expr_end - 1])))
-        --expr_end;
-      ok = expr_end > expr_begin && expr_end < n && depth == 0;
-    }
-    if (!ok) {
-      out.append(code, i, after - i);
-      i = after;
-      continue;
-    }
-    const char* zero = type == "float"  ? "float(toyrun_Zero)"
-                       : type == "uint" ? "uint(toyrun_Zero)"
-                                        : "toyrun_Zero";
-    out.append(code, i, expr_begin - i);
-    out += '(';
-    out.append(code, expr_begin, expr_end - expr_begin);
-    out += ") + ";
-    out += zero;
-    i = expr_end;
+    const std::optional<LoopInit> init = loop_init(code, tokens, i);
+    if (!init) continue;
+    const char* zero = init->type == "float"  ? "float(toyrun_Zero)"
+                       : init->type == "uint" ? "uint(toyrun_Zero)"
+                                              : "toyrun_Zero";
+    r.code.append(code, from, init->begin - from);
+    r.code += '(';
+    r.code.append(code, init->begin, init->end - init->begin);
+    r.code += ") + ";
+    r.code += zero;
+    from = init->end;
     ++r.loops;
   }
+  r.code.append(code, from, std::string::npos);
   return r;
 }
 

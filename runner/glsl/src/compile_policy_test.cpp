@@ -74,6 +74,37 @@ TEST(DefeatUnrolling, NestedLoopsAreEachRewrittenOnce) {
   EXPECT_NE(d.code.find("for (int i = (0) + toyrun_Zero; i < 8; i++)"), std::string::npos);
 }
 
+// The loops the rewrite finds are glsl_scan's tokens: a continued directive, a comment
+// inside the initialiser, a loop in an #if 0 branch and one written across lines.
+TEST(DefeatUnrolling, ReadsGlslScansTokens) {
+  std::string code =
+      "#define BODY(n) \\\n  for (int i = 0; i < n; i++)\n"
+      "void g() {\n"
+      "  for (int a = 1 /* one */; a < 2; a++) {}\n"
+      "#if 0\n"
+      "  for (float b = 0.0; b < 1.0; b += 0.5) {}\n"
+      "#endif\n"
+      "  for\n  (\n  int c\n  =\n  0x1Fu\n  ; c < 40; c++) {}\n"
+      "  for (int d == 0;;) {}\n"
+      "  for (int e = f(1, 2)) {}\n"
+      "}\n";
+  UnrollDefeat d = defeat_unrolling(code);
+  EXPECT_EQ(d.loops, 3) << d.code;
+  EXPECT_NE(d.code.find("#define BODY(n) \\\n  for (int i = 0; i < n; i++)\n"),
+            std::string::npos)
+      << d.code;
+  EXPECT_NE(d.code.find("for (int a = (1 /* one */) + toyrun_Zero; a < 2;"), std::string::npos)
+      << d.code;
+  EXPECT_NE(d.code.find("for (float b = (0.0) + float(toyrun_Zero); b < 1.0;"),
+            std::string::npos)
+      << d.code;
+  EXPECT_NE(d.code.find("  =\n  (0x1Fu) + toyrun_Zero\n  ; c < 40;"), std::string::npos) << d.code;
+  EXPECT_NE(d.code.find("for (int d == 0;;)"), std::string::npos);
+  EXPECT_NE(d.code.find("for (int e = f(1, 2))"), std::string::npos);
+  EXPECT_EQ(std::count(d.code.begin(), d.code.end(), '\n'),
+            std::count(code.begin(), code.end(), '\n'));
+}
+
 // ---- the decision ---------------------------------------------------------------------------
 Workload frames(long n) {
   Workload w;
