@@ -2,11 +2,12 @@
 #
 #   base      results, strict numbers, file reads, confinement, terminal text, time limits
 #   glsl      GLSL text: sources and directives, scanning, prelude, diagnostics, glslang
-#             validation, knobs, WebGL rewrites, the compile policy            (base)
+#             validation, macro expansion, knobs, the compile policy            (base)
+#   webgl     WebGL's limits and the WebGL2 rewrites on GLSL text               (glsl)
 #   image     images, PNG/OpenImageIO I/O, point clouds, .bin volumes           (base)
 #   compare   image metrics and FLIP                                            (image)
 #   scene     scenes and passes, JSON exports, uniforms, pass names, frame
-#             memory, built-in assets, the compile pipeline                     (glsl, image)
+#             memory, built-in assets, the compile pipeline                     (webgl, image)
 #   media     video and audio through FFmpeg, the audio texture's analyser      (image)
 #   gl        contexts (EGL, OSMesa), the renderer (video and audio channels
 #             through media), sessions                                         (scene, media)
@@ -31,6 +32,7 @@ endif()
 
 add_subdirectory(base)
 add_subdirectory(glsl)
+add_subdirectory(webgl)
 add_subdirectory(image)
 add_subdirectory(compare)
 add_subdirectory(scene)

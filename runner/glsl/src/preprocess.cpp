@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "glslang_parse.hpp"
+#include "toyrun/glslang_parse.hpp"
 #include "toyrun/glsl_scan.hpp"
 
 namespace toyrun {

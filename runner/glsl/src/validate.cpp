@@ -11,7 +11,7 @@
 #include <mutex>
 #include <string_view>
 
-#include "glslang_parse.hpp"
+#include "toyrun/glslang_parse.hpp"
 
 namespace toyrun {
 namespace {

@@ -18,7 +18,7 @@
 #include <string_view>
 
 #include "toyrun/glsl_scan.hpp"
-#include "glslang_parse.hpp"
+#include "toyrun/glslang_parse.hpp"
 
 namespace toyrun {
 

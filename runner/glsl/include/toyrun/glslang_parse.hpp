@@ -1,5 +1,5 @@
-// Private: glslang's parse of a fragment shader, shared by validation (validate.cpp) and the
-// WebGL2 rewrite (webgl_semantics.cpp) so that one parse serves both.
+// glslang's parse of a fragment shader, shared by validation (validate.cpp) and the WebGL2
+// rewrite (runner/webgl, webgl_semantics.cpp) so that one parse serves both.
 #pragma once
 
 #include <functional>
