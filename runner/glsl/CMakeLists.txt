@@ -3,7 +3,8 @@
 # WebGL's limits and rewrites are runner/webgl's.
 toyrun_library(glsl
   SOURCES src/channel.cpp src/compile_policy.cpp src/diagnostics.cpp src/glsl_scan.cpp
-          src/knobs.cpp src/prelude.cpp src/source.cpp src/validate.cpp src/preprocess.cpp
+          src/glsl_scan_eval.cpp src/knobs.cpp src/prelude.cpp src/preprocess.cpp src/source.cpp
+          src/validate.cpp
   PUBLIC toyrun_base
   PRIVATE glslang::glslang glslang::glslang-default-resource-limits
   TESTS src/channel_test.cpp src/compile_policy_test.cpp src/diagnostics_test.cpp

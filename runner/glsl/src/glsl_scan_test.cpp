@@ -32,6 +32,29 @@ TEST(GlslScan, TokensAndPositions) {
   EXPECT_EQ(token_text(text, s.tokens[10]), "++");
 }
 
+// Edge cases the loop rewrite's and the loader's own lexers once handled for themselves.
+TEST(GlslScan, LexerEdgeCases) {
+  // Numbers: a fraction without digits after the point, an exponent's sign, hex with a suffix.
+  EXPECT_EQ(active("a=1.e-3+0x1Fu-2E+1f*.5;"), "a = 1.e-3 + 0x1Fu - 2E+1f * .5 ;");
+  EXPECT_EQ(active("0xE+1"), "0xE + 1");  // no exponent in a hex number
+  // A comment inside what would be one token splits it; a comment is no token.
+  EXPECT_EQ(active("fo/**/r i/* x */=0;// for\n"), "fo r i = 0 ;");
+  // A backslash-newline between tokens is a blank, and lines still count it.
+  const std::string cont = "a \\\n b\n#define X \\\r\n 1\nc";
+  Scan s = scan(cont);
+  ASSERT_EQ(s.tokens.size(), 3u);
+  EXPECT_EQ(s.tokens[1].line, 2);
+  EXPECT_EQ(token_text(cont, s.tokens[2]), "c");
+  EXPECT_EQ(s.tokens[2].line, 5);
+  ASSERT_EQ(s.macros.size(), 1u);
+  ASSERT_EQ(s.macros[0].body.size(), 1u);
+  // `#if 0` blocks: inactive tokens, nested conditionals inside them not evaluated.
+  EXPECT_EQ(active("#if 0\n#if garbage(\nx\n#endif\n#else\ny\n#endif\nz"), "y z");
+  // A directive is a '#' first on its line, after blanks or a comment.
+  EXPECT_EQ(active("  #define A 1\n/* c */ #define B 2\nA B x # y"), "A B x # y");
+  EXPECT_EQ(scan("  #define A 1\n/* c */ #define B 2\n").macros.size(), 2u);
+}
+
 TEST(GlslScan, Conditionals) {
   EXPECT_EQ(active("#define A 2\n#if A > 1\nx\n#elif 1\ny\n#else\nz\n#endif\nw"), "x w");
   EXPECT_EQ(active("#ifdef B\nx\n#elif defined(GL_ES) && __VERSION__ >= 300\ny\n#endif"), "y");
