@@ -143,9 +143,10 @@ void Renderer::Impl::reflect(Program& program) {
   }
 }
 
-Result<std::shared_ptr<Program>> Renderer::Impl::compile(const PassDesc& pass, const Scene& scene) {
-  const WrappedPass wrapped_pass = wrap_pass(scene, pass);
-  const WrappedSource& wrapped = wrapped_pass.wrapped;
+namespace {
+
+// A program's cache key: the wrapped text and every option that changes what the driver gets.
+std::string program_key(const WrappedSource& wrapped, const Scene& scene) {
   std::string key = wrapped.text;
   key += '\0';
   key += scene.webgl.key();
@@ -155,76 +156,112 @@ Result<std::shared_ptr<Program>> Renderer::Impl::compile(const PassDesc& pass, c
     std::snprintf(perturb, sizeof perturb, "|perturb%.17g", scene.perturb);
     key += perturb;
   }
+  return key;
+}
+
+// What the front end hands over before glslang links and reflects.
+struct FrontReady {
+  std::vector<Diagnostic> limits;  // WebGL refused the pass: nothing else is filled in
+  Rewrite rewrite;
+  bool expanded = false;
+};
+
+// The driver's result for a pass, after the fallback to the original text.
+struct DriverResult {
+  std::vector<RawDiagnostic> raw;
+  std::optional<RawDiagnostic> rewrite_rejected;
+};
+
+// The first error of a log that the original text does not have: about the rewritten text, not
+// a place in the user's.
+RawDiagnostic rejection(const std::vector<RawDiagnostic>& raw_driver) {
+  RawDiagnostic r{Severity::kWarning, 0, 0, 0, "the driver said nothing"};
+  for (const RawDiagnostic& d : raw_driver) {
+    if (d.severity == Severity::kError) {
+      r = d;
+      break;
+    }
+  }
+  r.line = 0;
+  r.column = 0;
+  return r;
+}
+
+// The driver on the rewritten text, with Scene::no_unroll's and Scene::perturb's changes, into
+// `built` (`build` is Renderer::Impl::build_program). Neither the expansion nor the rewrite may
+// turn a good shader into an error: when the driver refuses a changed text, the original
+// decides, and when it fails too, its messages (the user's own lines and columns) are what the
+// user sees.
+template <typename Build, typename Built>
+DriverResult build_pass(const Build& build, const std::string& vendor, const WrappedPass& pass,
+                        const FrontReady& ready, const Scene& scene, Built& built) {
+  const Rewrite& rewrite = ready.rewrite;
+  StageText text{rewrite.text, rewrite.user_start()};
+  if (scene.no_unroll) text = apply_no_unroll(text);
+  built = build(apply_perturbation(text, scene.perturb).text);
+  DriverResult out;
+  out.raw = parse_driver_log(vendor, built.log);
+  bool rewritten_text = rewrite.changed();  // (columns of an expanded text are the expansion's)
+  if (!built.ok() && (rewrite.changed() || ready.expanded)) {
+    const WrappedSource& wrapped = pass.wrapped;
+    Built original =
+        build(apply_perturbation({wrapped.text, wrapped.user_start()}, scene.perturb).text);
+    if (original.ok()) out.rewrite_rejected = rejection(out.raw);
+    built = std::move(original);
+    out.raw = parse_driver_log(vendor, built.log);
+    rewritten_text = false;
+  }
+  if (rewritten_text) {
+    for (RawDiagnostic& d : out.raw) {
+      if (d.line > 0 && d.column > 0) d.column = rewrite.original_column(d.line, d.column);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+Result<std::shared_ptr<Program>> Renderer::Impl::compile(const PassDesc& pass, const Scene& scene) {
+  const WrappedPass wrapped_pass = wrap_pass(scene, pass);
+  const std::string key = program_key(wrapped_pass.wrapped, scene);
   if (auto it = programs.find(key); it != programs.end()) {
     it->second.last_use = ++program_clock;
     return it->second.program;
   }
-  // What WebGL refuses never reaches glslang or the driver (their compilers can crash on it).
-  if (std::vector<Diagnostic> limits = webgl_limit_diagnostics(wrapped_pass); !limits.empty()) {
-    return webgl_limits_error(wrapped_pass, std::move(limits));
-  }
   // One glslang parse on another thread serves the WebGL2 rewrite and validation: the rewrite is
   // handed over as soon as it is ready, and glslang links and reflects while the driver compiles.
-  // The user's macros are expanded first, as ANGLE does (compile_pipeline.hpp says why there).
-  const MacroExpansion expansion = expand_macros(wrapped.text);
-  std::promise<Rewrite> rewritten;
-  std::future<Rewrite> rewrite_ready = rewritten.get_future();
-  auto validation =
-      std::async(std::launch::async, [&rewritten, &wrapped_pass, &expansion, webgl = scene.webgl] {
-        return run_front_end(wrapped_pass, expansion, webgl,
-                             [&](const Rewrite& r) { rewritten.set_value(r); })
-            .validation;
-      });
-  const Rewrite rewrite = rewrite_ready.get();
+  // WebGL's limits come first and the user's macros are expanded before the rewrite, as ANGLE
+  // does (compile_pipeline.hpp says why there).
+  std::promise<FrontReady> ready_promise;
+  std::future<FrontReady> ready_future = ready_promise.get_future();
+  auto front_done = std::async(std::launch::async, [&ready_promise, &scene, &pass] {
+    return front_end(scene, pass, [&](const PassFrontEnd& f) {
+      ready_promise.set_value({f.limits, f.front.rewrite, f.expansion.expanded});
+    });
+  });
+  FrontReady ready = ready_future.get();
+  if (!ready.limits.empty()) return webgl_limits_error(wrapped_pass, std::move(ready.limits));
 
-  BuiltProgram built = build_program(apply_perturbation(
-      scene.no_unroll ? apply_no_unroll(rewrite.text) : rewrite.text, scene.perturb));
-  std::vector<RawDiagnostic> raw_driver = parse_driver_log(device.vendor, built.log);
-  bool rewritten_text = rewrite.changed();  // (columns of an expanded text are the expansion's)
-  std::optional<RawDiagnostic> rewrite_rejected;
-  if (!built.ok() && (rewrite.changed() || expansion.expanded)) {
-    // Neither the expansion nor the rewrite may turn a good shader into an error: the original
-    // decides, and when it fails too, its messages (the user's own lines and columns) are what
-    // the user sees.
-    BuiltProgram original = build_program(apply_perturbation(wrapped.text, scene.perturb));
-    if (original.ok()) {
-      rewrite_rejected = RawDiagnostic{Severity::kWarning, 0, 0, 0, "the driver said nothing"};
-      for (const RawDiagnostic& d : raw_driver) {
-        if (d.severity == Severity::kError) {
-          rewrite_rejected = d;
-          break;
-        }
-      }
-      rewrite_rejected->line = 0;  // about the rewritten text, not a place in the user's
-      rewrite_rejected->column = 0;
-    }
-    built = std::move(original);
-    raw_driver = parse_driver_log(device.vendor, built.log);
-    rewritten_text = false;
-  }
-  if (rewritten_text) {
-    for (RawDiagnostic& d : raw_driver) {
-      if (d.line > 0 && d.column > 0) d.column = rewrite.original_column(d.line, d.column);
-    }
-  }
+  BuiltProgram built;
+  const DriverResult driver_result =
+      build_pass([this](const std::string& text) { return build_program(text); }, device.vendor,
+                 wrapped_pass, ready, scene, built);
   auto program = std::make_shared<Program>();
   program->handle = std::move(built.program);
-  const bool compiled = built.compiled, linked = built.linked;
-
-  ValidationResult vr = validation.get();
+  const ValidationResult vr = front_done.get().front.validation;
   program->front_ok = vr.ok;
   if (vr.ok) {
     for (const std::string& u : vr.reflection.uniforms) {
       if (u.rfind("toyrun_", 0) != 0) program->front_uniforms.insert(u);
     }
   }
-  std::vector<Diagnostic> driver = user_diagnostics(raw_driver, wrapped_pass, "driver");
+  std::vector<Diagnostic> driver = user_diagnostics(driver_result.raw, wrapped_pass, "driver");
   std::vector<Diagnostic> front = user_diagnostics(vr.raw, wrapped_pass, "glslang");
   const std::string& main_file = wrapped_pass.main_file;
-
-  if (!compiled || !linked) {
-    Error e = make_error(ErrorKind::kCompile, main_file + ": " + (compiled ? "link" : "compile") +
-                                                  " failed (" + device.renderer + ")");
+  if (!built.ok()) {
+    Error e =
+        make_error(ErrorKind::kCompile, main_file + ": " + (built.compiled ? "link" : "compile") +
+                                            " failed (" + device.renderer + ")");
     e.diagnostics = merge_diagnostics(std::move(front), std::move(driver));
     if (e.diagnostics.empty()) {
       e.diagnostics.push_back({Severity::kError, main_file, 0, 0,
@@ -232,12 +269,13 @@ Result<std::shared_ptr<Program>> Renderer::Impl::compile(const PassDesc& pass, c
     }
     return e;
   }
-  if (rewrite_rejected) {
+  const Rewrite& rewrite = ready.rewrite;
+  if (driver_result.rewrite_rejected) {
     program->warnings.push_back(
         {Severity::kWarning, main_file, 0, 0,
-         std::string(expansion.expanded ? "toyrun's macro expansion and " : "toyrun's ") +
+         std::string(ready.expanded ? "toyrun's macro expansion and " : "toyrun's ") +
              "WebGL2 rewrite (" + rewrite.summary() + ") made the driver reject the shader (" +
-             rewrite_rejected->message +
+             driver_result.rewrite_rejected->message +
              "); it runs as written, without WebGL2's zero-initialisation, index clamping, "
              "returns and precision",
          "toyrun"});
@@ -247,7 +285,7 @@ Result<std::shared_ptr<Program>> Renderer::Impl::compile(const PassDesc& pass, c
   append_accepted_warnings(std::move(front), std::move(driver), program->warnings);
 
   reflect(*program);
-  program->usage.discards = glsl::uses_word(wrapped.text, "discard");
+  program->usage.discards = glsl::uses_word(wrapped_pass.wrapped.text, "discard");
   evict_unused_programs();
   programs[key] = {program, ++program_clock};
   return program;

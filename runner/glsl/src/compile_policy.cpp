@@ -116,7 +116,8 @@ UnrollDefeat defeat_unrolling(const std::string& code) {
   const std::vector<glsl::Token> tokens = glsl::scan(code).tokens;
   size_t from = 0;
   for (size_t i = 0; i < tokens.size(); ++i) {
-    if (tokens[i].kind != glsl::TokenKind::kIdentifier || glsl::token_text(code, tokens[i]) != "for")
+    if (tokens[i].kind != glsl::TokenKind::kIdentifier ||
+        glsl::token_text(code, tokens[i]) != "for")
       continue;
     const std::optional<LoopInit> init = loop_init(code, tokens, i);
     if (!init) continue;

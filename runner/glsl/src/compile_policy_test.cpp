@@ -90,13 +90,11 @@ TEST(DefeatUnrolling, ReadsGlslScansTokens) {
       "}\n";
   UnrollDefeat d = defeat_unrolling(code);
   EXPECT_EQ(d.loops, 3) << d.code;
-  EXPECT_NE(d.code.find("#define BODY(n) \\\n  for (int i = 0; i < n; i++)\n"),
-            std::string::npos)
+  EXPECT_NE(d.code.find("#define BODY(n) \\\n  for (int i = 0; i < n; i++)\n"), std::string::npos)
       << d.code;
   EXPECT_NE(d.code.find("for (int a = (1 /* one */) + toyrun_Zero; a < 2;"), std::string::npos)
       << d.code;
-  EXPECT_NE(d.code.find("for (float b = (0.0) + float(toyrun_Zero); b < 1.0;"),
-            std::string::npos)
+  EXPECT_NE(d.code.find("for (float b = (0.0) + float(toyrun_Zero); b < 1.0;"), std::string::npos)
       << d.code;
   EXPECT_NE(d.code.find("  =\n  (0x1Fu) + toyrun_Zero\n  ; c < 40;"), std::string::npos) << d.code;
   EXPECT_NE(d.code.find("for (int d == 0;;)"), std::string::npos);

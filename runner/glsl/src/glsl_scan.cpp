@@ -38,7 +38,6 @@ constexpr std::array<std::string_view, 60> kOtherKeywords = {
     "typedef",   "template",      "this",     "goto",      "inline",     "noinline",
     "public",    "static",        "extern",   "external",  "interface",  "buffer"};
 
-
 // The length of the token starting at `pos` (a non-space character).
 size_t lex_length(std::string_view s, size_t pos, TokenKind* kind) {
   const char c = s[pos];

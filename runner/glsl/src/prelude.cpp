@@ -153,9 +153,10 @@ WrappedSource wrap_source(const LoadedSource& code, const LoadedSource* common,
            "}\n";
       break;
   }
-  t += "#line 1\n";
+  t += kUserLineDirective;
   WrappedSource out;
   out.user_first_line = count_lines(t) + 1;
+  out.user_offset = t.size();
   if (common != nullptr) {
     t += common->code;
     out.line_map.append(common->line_map);

@@ -8,21 +8,23 @@
 #include <string_view>
 #include <vector>
 
-#include "toyrun/glslang_parse.hpp"
 #include "toyrun/glsl_scan.hpp"
+#include "toyrun/glslang_parse.hpp"
 
 namespace toyrun {
 namespace {
 
 constexpr int kEsVersion = 300;
 
-constexpr std::string_view kUserStart = "\n#line 1\n";
-
-// The user's region: after the prelude's `#line 1`, or all of a text without one.
-std::string_view user_region(const std::string& text) {
-  const size_t at = text.find(kUserStart);
-  return at == std::string::npos ? std::string_view(text)
-                                 : std::string_view(text).substr(at + kUserStart.size());
+// The offset of 1-based line `line` of `text` (its size when the text has fewer lines).
+size_t line_offset(std::string_view text, int line) {
+  size_t at = 0;
+  for (int l = 1; l < line && at < text.size(); ++l) {
+    const size_t nl = text.find('\n', at);
+    if (nl == std::string_view::npos) return text.size();
+    at = nl + 1;
+  }
+  return at;
 }
 
 // Whether `code` has a line whose first token is `#` followed by `define` (spaces allowed;
@@ -69,9 +71,9 @@ constexpr std::string_view kEmptyArgument = "toyrun_empty_argument";
 // `F(toyrun_empty_argument)`, and that macro defined on a line of its own right before the
 // prelude's `#line 1` (so the user's lines keep their numbers; the line is taken out of the
 // output again). Empty when there is no such call or no `#line 1`.
-std::string with_empty_arguments_named(const std::string& text) {
-  const size_t user = text.find(kUserStart);
-  if (user == std::string::npos) return {};
+std::string with_empty_arguments_named(const std::string& text, const UserStart& start) {
+  if (!start.after_prelude()) return {};
+  const size_t user = start.line_directive() - 1;  // the newline before `#line 1`
   const glsl::Scan scan = glsl::scan(text);
   std::set<std::string_view> one_parameter;
   for (const glsl::MacroDef& m : scan.macros) {
@@ -105,41 +107,49 @@ std::string with_empty_arguments_named(const std::string& text) {
   return out;
 }
 
-// Takes out the line the placeholder's #define left (blank in the output) before `#line 1`.
-bool drop_placeholder_line(std::string& expanded) {
-  const size_t user = expanded.find(kUserStart);
+// Takes out the line the placeholder's #define left (blank in the output) before `#line 1`, the
+// line before user line 1 (`start` is the unexpanded text's: the placeholder's line is one more).
+bool drop_placeholder_line(std::string& expanded, const UserStart& start) {
+  if (start.line < 2) return false;
+  const size_t begin = line_offset(expanded, start.line - 1);
+  const size_t user = expanded.find('\n', begin);  // the newline before `#line 1`
   if (user == std::string::npos) return false;
-  size_t begin = expanded.rfind('\n', user - 1);
-  begin = begin == std::string::npos ? 0 : begin + 1;
   if (expanded.find_first_not_of(" \t", begin) != user) return false;  // not blank
   expanded.erase(begin, user + 1 - begin);
   return true;
 }
 
+// Whether the line before user line 1 of `text` is still the prelude's `#line 1`.
+bool keeps_line_directive(std::string_view text, const UserStart& start) {
+  const size_t at = line_offset(text, start.line - 1);
+  return text.substr(at, kUserLineDirective.size()) == kUserLineDirective;
+}
+
 }  // namespace
 
-MacroExpansion expand_macros(const std::string& wrapped_text) {
+MacroExpansion expand_macros(const std::string& wrapped_text, const UserStart& start) {
   MacroExpansion out;
   out.text = wrapped_text;
-  if (!has_define(user_region(wrapped_text))) return out;
+  out.user = start;
+  if (!has_define(std::string_view(wrapped_text).substr(start.offset))) return out;
   std::string expanded;
   if (!run_preprocessor(wrapped_text, expanded, out.problem)) {
-    const std::string named = with_empty_arguments_named(wrapped_text);
+    const std::string named = with_empty_arguments_named(wrapped_text, start);
     std::string ignored;
     expanded.clear();
     if (named.empty() || !run_preprocessor(named, expanded, ignored) ||
-        !drop_placeholder_line(expanded)) {
+        !drop_placeholder_line(expanded, start)) {
       return out;
     }
     out.problem.clear();
   }
-  // The prelude's `#line 1` must survive (the rewrite and the stages after it find the user's
-  // region by it); glslang keeps it, as it keeps every line's number.
-  if (user_region(wrapped_text).size() != wrapped_text.size() &&
-      user_region(expanded).size() == expanded.size()) {
+  // The prelude's `#line 1` must survive, on its line (the user's region starts on the same line
+  // of the expanded text); glslang keeps it, as it keeps every line's number.
+  if (start.after_prelude() && !keeps_line_directive(expanded, start)) {
     out.problem = "glslang's preprocessor dropped the prelude's #line 1";
     return out;
   }
+  out.user = {line_offset(expanded, start.line), start.line};
   out.text = std::move(expanded);
   out.expanded = true;
   return out;

@@ -18,6 +18,8 @@ constexpr const char* kPrelude =
     "precision highp float;\n"
     "#pragma optimize(off)\n"
     "#line 1\n";
+// Where its user region starts, as wrap_source would say.
+const UserStart kUser{std::string_view(kPrelude).size(), 6};
 
 std::vector<std::string> lines(const std::string& text) {
   std::vector<std::string> out;
@@ -58,11 +60,11 @@ std::string user_line(const MacroExpansion& e, int n) {
                                            : "<no line " + std::to_string(n) + ">";
 }
 
-MacroExpansion expand(const std::string& user) { return expand_macros(kPrelude + user); }
+MacroExpansion expand(const std::string& user) { return expand_macros(kPrelude + user, kUser); }
 
 TEST(ExpandMacros, TextWithoutDefineIsLeftAsItIs) {
   const std::string text = std::string(kPrelude) + "float f() { return 1.0; } // define\n";
-  const MacroExpansion e = expand_macros(text);
+  const MacroExpansion e = expand_macros(text, kUser);
   EXPECT_FALSE(e.expanded);
   EXPECT_EQ(e.text, text);
 }
@@ -171,6 +173,13 @@ TEST(ExpandMacros, EmptyArgumentToAOneParameterMacro) {
   EXPECT_EQ(lines(e.text)[4], "#line 1");
   EXPECT_EQ(user_line(e, 3), "float f(){return 1.0+(2.0+1.0)+1.0;}");
   EXPECT_EQ(user_line(e, 4), "float g(){return 3.0 1.0;}");
+  // The user's region of the expanded text starts on the same line, after the placeholder's
+  // line is taken out again.
+  EXPECT_EQ(e.user.line, kUser.line);
+  ASSERT_GT(e.user.offset, 0u);
+  EXPECT_EQ(e.text.substr(e.user.offset - kUserLineDirective.size(), kUserLineDirective.size()),
+            kUserLineDirective);
+  EXPECT_EQ(e.text.substr(0, e.user.offset).find("toyrun_empty_argument"), std::string::npos);
   EXPECT_EQ(e.text.find("toyrun_empty_argument"), std::string::npos);
 }
 
@@ -180,7 +189,7 @@ TEST(ExpandMacros, PreprocessorErrorLeavesTheTextUnchanged) {
   for (const char* user :
        {"#define X 1\n#error stop here\n", "#define F(a, b) a b\nfloat f() { return F(1.0); }\n"}) {
     const std::string text = std::string(kPrelude) + user;
-    const MacroExpansion e = expand_macros(text);
+    const MacroExpansion e = expand_macros(text, kUser);
     EXPECT_FALSE(e.expanded) << user;
     EXPECT_EQ(e.text, text);
     EXPECT_NE(e.problem.find("glslang's preprocessor failed"), std::string::npos) << e.problem;

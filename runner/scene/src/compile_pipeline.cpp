@@ -40,41 +40,54 @@ Error webgl_limits_error(const WrappedPass& pass, std::vector<Diagnostic> diagno
   return e;
 }
 
-std::string apply_no_unroll(const std::string& wrapped_text, int* loops) {
-  static constexpr std::string_view kUserStart = "\n#line 1\n";
-  const size_t at = wrapped_text.find(kUserStart);
-  if (at == std::string::npos) return wrapped_text;
-  UnrollDefeat d = defeat_unrolling(wrapped_text.substr(at + kUserStart.size()));
+StageText apply_no_unroll(const StageText& wrapped, int* loops) {
+  if (!wrapped.user.after_prelude()) return wrapped;
+  const size_t directive = wrapped.user.line_directive();
+  UnrollDefeat d = defeat_unrolling(wrapped.text.substr(wrapped.user.offset));
   if (loops) *loops = d.loops;
-  return wrapped_text.substr(0, at + 1) + kZeroUniformDeclaration + std::string(kUserStart) +
-         d.code;
+  StageText out;
+  out.text = wrapped.text.substr(0, directive) + kZeroUniformDeclaration + "\n" +
+             std::string(kUserLineDirective);
+  out.user = {out.text.size(), wrapped.user.line};
+  out.text += d.code;
+  return out;
 }
 
-std::string apply_perturbation(const std::string& wrapped_text, double perturb) {
-  static constexpr std::string_view kUserStart = "\n#line 1\n";
-  const size_t at = wrapped_text.find(kUserStart);
-  if (perturb == 0 || at == std::string::npos) return wrapped_text;
-  const size_t user = at + kUserStart.size();
-  return wrapped_text.substr(0, at + 1) + perturbation_macros(perturb, wrapped_text.substr(user)) +
-         wrapped_text.substr(at + 1);
+StageText apply_perturbation(const StageText& wrapped, double perturb) {
+  if (perturb == 0 || !wrapped.user.after_prelude()) return wrapped;
+  const size_t directive = wrapped.user.line_directive();
+  const std::string macros = perturbation_macros(perturb, wrapped.text.substr(wrapped.user.offset));
+  return {wrapped.text.substr(0, directive) + macros + wrapped.text.substr(directive),
+          {wrapped.user.offset + macros.size(), wrapped.user.line}};
 }
 
-FrontEnd run_front_end(const WrappedPass& pass, const MacroExpansion& expansion,
-                       const WebglOptions& webgl,
-                       const std::function<void(const Rewrite&)>& on_rewrite) {
-  FrontEnd front = rewrite_and_validate(expansion.text, webgl, on_rewrite);
-  if (expansion.expanded && !front.validation.ok) {
-    front.validation = validate_fragment(pass.wrapped.text);
+PassFrontEnd front_end(const Scene& scene, const PassDesc& pass,
+                       const std::function<void(const PassFrontEnd&)>& on_ready) {
+  PassFrontEnd out;
+  out.pass = wrap_pass(scene, pass);
+  const WrappedSource& wrapped = out.pass.wrapped;
+  // What WebGL refuses never reaches glslang or the driver (their compilers can crash on it).
+  out.limits = webgl_limit_diagnostics(out.pass);
+  if (!out.limits.empty()) {
+    if (on_ready) on_ready(out);
+    return out;
   }
-  return front;
+  out.expansion = expand_macros(wrapped.text, wrapped.user_start());
+  out.front = rewrite_and_validate(out.expansion.text, out.expansion.user, scene.webgl,
+                                   [&](const Rewrite& r) {
+                                     out.front.rewrite = r;
+                                     if (on_ready) on_ready(out);
+                                   });
+  if (out.expansion.expanded && !out.front.validation.ok) {
+    out.front.validation = validate_fragment(wrapped.text);
+  }
+  return out;
 }
 
 PassValidation validate_pass(const Scene& scene, const PassDesc& pass) {
-  const WrappedPass w = wrap_pass(scene, pass);
-  std::vector<Diagnostic> limits = webgl_limit_diagnostics(w);
-  if (!limits.empty()) return {false, std::move(limits)};
-  const FrontEnd front = run_front_end(w, expand_macros(w.wrapped.text), scene.webgl);
-  return {front.validation.ok, user_diagnostics(front.validation.raw, w, "glslang")};
+  PassFrontEnd f = front_end(scene, pass);
+  if (!f.limits.empty()) return {false, std::move(f.limits)};
+  return {f.front.validation.ok, user_diagnostics(f.front.validation.raw, f.pass, "glslang")};
 }
 
 }  // namespace toyrun

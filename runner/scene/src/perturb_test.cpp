@@ -22,14 +22,15 @@ Scene scene_of(const std::string& code, double perturb) {
 // The text the driver gets: the wrapped pass, the WebGL2 rewrite, then the macros.
 std::string driver_text(const Scene& s) {
   const WrappedPass w = wrap_pass(s, s.passes.back());
-  return apply_perturbation(apply_webgl_semantics(w.wrapped.text, s.webgl).text, s.perturb);
+  const Rewrite r = apply_webgl_semantics(w.wrapped.text, w.wrapped.user_start(), s.webgl);
+  return apply_perturbation({r.text, r.user_start()}, s.perturb).text;
 }
 
 TEST(Perturb, OffMeansNoMacros) {
   EXPECT_EQ(perturbation_macros(0, ""), "");
   const Scene s = scene_of("void mainImage(out vec4 c, in vec2 f) { c = vec4(sin(f.x)); }\n", 0);
-  const std::string text = wrap_pass(s, s.passes.back()).wrapped.text;
-  EXPECT_EQ(apply_perturbation(text, 0), text);
+  const WrappedSource w = wrap_pass(s, s.passes.back()).wrapped;
+  EXPECT_EQ(apply_perturbation({w.text, w.user_start()}, 0).text, w.text);
   EXPECT_EQ(driver_text(s).find("TOYRUN_PERTURB"), std::string::npos);
 }
 
@@ -71,8 +72,13 @@ TEST(Perturb, MacrosComeAfterMainAndBeforeTheUsersLineOneInEveryPass) {
     ASSERT_TRUE(code.ok() && common.ok());
     PreludeOptions opt;
     opt.pass = kind;
-    const std::string plain = wrap_source(*code, &*common, opt).text;
-    const std::string t = apply_perturbation(plain, 1e-5);
+    const WrappedSource wrapped = wrap_source(*code, &*common, opt);
+    const std::string& plain = wrapped.text;
+    const StageText perturbed = apply_perturbation({plain, wrapped.user_start()}, 1e-5);
+    const std::string& t = perturbed.text;
+    // The user's region moved by the macros' length, on the same line.
+    EXPECT_EQ(perturbed.user.offset, wrapped.user_offset + perturbation_macros(1e-5, "").size());
+    EXPECT_EQ(t.substr(perturbed.user.offset), plain.substr(wrapped.user_offset));
     const size_t main = t.find("void main()"), macro = t.find("#define sin(x)"),
                  line1 = t.find("\n#line 1\n");
     ASSERT_NE(macro, std::string::npos) << to_string(kind);

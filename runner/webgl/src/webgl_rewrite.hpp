@@ -66,13 +66,6 @@ std::string apply_edits(const std::string& text, const std::vector<Edit>& edits)
 // Maps an offset of `text` with `edits` applied back to the offset in `text`.
 size_t unapply_offset(const std::vector<Edit>& edits, size_t offset);
 
-struct UserRegion {
-  size_t begin = 0;    // offset of the user's first character
-  int first_line = 1;  // physical line of user line 1
-};
-
-UserRegion find_user_region(std::string_view text);
-
 // --- zero values (webgl_rewrite_text.cpp) -------------------------------------------------------
 
 // The zero of a type as GLSL text ("vec3(0.0)", "S(0.0, false)", "float[2](0.0, 0.0)"); nullopt
@@ -124,11 +117,11 @@ struct Ast {
 // Maps glslang locations (user lines after `#line 1`) in the analysed text to input offsets.
 class LocMap {
  public:
-  LocMap(const Lines& analysed, const std::vector<Edit>& precision, const UserRegion& user)
+  LocMap(const Lines& analysed, const std::vector<Edit>& precision, const UserStart& user)
       : analysed_(analysed), precision_(precision), user_(user) {}
   size_t offset(const glslang::TSourceLoc& loc) const {
     if (loc.line < 1) return kUnknown;
-    size_t a = analysed_.offset(loc.line + user_.first_line - 1, loc.column);
+    size_t a = analysed_.offset(loc.line + user_.line - 1, loc.column);
     if (a == kUnknown) return kUnknown;
     return unapply_offset(precision_, a);
   }
@@ -136,7 +129,7 @@ class LocMap {
  private:
   const Lines& analysed_;
   const std::vector<Edit>& precision_;
-  const UserRegion& user_;
+  const UserStart& user_;
 };
 // The facts of glslang's tree: the user's functions (not the prelude's main), variable uses,
 // dynamic indices, struct and global types.

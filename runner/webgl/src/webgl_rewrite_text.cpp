@@ -30,16 +30,6 @@ size_t unapply_offset(const std::vector<Edit>& edits, size_t offset) {
   }
   return offset - delta;
 }
-UserRegion find_user_region(std::string_view text) {
-  UserRegion r;
-  // wrap_source emits `#line 1` once, right before the user's code; user code is after it, so
-  // the first occurrence is the prelude's.
-  size_t pos = text.find("\n#line 1\n");
-  if (pos == std::string_view::npos) return r;
-  r.begin = pos + 9;
-  r.first_line = static_cast<int>(std::count(text.begin(), text.begin() + r.begin, '\n')) + 1;
-  return r;
-}
 namespace {
 
 std::string scalar_zero(glslang::TBasicType t) {

@@ -20,11 +20,11 @@ using namespace webgl_rewrite;
 
 class Rewriter {
  public:
-  Rewriter(const std::string& text, const WebglOptions& options)
-      : text_(text), options_(options), lines_(text), user_(find_user_region(text)) {
+  Rewriter(const std::string& text, const UserStart& user, const WebglOptions& options)
+      : text_(text), options_(options), lines_(text), user_(user) {
     scan_ = glsl::scan(text_);
     for (const Token& t : scan_.tokens) {
-      if (t.active && t.offset >= user_.begin) stream_.push_back(&t);
+      if (t.active && t.offset >= user_.offset) stream_.push_back(&t);
     }
     precision_edits();
     analysed_ = apply_edits(text_, precision_);
@@ -63,7 +63,8 @@ class Rewriter {
       kept.push_back(std::move(e));
     }
     Rewrite r;
-    r.user_first_line = user_.first_line;
+    r.user_first_line = user_.line;
+    r.user_offset = user_.offset;
     r.text = apply_edits(text_, kept);
     for (const Edit& e : kept) {
       TextEdit te;
@@ -85,7 +86,7 @@ class Rewriter {
   }
 
  private:
-  int user_line(size_t offset) const { return lines_.line_of(offset) - user_.first_line + 1; }
+  int user_line(size_t offset) const { return lines_.line_of(offset) - user_.line + 1; }
 
   void note(size_t offset, RewriteKind kind, std::string message) {
     notes_.push_back({kind, user_line(offset), lines_.column_of(offset), std::move(message)});
@@ -125,7 +126,7 @@ class Rewriter {
     }
     for (const glsl::MacroDef& m : scan_.macros) {
       for (size_t i = 0; i < m.body.size(); ++i) {
-        if (m.body[i].offset < user_.begin) continue;
+        if (m.body[i].offset < user_.offset) continue;
         consider(m.body[i], i + 1 < m.body.size() ? &m.body[i + 1] : nullptr);
       }
     }
@@ -146,7 +147,7 @@ class Rewriter {
                         "): only the precision rewrite applies");
     }
     for (const glsl::Directive& d : scan_.directives) {
-      if (d.active && d.name == "line" && d.offset >= user_.begin) {
+      if (d.active && d.name == "line" && d.offset >= user_.offset) {
         return whole_note(
             "the code has its own #line directives: only the precision rewrite "
             "applies");
@@ -185,7 +186,7 @@ class Rewriter {
           return whole_note("toyrun's reading of the code differs from glslang's at line " +
                             std::to_string(user_line(at)) + ": only the precision rewrite applies");
         }
-        if (at != kUnknown && at >= user_.begin) {
+        if (at != kUnknown && at >= user_.offset) {
           note(at, RewriteKind::kSkipped,
                "function " + ast.functions[f].name + " is not where glslang puts it (a macro?)");
         } else {
@@ -302,7 +303,7 @@ class Rewriter {
       if (local && body < 0) continue;  // a function the rewrite leaves alone
       if (declared[body].count(o.name) || o.assigned) continue;
       if (global && o.offset == kUnknown) continue;  // the linker's list of unused globals
-      if (o.offset != kUnknown && o.offset >= user_.begin) {
+      if (o.offset != kUnknown && o.offset >= user_.offset) {
         note(o.offset, RewriteKind::kSkipped,
              o.name + " is declared where toyrun cannot see it (a macro?): not zero-initialised");
       }
@@ -364,7 +365,8 @@ class Rewriter {
   void clamps(const Ast& ast, std::vector<Edit>& edits) {
     std::set<size_t> done;
     for (const IndexFact& x : ast.indices) {
-      if (x.offset == kUnknown || x.offset < user_.begin || !done.insert(x.offset).second) continue;
+      if (x.offset == kUnknown || x.offset < user_.offset || !done.insert(x.offset).second)
+        continue;
       const int i = stream_index(x.offset);
       if (i < 0 || tx(*stream_[i]) != "[") {
         note(x.offset, RewriteKind::kSkipped, "a dynamic index inside a macro is not clamped");
@@ -406,7 +408,7 @@ class Rewriter {
   const std::string& text_;
   WebglOptions options_;
   Lines lines_;
-  UserRegion user_;
+  UserStart user_;
   glsl::Scan scan_;
   std::vector<const Token*> stream_;  // active tokens of the user's region
   std::vector<Edit> precision_;
@@ -415,8 +417,9 @@ class Rewriter {
 };
 }  // namespace
 
-Rewrite apply_webgl_semantics(const std::string& wrapped_text, const WebglOptions& options) {
-  Rewriter rewriter(wrapped_text, options);
+Rewrite apply_webgl_semantics(const std::string& wrapped_text, const UserStart& user,
+                              const WebglOptions& options) {
+  Rewriter rewriter(wrapped_text, user, options);
   if (!rewriter.structural_wanted()) return rewriter.finish(nullptr);
   ensure_glslang_initialised();
   glslang::TShader shader(EShLangFragment);
@@ -424,9 +427,10 @@ Rewrite apply_webgl_semantics(const std::string& wrapped_text, const WebglOption
   return rewriter.finish(parsed ? &shader : nullptr);
 }
 
-FrontEnd rewrite_and_validate(const std::string& wrapped_text, const WebglOptions& options,
+FrontEnd rewrite_and_validate(const std::string& wrapped_text, const UserStart& user,
+                              const WebglOptions& options,
                               const std::function<void(const Rewrite&)>& on_rewrite) {
-  Rewriter rewriter(wrapped_text, options);
+  Rewriter rewriter(wrapped_text, user, options);
   FrontEnd out;
   if (!rewriter.structural_wanted()) {
     // The precision rewrite needs no parse: hand it over first.

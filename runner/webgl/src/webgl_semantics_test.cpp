@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <ctime>
 #include <fstream>
+#include <functional>
 #include <regex>
 #include <sstream>
 
@@ -24,6 +26,24 @@ std::string wrapped(const std::string& code, const std::string* common = nullptr
   return wrap_source(*src, &*c, {}).text;
 }
 
+// Where a wrapped text's user region starts, found the way the tests know it (the library is
+// told it by whoever wrapped the text).
+UserStart user_start_in(const std::string& text) {
+  const size_t pos = text.find("\n#line 1\n");
+  if (pos == std::string::npos) return {};
+  const size_t offset = pos + 9;
+  return {offset, static_cast<int>(std::count(text.begin(), text.begin() + offset, '\n')) + 1};
+}
+
+Rewrite semantics(const std::string& text, const WebglOptions& options) {
+  return apply_webgl_semantics(text, user_start_in(text), options);
+}
+
+FrontEnd front_end_of(const std::string& text, const WebglOptions& options,
+                      const std::function<void(const Rewrite&)>& on_rewrite = {}) {
+  return rewrite_and_validate(text, user_start_in(text), options, on_rewrite);
+}
+
 std::string user_part(const std::string& text) {
   size_t pos = text.find("\n#line 1\n");
   return pos == std::string::npos ? text : text.substr(pos + 9);
@@ -31,7 +51,7 @@ std::string user_part(const std::string& text) {
 
 // The user's region of the rewritten shader.
 std::string rewrite(const std::string& code, const WebglOptions& options = {}) {
-  return user_part(apply_webgl_semantics(wrapped(code), options).text);
+  return user_part(semantics(wrapped(code), options).text);
 }
 
 std::string notes(const Rewrite& r) {
@@ -200,7 +220,7 @@ TEST(WebglSemantics, Precision) {
             "precision mediump sampler2D;\nuniform lowp sampler2D s;\n"
             "highp   vec3 f(highp float x) { highp vec2 v = vec2(x); return v.xyy; }\n");
   // The prelude's own `precision mediump sampler3D;` is not the user's.
-  std::string full = apply_webgl_semantics(wrapped(kMain), {}).text;
+  std::string full = semantics(wrapped(kMain), {}).text;
   EXPECT_NE(full.find("precision mediump sampler3D;"), std::string::npos);
 }
 
@@ -242,7 +262,7 @@ TEST(WebglSemantics, MacroTypesAndMacroDeclarations) {
   const std::string code =
       "#define V vec3\n#define DECL(n) float n\nfloat g() {\n  V a;\n  DECL(b);\n  return a.x + "
       "b;\n}\n";
-  Rewrite r = apply_webgl_semantics(wrapped(code), only_zero_init());
+  Rewrite r = semantics(wrapped(code), only_zero_init());
   EXPECT_EQ(user_part(r.text),
             "#define V vec3\n#define DECL(n) float n\nfloat g() {\n  V a = vec3(0.0);\n  DECL(b);\n"
             "  return a.x + b;\n}\n");
@@ -263,7 +283,7 @@ TEST(WebglSemantics, MacrosWithBraces) {
             "float f(float x, float y) { SWAP(x, y) float z = 0.0; return z + x; }\n");
   const std::string code =
       "#define BEGIN {\n#define END }\nfloat g(float x) BEGIN float z; return z + x; END\n";
-  Rewrite r = apply_webgl_semantics(wrapped(code), {});
+  Rewrite r = semantics(wrapped(code), {});
   EXPECT_EQ(user_part(r.text), code);
   EXPECT_NE(notes(r).find("the macro BEGIN has unbalanced braces"), std::string::npos) << notes(r);
 }
@@ -283,7 +303,7 @@ TEST(WebglSemantics, ScopesSwitchCasesAndForDeclarators) {
 TEST(WebglSemantics, IndexInsideAMacroIsLeftAlone) {
   const std::string code =
       "#define AT(a, i) a[i]\nfloat g(int k) { vec3 v = vec3(1); return AT(v, k); }\n";
-  Rewrite r = apply_webgl_semantics(wrapped(code), only_clamp());
+  Rewrite r = semantics(wrapped(code), only_clamp());
   EXPECT_EQ(user_part(r.text), code);
   EXPECT_NE(notes(r).find("skipped a dynamic index inside a macro is not clamped"),
             std::string::npos)
@@ -306,7 +326,7 @@ TEST(WebglSemantics, InactiveBranchesAreNotRewritten) {
 
 TEST(WebglSemantics, CommonIsRewrittenPreludeIsNot) {
   const std::string common = "float h() { float c; return c; }\n";
-  Rewrite r = apply_webgl_semantics(wrapped(kMain, &common), {});
+  Rewrite r = semantics(wrapped(kMain, &common), {});
   EXPECT_EQ(user_part(r.text),
             "float h() { float c = 0.0; return c; }\n"
             "void mainImage(out vec4 c, in vec2 f) { c = vec4(0.0); c = vec4(0); }\n");
@@ -318,7 +338,7 @@ TEST(WebglSemantics, CommonIsRewrittenPreludeIsNot) {
 
 TEST(WebglSemantics, ParseFailureLeavesTheTextAsItIs) {
   const std::string code = "void mainImage(out vec4 c, in vec2 f) { float x; c = vec4(y); }\n";
-  Rewrite r = apply_webgl_semantics(wrapped(code), {});
+  Rewrite r = semantics(wrapped(code), {});
   EXPECT_EQ(user_part(r.text), code);
   EXPECT_FALSE(r.changed());
   EXPECT_NE(notes(r).find("glslang could not parse"), std::string::npos);
@@ -334,13 +354,13 @@ TEST(WebglSemantics, UserLineDirectivesStopTheStructuralRewrite) {
   src.code = code;
   src.line_map.push({"a.glsl", 1});
   src.line_map.push({"a.glsl", 2});
-  Rewrite r = apply_webgl_semantics(wrap_source(src, nullptr, {}).text, {});
+  Rewrite r = semantics(wrap_source(src, nullptr, {}).text, {});
   EXPECT_EQ(user_part(r.text), code);
   EXPECT_NE(notes(r).find("#line"), std::string::npos);
 }
 
 TEST(WebglSemantics, NotesHaveUserLinesAndColumns) {
-  Rewrite r = apply_webgl_semantics(
+  Rewrite r = semantics(
       wrapped(
           "precision mediump float;\nfloat g(int i) {\n  vec3 v;\n  if (i > 0) return v[i];\n}\n"),
       {});
@@ -355,7 +375,7 @@ TEST(WebglSemantics, NotesHaveUserLinesAndColumns) {
 
 TEST(WebglSemantics, OriginalColumnsOfTheRewrittenText) {
   const std::string code = "lowp float g(int i) { vec3 v; return v[i] + v.y; }\n";
-  Rewrite r = apply_webgl_semantics(wrapped(code), {});
+  Rewrite r = semantics(wrapped(code), {});
   ASSERT_TRUE(r.changed());
   const std::string out = user_part(r.text);
   EXPECT_EQ(out.substr(0, out.find('\n')),
@@ -378,7 +398,7 @@ TEST(WebglSemantics, LinesAndTokensStay) {
       "void mainImage(out vec4 c, in vec2 p) {\n  float o;\n  c += vec4(f(o, int(p.x)) + "
       "g[int(p.y)]);\n}\n";
   const std::string in = wrapped(code);
-  Rewrite r = apply_webgl_semantics(in, {});
+  Rewrite r = semantics(in, {});
   EXPECT_GT(r.count(RewriteKind::kZeroInit), 5);
   EXPECT_EQ(std::count(in.begin(), in.end(), '\n'), std::count(r.text.begin(), r.text.end(), '\n'));
   const std::regex token(R"([A-Za-z_][A-Za-z0-9_]*|[0-9][0-9.]*|\S)");
@@ -412,7 +432,7 @@ TEST(WebglSemantics, AllOffIsTheIdentity) {
   off.precision = PrecisionMode::kDriver;
   const std::string in =
       wrapped("precision mediump float;\nfloat g(int i) { vec3 v; return v[i]; }\n");
-  Rewrite r = apply_webgl_semantics(in, off);
+  Rewrite r = semantics(in, off);
   EXPECT_EQ(r.text, in);
   EXPECT_FALSE(r.changed());
   EXPECT_TRUE(r.notes.empty());
@@ -421,20 +441,20 @@ TEST(WebglSemantics, AllOffIsTheIdentity) {
 TEST(WebglSemantics, RewriteAndValidateIsOneParse) {
   int calls = 0;
   std::string seen;
-  FrontEnd fe = rewrite_and_validate(
-      wrapped("void mainImage(out vec4 c, in vec2 f) { float x; c = vec4(x); }\n"), {},
-      [&](const Rewrite& r) {
-        ++calls;
-        seen = r.text;
-      });
+  FrontEnd fe =
+      front_end_of(wrapped("void mainImage(out vec4 c, in vec2 f) { float x; c = vec4(x); }\n"), {},
+                   [&](const Rewrite& r) {
+                     ++calls;
+                     seen = r.text;
+                   });
   EXPECT_EQ(calls, 1);
   EXPECT_EQ(seen, fe.rewrite.text);
   EXPECT_TRUE(fe.validation.ok) << fe.validation.info_log;
   EXPECT_NE(fe.rewrite.text.find("float x = 0.0;"), std::string::npos);
   EXPECT_TRUE(fe.validation.reflection.uses("iResolution") == false);
 
-  FrontEnd bad = rewrite_and_validate(wrapped("void mainImage(out vec4 c, in vec2 f) { c = y; }\n"),
-                                      {}, [&](const Rewrite&) { ++calls; });
+  FrontEnd bad = front_end_of(wrapped("void mainImage(out vec4 c, in vec2 f) { c = y; }\n"), {},
+                              [&](const Rewrite&) { ++calls; });
   EXPECT_EQ(calls, 2);
   EXPECT_FALSE(bad.validation.ok);
   ASSERT_FALSE(bad.validation.raw.empty());
@@ -480,13 +500,13 @@ TEST(WebglSemantics, CourseScenes) {
     PreludeOptions po;
     po.channel_types = scene->sampler_types(scene->passes.back());
     const std::string in = wrap_source(scene->passes.back().source, nullptr, po).text;
-    Rewrite r = apply_webgl_semantics(in, {});
+    Rewrite r = semantics(in, {});
     EXPECT_EQ(r.count(RewriteKind::kIndexClamp), 0) << name;
     EXPECT_EQ(r.count(RewriteKind::kImplicitReturn), 0) << name;
     EXPECT_EQ(r.count(RewriteKind::kSkipped), 0) << name << "\n" << notes(r);
     EXPECT_EQ(r.count(RewriteKind::kOutParam), 2) << name;  // cameraRay's ro, mainImage's colour
     const double validate = cpu_us_per_call([&] { (void)validate_fragment(in); });
-    const double both = cpu_us_per_call([&] { (void)rewrite_and_validate(in, {}); });
+    const double both = cpu_us_per_call([&] { (void)front_end_of(in, {}); });
     std::printf("%-12s validate %5.0f us, validate + rewrite %5.0f us (rewrite %+.0f us): %s\n",
                 name, validate, both, both - validate, r.summary().c_str());
   }

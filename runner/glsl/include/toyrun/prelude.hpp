@@ -7,6 +7,7 @@
 
 #include <array>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -30,10 +31,26 @@ struct PreludeOptions {
                                 // the user's line numbers
 };
 
+// The prelude's last line: the user's region starts right after it.
+inline constexpr std::string_view kUserLineDirective = "#line 1\n";
+
+// Where the user's region of a shader text starts, known to whoever made the text (wrap_source,
+// and each stage after it that keeps or moves it), so that no stage has to search for it.
+// {0, 1}: the whole text is the user's (no prelude).
+struct UserStart {
+  size_t offset = 0;  // of the user's first character, right after the prelude's `#line 1` line
+  int line = 1;       // the line of the text holding the user's line 1
+  bool after_prelude() const { return offset >= kUserLineDirective.size() + 1; }
+  // The offset of the prelude's `#line 1` line (after_prelude() only).
+  size_t line_directive() const { return offset - kUserLineDirective.size(); }
+};
+
 struct WrappedSource {
   std::string text;     // the full fragment shader, starting with "#version 300 es"
   int user_first_line;  // line of `text` holding the user's line 1 (right after `#line 1`)
-  LineMap line_map;     // the user's region: line i after `#line 1` -> file/line
+  size_t user_offset = 0;  // of the user's first character in `text`
+  LineMap line_map;        // the user's region: line i after `#line 1` -> file/line
+  UserStart user_start() const { return {user_offset, user_first_line}; }
 };
 
 // `common` may be empty. The user's region is common's lines followed by code's lines.

@@ -10,20 +10,24 @@
 
 #include <string>
 
+#include "toyrun/prelude.hpp"
+
 namespace toyrun {
 
 struct MacroExpansion {
   bool expanded = false;  // `text` is the expanded text; false: the input as it was
   std::string text;
+  UserStart user;       // where the user's region of `text` starts (on the input's line)
   std::string problem;  // why nothing was expanded, when glslang's preprocessor failed
 };
 
-// The wrapped text (wrap_source's) with its macros expanded. Only a text whose user region (after
-// the prelude's `#line 1`) has a `#define` is preprocessed: the prelude's own macros
-// (HW_PERFORMANCE, -D) mean the same to every preprocessor. F() for a one-parameter F, which
+// The wrapped text (wrap_source's; `start` its WrappedSource::user_start()) with its macros
+// expanded. Only a text whose user region (after the prelude's `#line 1`) has a `#define` is
+// preprocessed: the prelude's own macros (HW_PERFORMANCE, -D) mean the same to every
+// preprocessor. F() for a one-parameter F, which
 // glslang alone refuses, gets an argument that expands to nothing. When glslang's preprocessor
 // fails (an #error, a malformed #if, a wrong argument count) the input comes back unchanged:
 // glslang's validation of that input reports the same error.
-MacroExpansion expand_macros(const std::string& wrapped_text);
+MacroExpansion expand_macros(const std::string& wrapped_text, const UserStart& start);
 
 }  // namespace toyrun

@@ -53,29 +53,52 @@ Error webgl_limits_error(const WrappedPass& pass, std::vector<Diagnostic> diagno
 std::vector<Diagnostic> user_diagnostics(const std::vector<RawDiagnostic>& raw,
                                          const WrappedPass& pass, std::string_view origin);
 
+// A text of a stage after the wrap, with where its user's region starts (kept by each stage, so
+// that none has to search the text for the prelude's `#line 1`).
+struct StageText {
+  std::string text;
+  UserStart user;
+};
+
 // Stage 2b (Scene::no_unroll): the user's loops in a wrapped text rewritten so that nothing
 // unrolls, and the uniform they read declared in the prelude; the user's lines keep their
-// numbers. `loops`, when given, receives how many loops were rewritten.
-std::string apply_no_unroll(const std::string& wrapped_text, int* loops = nullptr);
+// numbers. `loops`, when given, receives how many loops were rewritten. A text without a prelude
+// comes back as it is.
+StageText apply_no_unroll(const StageText& wrapped, int* loops = nullptr);
 
 // Stage 3's input with Scene::perturb: the macros scaling the transcendental builtins
 // (perturbation_macros) inserted before the prelude's `#line 1` of a wrapped (and rewritten)
 // text; the user's lines keep their numbers. Applied after the WebGL2 rewrite, which would leave
-// alone what it finds inside the macros' arguments. `wrapped_text` as it is when perturb is 0.
-std::string apply_perturbation(const std::string& wrapped_text, double perturb);
+// alone what it finds inside the macros' arguments. `wrapped` as it is when perturb is 0.
+StageText apply_perturbation(const StageText& wrapped, double perturb);
 
-// Stages expand and front end: the front end on `expansion`'s text (expand_macros of
-// pass.wrapped.text). A validation that fails on an expanded text is the unexpanded text's.
-FrontEnd run_front_end(const WrappedPass& pass, const MacroExpansion& expansion,
-                       const WebglOptions& webgl,
-                       const std::function<void(const Rewrite&)>& on_rewrite = {});
+// The stages before the driver, for one pass.
+struct PassFrontEnd {
+  WrappedPass pass;  // wrap
+  // limits: WebGL's refusal as the user's diagnostics (webgl_limit_diagnostics); when not empty
+  // nothing after it ran (the expansion and `front` are empty).
+  std::vector<Diagnostic> limits;
+  MacroExpansion expansion;  // expand: of pass.wrapped.text
+  // front end: the rewrite of the expansion's text; validation and reflection (a validation that
+  // fails on an expanded text is the unexpanded text's, so that errors keep the user's columns).
+  FrontEnd front;
+};
+
+// Every stage before the driver: wrap, WebGL's limits, macro expansion, the WebGL2 rewrite
+// (Scene::webgl), validation and reflection. What the renderer, `toyrun validate`, `toyrun info`
+// and anything else that compiles a pass goes through. `on_ready`, when given, is called once, on
+// the calling thread, as soon as the limits refused the pass or the rewrite is ready (before
+// glslang links and reflects; `front.validation` is not filled in yet), so that the driver can
+// start compiling.
+PassFrontEnd front_end(const Scene& scene, const PassDesc& pass,
+                       const std::function<void(const PassFrontEnd&)>& on_ready = {});
 
 struct PassValidation {
   bool ok = false;
   std::vector<Diagnostic> diagnostics;
 };
-// Stages 1, 1b, expand, 2 and 4 without a driver (`toyrun validate`): glslang on the pass as the
-// renderer would hand it over, unless WebGL's limits refuse it first.
+// front_end without a driver (`toyrun validate`): glslang on the pass as the renderer would hand
+// it over, unless WebGL's limits refuse it first.
 PassValidation validate_pass(const Scene& scene, const PassDesc& pass);
 
 }  // namespace toyrun

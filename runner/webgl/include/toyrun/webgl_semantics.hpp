@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "toyrun/prelude.hpp"
 #include "toyrun/result.hpp"
 #include "toyrun/validate.hpp"
 
@@ -72,6 +73,8 @@ struct Rewrite {
   std::vector<TextEdit> edits;     // sorted by offset, never overlapping
   std::vector<RewriteNote> notes;  // what changed and what was left alone, in source order
   int user_first_line = 1;         // line of the text holding user line 1
+  size_t user_offset = 0;          // of the user's first character: the input's (edits come after)
+  UserStart user_start() const { return {user_offset, user_first_line}; }
 
   bool changed() const { return !edits.empty(); }
   // Maps a column of the rewritten text on user line `line` back to the input's column (for
@@ -84,12 +87,14 @@ struct Rewrite {
   std::string summary() const;
 };
 
-// Rewrites a wrapped fragment shader (wrap_source's text; any ES 3.00 fragment shader works, the
-// user's region then being all of it when there is no `#line 1`). Never fails: what it cannot
-// rewrite safely it leaves as it is, with a note. When glslang cannot parse the shader only the
-// precision rewrite (a token substitution) is done: the driver's and glslang's messages about
+// Rewrites a wrapped fragment shader (wrap_source's text, or the expansion of it; any ES 3.00
+// fragment shader works, with `user` {0, 1} when all of it is the user's). `user` says where the
+// user's region starts (WrappedSource::user_start, MacroExpansion::user). Never fails: what it
+// cannot rewrite safely it leaves as it is, with a note. When glslang cannot parse the shader only
+// the precision rewrite (a token substitution) is done: the driver's and glslang's messages about
 // the original are what the user needs then.
-Rewrite apply_webgl_semantics(const std::string& wrapped_text, const WebglOptions& options);
+Rewrite apply_webgl_semantics(const std::string& wrapped_text, const UserStart& user,
+                              const WebglOptions& options);
 
 // The renderer's front end: one glslang parse serves both the rewrite and validation plus
 // reflection (validate_fragment's result). glslang parses the text with mediump/lowp already
@@ -101,7 +106,8 @@ struct FrontEnd {
   Rewrite rewrite;
   ValidationResult validation;
 };
-FrontEnd rewrite_and_validate(const std::string& wrapped_text, const WebglOptions& options,
+FrontEnd rewrite_and_validate(const std::string& wrapped_text, const UserStart& user,
+                              const WebglOptions& options,
                               const std::function<void(const Rewrite&)>& on_rewrite = {});
 
 }  // namespace toyrun
