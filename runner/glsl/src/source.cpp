@@ -13,6 +13,7 @@
 #include "source_lines.hpp"
 #include "toyrun/builtin_names.hpp"
 #include "toyrun/confine.hpp"
+#include "toyrun/glsl_scan.hpp"
 #include "toyrun/input_file.hpp"
 #include "toyrun/strict_number.hpp"
 
@@ -151,15 +152,15 @@ bool Loader::in_skipped_branch() const {
 }
 
 // Only the literal forms are followed (`#if 0`, `#if 1`, their #else and #endif); any other
-// condition depends on macros the loader does not evaluate, so its includes are resolved.
+// condition depends on macros the loader does not evaluate, so its includes are resolved. `rest`
+// is the directive's text after its name, read as glsl_scan's tokens (comments are none).
 void Loader::track_conditional(std::string_view word, std::string_view rest) {
-  rest = rest.substr(skip_blanks(rest, 0));
-  const size_t comment = rest.find("//");
-  if (comment != std::string_view::npos) rest = rest.substr(0, comment);
-  while (!rest.empty() && is_blank(rest.back())) rest.remove_suffix(1);
+  const std::vector<glsl::Token> tokens = glsl::scan(rest).tokens;
+  const std::string_view value =
+      tokens.size() == 1 ? glsl::token_text(rest, tokens[0]) : std::string_view();
   if (word == "if" || word == "ifdef" || word == "ifndef") {
-    const bool literal = word == "if" && (rest == "0" || rest == "1");
-    conditionals_.push_back({literal, literal && rest == "0"});
+    const bool literal = word == "if" && (value == "0" || value == "1");
+    conditionals_.push_back({literal, literal && value == "0"});
   } else if (word == "else" || word == "elif") {
     if (!conditionals_.empty() && conditionals_.back().literal) {
       Conditional& c = conditionals_.back();
@@ -176,18 +177,33 @@ void Loader::track_conditional(std::string_view word, std::string_view rest) {
   }
 }
 
+// The lines (0-based) where glsl_scan reads a directive: a '#' first on a line that is not
+// inside a comment or continued from the line before.
+std::vector<bool> directive_lines(const std::vector<std::string_view>& lines) {
+  std::string text;
+  for (std::string_view line : lines) {
+    text.append(line);
+    text += '\n';
+  }
+  std::vector<bool> out(lines.size(), false);
+  for (const glsl::Directive& d : glsl::scan(text).directives) {
+    if (d.line >= 1 && static_cast<size_t>(d.line) <= out.size()) out[d.line - 1] = true;
+  }
+  return out;
+}
+
 Status Loader::load_text(std::string_view text, const std::string& file, int depth) {
   if (depth == 0) bytes_read_ += text.size();
   if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // UTF-8 byte order mark
   stack_keys_.push_back(file_key(file));
   stack_names_.push_back(file);
   const std::vector<std::string_view> lines = split_lines(text);
-  bool in_block = false;
+  const std::vector<bool> directives = directive_lines(lines);
   for (size_t i = 0; i < lines.size(); ++i) {
     const std::string_view line = lines[i];
     const int line_no = static_cast<int>(i) + 1;
     const size_t first = skip_blanks(line, 0);
-    if (!in_block && first < line.size() && line[first] == '#') {
+    if (directives[i] && first < line.size() && line[first] == '#') {
       if (line.compare(first, kChannelDirective.size(), kChannelDirective) == 0) {
         Status s = channel_directive(line, first, file, line_no);
         if (!s.ok()) return s;
@@ -225,7 +241,6 @@ Status Loader::load_text(std::string_view text, const std::string& file, int dep
       }
       track_conditional(directive, line.substr(word_end));
     }
-    in_block = ends_in_block_comment(line, in_block);
     out_.code.append(line);
     out_.code += '\n';
     out_.line_map.push(SourceLocation{file, line_no});

@@ -38,24 +38,6 @@ inline std::vector<std::string_view> split_lines(std::string_view text) {
   return lines;
 }
 
-// Tracks /* */ comments so that a directive written inside one is left alone.
-inline bool ends_in_block_comment(std::string_view line, bool in_block) {
-  for (size_t i = 0; i < line.size(); ++i) {
-    if (in_block) {
-      if (line.compare(i, 2, "*/") == 0) {
-        in_block = false;
-        ++i;
-      }
-    } else if (line.compare(i, 2, "//") == 0) {
-      return false;
-    } else if (line.compare(i, 2, "/*") == 0) {
-      in_block = true;
-      ++i;
-    }
-  }
-  return in_block;
-}
-
 // Only blanks or a // comment may follow a directive's value.
 inline bool only_trailing_comment(std::string_view line, size_t pos) {
   pos = skip_blanks(line, pos);

@@ -554,6 +554,26 @@ TEST(SourceBounds, AnIncludeInsideIfZeroIsNotResolved) {
   EXPECT_TRUE(nested.ok());
 }
 
+// The loader reads directives as glsl_scan does: a directive in a block comment, or on a line
+// continued from a #define, is none; an `#if 0` followed by a comment is still literal.
+TEST(SourceBounds, DirectivesAreGlslScansDirectives) {
+  auto commented = from_text("/* a\n#include \"missing.glsl\"\n*/ float a;\n");
+  ASSERT_TRUE(commented.ok()) << first_diag(commented).message;
+  EXPECT_EQ(line_of(commented->code, 2), "#include \"missing.glsl\"");
+  auto continued = from_text("#define A 1 \\\n#include \"missing.glsl\"\nfloat a;\n");
+  ASSERT_TRUE(continued.ok()) << first_diag(continued).message;
+  auto with_comment = from_text(
+      "#if 0 /* off */\n#include \"missing.glsl\"\n#endif\n"
+      "#if 1 // on\nfloat b;\n#else\n#include \"missing.glsl\"\n#endif\n");
+  ASSERT_TRUE(with_comment.ok()) << first_diag(with_comment).message;
+  auto live = from_text("#if 0 /* off */\n#else /* on */\n#include \"missing.glsl\"\n#endif\n");
+  ASSERT_FALSE(live.ok());
+  EXPECT_EQ(first_diag(live).line, 3);
+  // A directive after a comment closed on its line is not first on the line: left alone.
+  auto after = from_text("/* x */ #include \"missing.glsl\"\nfloat a;\n");
+  ASSERT_TRUE(after.ok()) << first_diag(after).message;
+}
+
 // A user's #line would move every later error off the file's lines (onto "<prelude>" for
 // #line 0): it is left out with a warning at its place, and the lines stay the file's.
 TEST(SourceBounds, LineDirectivesAreIgnoredWithAWarningAtTheirPlace) {
