@@ -6,4 +6,4 @@ toyrun_library(render
   PUBLIC toyrun_gl toyrun_media
   PRIVATE nlohmann_json::nlohmann_json
   TESTS src/contact_sheet_test.cpp src/input_timeline_test.cpp src/render_job_test.cpp
-        src/scene_export_test.cpp src/sound_test.cpp)
+        src/scene_export_test.cpp src/shader_info_test.cpp src/sound_test.cpp)

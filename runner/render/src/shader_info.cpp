@@ -15,13 +15,15 @@ ShaderInfo describe_loaded(const Scene& scene, const CompileReport& report,
   info.warnings = scene.warnings;
   for (const Diagnostic& d : report.warnings) info.warnings.push_back(d);
   info.compile_ms = report.compile_ms;
+  // The samplers the prelude declares (a Cube A pass's output is a samplerCube).
+  const std::array<ChannelType, kChannelCount> declared = scene.sampler_types(image);
   for (int i = 0; i < kChannelCount; ++i) {
     const ChannelSpec& spec = image.channels[i];
     ChannelInfo& c = info.channels[i];
     c.configured = !spec.empty();
     c.read = info.usage.channels[i];
     c.type = spec.type;
-    c.sampler_type = sampler_type_name(spec.type);
+    c.sampler_type = sampler_type_name(declared[i]);
     c.source = spec.source;
     c.origin = spec.origin;
     c.sampler = spec.sampler();
