@@ -3,6 +3,7 @@
 #include <GLFW/glfw3.h>
 
 #include <cstdlib>
+#include <utility>
 
 #include "window.hpp"
 
@@ -16,92 +17,61 @@ std::string glfw_error_text() {
   return description ? std::string(description) : "GLFW error " + std::to_string(code);
 }
 
-// GLFW key -> JavaScript keyCode, as a browser reports it to Shadertoy.
+// GLFW keys -> JavaScript keyCodes, as a browser reports them to Shadertoy (beside the ranges
+// js_key_code maps: letters, digits, F1-F12 and the numeric pad's digits).
+constexpr std::pair<int, int> kJsKeyCodes[] = {
+    {GLFW_KEY_SPACE, keys::kSpace},
+    {GLFW_KEY_ENTER, keys::kEnter},
+    {GLFW_KEY_KP_ENTER, keys::kEnter},
+    {GLFW_KEY_ESCAPE, keys::kEscape},
+    {GLFW_KEY_TAB, keys::kTab},
+    {GLFW_KEY_BACKSPACE, keys::kBackspace},
+    {GLFW_KEY_LEFT_SHIFT, keys::kShift},
+    {GLFW_KEY_RIGHT_SHIFT, keys::kShift},
+    {GLFW_KEY_LEFT_CONTROL, keys::kControl},
+    {GLFW_KEY_RIGHT_CONTROL, keys::kControl},
+    {GLFW_KEY_LEFT_ALT, keys::kAlt},
+    {GLFW_KEY_RIGHT_ALT, keys::kAlt},
+    {GLFW_KEY_PAUSE, keys::kPause},
+    {GLFW_KEY_CAPS_LOCK, keys::kCapsLock},
+    {GLFW_KEY_PAGE_UP, keys::kPageUp},
+    {GLFW_KEY_PAGE_DOWN, keys::kPageDown},
+    {GLFW_KEY_END, keys::kEnd},
+    {GLFW_KEY_HOME, keys::kHome},
+    {GLFW_KEY_LEFT, keys::kLeft},
+    {GLFW_KEY_UP, keys::kUp},
+    {GLFW_KEY_RIGHT, keys::kRight},
+    {GLFW_KEY_DOWN, keys::kDown},
+    {GLFW_KEY_INSERT, keys::kInsert},
+    {GLFW_KEY_DELETE, keys::kDelete},
+    {GLFW_KEY_KP_MULTIPLY, keys::kNumpadMultiply},
+    {GLFW_KEY_KP_ADD, keys::kNumpadAdd},
+    {GLFW_KEY_KP_SUBTRACT, keys::kNumpadSubtract},
+    {GLFW_KEY_KP_DECIMAL, keys::kNumpadDecimal},
+    {GLFW_KEY_KP_DIVIDE, keys::kNumpadDivide},
+    {GLFW_KEY_SEMICOLON, keys::kSemicolon},
+    {GLFW_KEY_EQUAL, keys::kEqual},
+    {GLFW_KEY_COMMA, keys::kComma},
+    {GLFW_KEY_MINUS, keys::kMinus},
+    {GLFW_KEY_PERIOD, keys::kPeriod},
+    {GLFW_KEY_SLASH, keys::kSlash},
+    {GLFW_KEY_GRAVE_ACCENT, keys::kBackquote},
+    {GLFW_KEY_LEFT_BRACKET, keys::kBracketLeft},
+    {GLFW_KEY_BACKSLASH, keys::kBackslash},
+    {GLFW_KEY_RIGHT_BRACKET, keys::kBracketRight},
+    {GLFW_KEY_APOSTROPHE, keys::kQuote},
+};
+
+// GLFW key -> JavaScript keyCode, as a browser reports it to Shadertoy; 0 for a key it has none.
 int js_key_code(int key) {
   if (key >= GLFW_KEY_A && key <= GLFW_KEY_Z) return 'A' + (key - GLFW_KEY_A);
   if (key >= GLFW_KEY_0 && key <= GLFW_KEY_9) return '0' + (key - GLFW_KEY_0);
   if (key >= GLFW_KEY_F1 && key <= GLFW_KEY_F12) return keys::kF1 + (key - GLFW_KEY_F1);
   if (key >= GLFW_KEY_KP_0 && key <= GLFW_KEY_KP_9) return keys::kNumpad0 + (key - GLFW_KEY_KP_0);
-  switch (key) {
-    case GLFW_KEY_SPACE:
-      return keys::kSpace;
-    case GLFW_KEY_ENTER:
-    case GLFW_KEY_KP_ENTER:
-      return keys::kEnter;
-    case GLFW_KEY_ESCAPE:
-      return keys::kEscape;
-    case GLFW_KEY_TAB:
-      return keys::kTab;
-    case GLFW_KEY_BACKSPACE:
-      return keys::kBackspace;
-    case GLFW_KEY_LEFT_SHIFT:
-    case GLFW_KEY_RIGHT_SHIFT:
-      return keys::kShift;
-    case GLFW_KEY_LEFT_CONTROL:
-    case GLFW_KEY_RIGHT_CONTROL:
-      return keys::kControl;
-    case GLFW_KEY_LEFT_ALT:
-    case GLFW_KEY_RIGHT_ALT:
-      return keys::kAlt;
-    case GLFW_KEY_PAUSE:
-      return keys::kPause;
-    case GLFW_KEY_CAPS_LOCK:
-      return keys::kCapsLock;
-    case GLFW_KEY_PAGE_UP:
-      return keys::kPageUp;
-    case GLFW_KEY_PAGE_DOWN:
-      return keys::kPageDown;
-    case GLFW_KEY_END:
-      return keys::kEnd;
-    case GLFW_KEY_HOME:
-      return keys::kHome;
-    case GLFW_KEY_LEFT:
-      return keys::kLeft;
-    case GLFW_KEY_UP:
-      return keys::kUp;
-    case GLFW_KEY_RIGHT:
-      return keys::kRight;
-    case GLFW_KEY_DOWN:
-      return keys::kDown;
-    case GLFW_KEY_INSERT:
-      return keys::kInsert;
-    case GLFW_KEY_DELETE:
-      return keys::kDelete;
-    case GLFW_KEY_KP_MULTIPLY:
-      return keys::kNumpadMultiply;
-    case GLFW_KEY_KP_ADD:
-      return keys::kNumpadAdd;
-    case GLFW_KEY_KP_SUBTRACT:
-      return keys::kNumpadSubtract;
-    case GLFW_KEY_KP_DECIMAL:
-      return keys::kNumpadDecimal;
-    case GLFW_KEY_KP_DIVIDE:
-      return keys::kNumpadDivide;
-    case GLFW_KEY_SEMICOLON:
-      return keys::kSemicolon;
-    case GLFW_KEY_EQUAL:
-      return keys::kEqual;
-    case GLFW_KEY_COMMA:
-      return keys::kComma;
-    case GLFW_KEY_MINUS:
-      return keys::kMinus;
-    case GLFW_KEY_PERIOD:
-      return keys::kPeriod;
-    case GLFW_KEY_SLASH:
-      return keys::kSlash;
-    case GLFW_KEY_GRAVE_ACCENT:
-      return keys::kBackquote;
-    case GLFW_KEY_LEFT_BRACKET:
-      return keys::kBracketLeft;
-    case GLFW_KEY_BACKSLASH:
-      return keys::kBackslash;
-    case GLFW_KEY_RIGHT_BRACKET:
-      return keys::kBracketRight;
-    case GLFW_KEY_APOSTROPHE:
-      return keys::kQuote;
-    default:
-      return 0;
+  for (const auto& [glfw, js] : kJsKeyCodes) {
+    if (glfw == key) return js;
   }
+  return 0;
 }
 
 Modifiers modifiers(int mods) {
