@@ -28,3 +28,13 @@ add_test(NAME ci/scale_real
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_scale.py real
                  $<TARGET_FILE:toyrun> ${PROJECT_SOURCE_DIR})
 set_tests_properties(ci/scale_real PROPERTIES LABELS "ci;cli;gl" TIMEOUT 300)
+# The shape of runner/: file and folder sizes, no flag below the CLI (check_layout.py); and that
+# the check refuses a fixture whose library names a flag.
+add_test(NAME ci/layout COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_layout.py
+                                ${PROJECT_SOURCE_DIR})
+add_test(NAME ci/layout_detects_a_flag
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_layout.py
+                 ${CMAKE_CURRENT_SOURCE_DIR}/layout_fixture)
+set_tests_properties(ci/layout ci/layout_detects_a_flag PROPERTIES LABELS "ci;unit" TIMEOUT 60)
+set_tests_properties(ci/layout_detects_a_flag PROPERTIES PASS_REGULAR_EXPRESSION
+                     "names_a_flag.cpp:3: the flag --pass in a library below the CLI")

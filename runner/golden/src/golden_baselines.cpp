@@ -153,8 +153,8 @@ std::string baseline_index_json(const BaselineIndex& index) {
     list.push_back(std::move(e));
   }
   const json doc = {{"comment",
-                     "Accepted baselines of this golden besides the primary (toyrun test "
-                     "--update --add-baseline); docs/golden.md"},
+                     "Accepted baselines of this golden besides the primary "
+                     "(toyrun test --update --add-baseline); docs/golden.md"},
                     {"baselines", list}};
   return doc.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
 }

@@ -212,7 +212,7 @@ std::optional<FieldError> parse_defines_and_channels(const json& e, const fs::pa
       if (key.size() != 1 || key[0] < '0' || key[0] >= '0' + kChannelCount) {
         return FieldError{field, "channel keys are \"0\" to \"3\""};
       }
-      if (!v.is_string()) return FieldError{field, "expected a --channelN style string"};
+      if (!v.is_string()) return FieldError{field, "expected a channel string, as an #iChannelN directive takes"};
       auto spec = parse_channel_flag(v.get<std::string>(), dir.string(), c.manifest + ": " + field);
       if (!spec) return FieldError{field, spec.error().message};
       c.spec.scene.channel_overrides[key[0] - '0'] = *spec;

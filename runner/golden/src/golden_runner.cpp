@@ -350,7 +350,8 @@ class SuiteRunner {
       v.usable = false;
       v.failures.push_back("golden " + path + " is " + std::to_string(expected->width) + "x" +
                            std::to_string(expected->height) + ", the render " + c.size_tag() +
-                           "; rewrite it with --update --case " + quote(c.name));
+                           "; rewrite it with: toyrun test " + quote(c.manifest) +
+                           " --update --case " + quote(c.name));
       return v;
     }
     auto outcomes = evaluate_checks(actual, *expected, c.checks, &v.all, {}, &v.flip);
