@@ -327,6 +327,7 @@ nlohmann::json to_json(const Diagnostic& d) { return diagnostic_json(with_flag_n
 
 nlohmann::json to_json(const std::vector<Diagnostic>& ds) {
   std::vector<Diagnostic> named;
+  named.reserve(ds.size());
   for (const Diagnostic& d : ds) named.push_back(with_flag_names(d));
   return diagnostics_json(named);
 }

@@ -125,6 +125,7 @@ double error_value(const Comparison& c, ErrorMetric metric) {
 
 void mark_pareto(std::vector<BenchPoint>& points, ErrorMetric metric) {
   std::vector<std::pair<double, double>> xy;
+  xy.reserve(points.size());
   for (const BenchPoint& p : points)
     xy.emplace_back(p.frame_ms.median, error_value(p.error, metric));
   std::vector<bool> front = pareto_front(xy);

@@ -75,8 +75,8 @@ struct PlotFrame {
   double floor_v = 1e-6;
   bool any_nonzero = false, value_scale = false, multi = false;
   LogAxis xa{1, 10}, ya{1, 10};
-  double X(double v) const { return kLeft + xa.frac(v) * pw; }
-  double Y(double v) const { return kTop + (1 - ya.frac(v)) * ph; }
+  double x_of(double v) const { return kLeft + xa.frac(v) * pw; }
+  double y_of(double v) const { return kTop + (1 - ya.frac(v)) * ph; }
 };
 
 PlotFrame plot_frame(const std::vector<PlotPoint>& points, const PlotText& text) {
@@ -118,14 +118,14 @@ PlotFrame plot_frame(const std::vector<PlotPoint>& points, const PlotText& text)
 void write_axes(std::ostringstream& s, const PlotFrame& f, const std::vector<PlotPoint>& points,
                 const PlotText& text) {
   for (double t : f.xa.ticks()) {
-    double x = f.X(t);
+    double x = f.x_of(t);
     s << "<line x1=\"" << fmt(x) << "\" y1=\"" << kTop << "\" x2=\"" << fmt(x) << "\" y2=\""
       << kTop + f.ph << "\" stroke=\"#e4e4e4\"/>\n"
       << "<text x=\"" << fmt(x) << "\" y=\"" << kTop + f.ph + 16 << "\" text-anchor=\"middle\">"
       << fmt(t, "%g") << "</text>\n";
   }
   for (double e : f.ya.ticks()) {
-    double y = f.Y(e);
+    double y = f.y_of(e);
     s << "<line x1=\"" << kLeft << "\" y1=\"" << fmt(y) << "\" x2=\"" << kLeft + f.pw << "\" y2=\""
       << fmt(y) << "\" stroke=\"#e4e4e4\"/>\n"
       << "<text x=\"" << kLeft - 6 << "\" y=\"" << fmt(y + 4) << "\" text-anchor=\"end\">"
@@ -139,7 +139,7 @@ void write_axes(std::ostringstream& s, const PlotFrame& f, const std::vector<Plo
     << ") rotate(-90)\" text-anchor=\"middle\">" << to_string(text.metric)
     << " against the reference (log)</text>\n";
   if (f.value_scale) {
-    double y = f.Y(text.threshold);
+    double y = f.y_of(text.threshold);
     s << "<line x1=\"" << kLeft << "\" y1=\"" << fmt(y) << "\" x2=\"" << kLeft + f.pw << "\" y2=\""
       << fmt(y) << "\" stroke=\"#3a7\" stroke-dasharray=\"6,4\"/>\n"
       << "<text x=\"" << kLeft + f.pw - 4 << "\" y=\"" << fmt(y - 4)
@@ -147,7 +147,7 @@ void write_axes(std::ostringstream& s, const PlotFrame& f, const std::vector<Plo
   }
   if (f.any_nonzero &&
       std::any_of(points.begin(), points.end(), [](const PlotPoint& p) { return p.error == 0; })) {
-    s << "<text x=\"" << kLeft + 4 << "\" y=\"" << fmt(f.Y(f.floor_v) - 8)
+    s << "<text x=\"" << kLeft + 4 << "\" y=\"" << fmt(f.y_of(f.floor_v) - 8)
       << "\" fill=\"#666\">identical to the reference (0)</text>\n";
   }
   if (f.multi) {  // the legend, top right inside the frame
@@ -175,14 +175,14 @@ void write_points(std::ostringstream& s, const PlotFrame& f, const std::vector<P
   std::vector<size_t> front;
   for (size_t i = 0; i < points.size(); ++i) {
     const PlotPoint& p = points[i];
-    double y = f.Y(f.errors[i]);
-    s << "<line x1=\"" << fmt(f.X(std::max(p.p10, 1e-3))) << "\" y1=\"" << fmt(y) << "\" x2=\""
-      << fmt(f.X(std::max(p.p90, 1e-3))) << "\" y2=\"" << fmt(y) << "\" stroke=\"#bbb\"/>\n";
+    double y = f.y_of(f.errors[i]);
+    s << "<line x1=\"" << fmt(f.x_of(std::max(p.p10, 1e-3))) << "\" y1=\"" << fmt(y) << "\" x2=\""
+      << fmt(f.x_of(std::max(p.p90, 1e-3))) << "\" y2=\"" << fmt(y) << "\" stroke=\"#bbb\"/>\n";
     if (p.front) {
       front.push_back(i);
       continue;
     }
-    s << "<circle cx=\"" << fmt(f.X(f.times[i])) << "\" cy=\"" << fmt(y) << "\" r=\"4\" fill=\""
+    s << "<circle cx=\"" << fmt(f.x_of(f.times[i])) << "\" cy=\"" << fmt(y) << "\" r=\"4\" fill=\""
       << colour(p) << "\"" << (f.multi ? " fill-opacity=\"0.45\"" : "") << "><title>" << tooltip(p)
       << "</title></circle>\n";
   }
@@ -191,12 +191,12 @@ void write_points(std::ostringstream& s, const PlotFrame& f, const std::vector<P
   if (front.size() > 1) {
     s << "<polyline fill=\"none\" stroke=\"" << (f.multi ? "#222" : "#d33")
       << "\" stroke-width=\"1.5\" points=\"";
-    for (size_t i : front) s << fmt(f.X(f.times[i])) << "," << fmt(f.Y(f.errors[i])) << " ";
+    for (size_t i : front) s << fmt(f.x_of(f.times[i])) << "," << fmt(f.y_of(f.errors[i])) << " ";
     s << "\"/>\n";
   }
   for (size_t i : front) {
     const PlotPoint& p = points[i];
-    double x = f.X(f.times[i]), y = f.Y(f.errors[i]);
+    double x = f.x_of(f.times[i]), y = f.y_of(f.errors[i]);
     s << "<circle cx=\"" << fmt(x) << "\" cy=\"" << fmt(y) << "\" r=\"5\" fill=\"" << colour(p)
       << "\"" << (f.multi ? " stroke=\"#222\"" : "") << "><title>" << tooltip(p)
       << "</title></circle>\n"

@@ -163,6 +163,7 @@ TimingStats summarize_times(std::vector<double> samples) {
   for (double s : samples) sum += s;
   t.mean = sum / static_cast<double>(samples.size());
   std::vector<double> dev;
+  dev.reserve(samples.size());
   for (double s : samples) dev.push_back(std::fabs(s - t.median));
   std::sort(dev.begin(), dev.end());
   t.mad = percentile(dev, 0.5);

@@ -377,6 +377,7 @@ Image flip_heatmap(const FlipResult& flip) {
     const double f = t - k;
     uint8_t* o = out.bytes.data() + i * 4;
     for (int c = 0; c < 3; ++c) {
+      // NOLINTNEXTLINE(bugprone-incorrect-roundings): the value is >= 0: + 0.5 and truncation rounds half up
       o[c] = static_cast<uint8_t>(kMagma[k][c] + f * (kMagma[k + 1][c] - kMagma[k][c]) + 0.5);
     }
     o[3] = 255;

@@ -324,6 +324,7 @@ Image difference_heatmap(const Image& actual, const Image& golden, double scale)
   Image out = Image::make(width, height, PixelFormat::kRGBA8);
   if (out.empty()) return out;
   const double inv_scale = scale > 0 ? 1.0 / scale : kInf;
+  // NOLINTNEXTLINE(bugprone-incorrect-roundings): the value is >= 0: + 0.5 and truncation rounds half up
   auto level = [](double t) { return static_cast<uint8_t>(std::clamp(t, 0.0, 1.0) * 255.0 + 0.5); };
   for (int y = 0; y < height; ++y) {
     uint8_t* o = out.row(y);

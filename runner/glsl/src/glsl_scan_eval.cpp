@@ -8,6 +8,30 @@
 namespace toyrun::glsl {
 namespace {
 
+// `a op b` as the preprocessor computes it; nullopt for a division by zero.
+std::optional<long long> apply_binary(const std::string& op, long long a, long long b) {
+  if (op == "||") return (a || b) ? 1 : 0;
+  if (op == "&&") return (a && b) ? 1 : 0;
+  if (op == "|") return a | b;
+  if (op == "^") return a ^ b;
+  if (op == "&") return a & b;
+  if (op == "==") return a == b;
+  if (op == "!=") return a != b;
+  if (op == "<") return a < b;
+  if (op == ">") return a > b;
+  if (op == "<=") return a <= b;
+  if (op == ">=") return a >= b;
+  if (op == "<<") return (b < 0 || b > 62) ? 0 : a << b;
+  if (op == ">>") return (b < 0 || b > 62) ? 0 : a >> b;
+  if (op == "+") return a + b;
+  if (op == "-") return a - b;
+  if (op == "*") return a * b;
+  if (b == 0) return std::nullopt;
+  if (op == "/") return a / b;
+  return a % b;
+}
+
+
 // --- #if expressions --------------------------------------------------------------------------
 
 class Evaluator {
@@ -213,45 +237,9 @@ class Evaluator {
       ++pos_;
       auto rhs = parse_binary(prec + 1);
       if (!rhs) return std::nullopt;
-      long long a = *lhs, b = *rhs;
-      if (op == "||")
-        lhs = (a || b) ? 1 : 0;
-      else if (op == "&&")
-        lhs = (a && b) ? 1 : 0;
-      else if (op == "|")
-        lhs = a | b;
-      else if (op == "^")
-        lhs = a ^ b;
-      else if (op == "&")
-        lhs = a & b;
-      else if (op == "==")
-        lhs = a == b;
-      else if (op == "!=")
-        lhs = a != b;
-      else if (op == "<")
-        lhs = a < b;
-      else if (op == ">")
-        lhs = a > b;
-      else if (op == "<=")
-        lhs = a <= b;
-      else if (op == ">=")
-        lhs = a >= b;
-      else if (op == "<<")
-        lhs = (b < 0 || b > 62) ? 0 : a << b;
-      else if (op == ">>")
-        lhs = (b < 0 || b > 62) ? 0 : a >> b;
-      else if (op == "+")
-        lhs = a + b;
-      else if (op == "-")
-        lhs = a - b;
-      else if (op == "*")
-        lhs = a * b;
-      else if (b == 0)
-        return std::nullopt;
-      else if (op == "/")
-        lhs = a / b;
-      else
-        lhs = a % b;
+      auto value = apply_binary(op, *lhs, *rhs);
+      if (!value) return std::nullopt;
+      lhs = *value;
     }
     return lhs;
   }

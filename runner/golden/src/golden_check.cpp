@@ -193,7 +193,7 @@ Result<Check> parse_check_spec(const std::string& text) {
   std::string left = text.substr(0, op);
   const std::string right = text.substr(op + 2);
   Check check;
-  const double kHuge = std::numeric_limits<double>::max();
+  constexpr double kHuge = std::numeric_limits<double>::max();
   auto bound = parse_real(right, -kHuge, kHuge);
   if (!bound) return bad("bad value '" + right + "': expected a finite number");
   check.bound = *bound;

@@ -135,7 +135,7 @@ int32_t write_impl(const char* path, const char* format_hint, int32_t width, int
     set_error(error, or_unknown(output->geterror()));
     return 1;
   }
-  const OIIO::stride_t pixel_stride = static_cast<OIIO::stride_t>(4 * (is_float ? 4 : 1));
+  const OIIO::stride_t pixel_stride = OIIO::stride_t{4} * (is_float ? 4 : 1);
   if (!output->write_image(type, data, pixel_stride)) {
     std::string message = or_unknown(output->geterror());
     output->close();

@@ -23,6 +23,7 @@ namespace {
 inline uint8_t to_byte(float v) {
   if (!(v > 0.0f)) return 0;  // also NaN
   if (v >= 1.0f) return 255;
+  // NOLINTNEXTLINE(bugprone-incorrect-roundings): the value is >= 0: + 0.5 and truncation rounds half up
   return static_cast<uint8_t>(v * 255.0f + 0.5f);
 }
 

@@ -204,7 +204,7 @@ class Exporter {
   // A file's path as the export names it: relative to the Image pass's folder, else its name.
   std::string media_src(const std::string& source) const {
     fs::path rel = fs::path(source).lexically_relative(image_dir_);
-    const std::string r = rel.generic_string();
+    std::string r = rel.generic_string();
     if (r.empty() || r.rfind("..", 0) == 0) return fs::path(source).filename().generic_string();
     return r;
   }

@@ -11,6 +11,7 @@ namespace {
 constexpr int kSkyFaceSize = 256;
 constexpr int kFacesSize = 16;
 
+// NOLINTNEXTLINE(bugprone-incorrect-roundings): the value is >= 0: + 0.5 and truncation rounds half up
 uint8_t to_byte(float v) { return static_cast<uint8_t>(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f); }
 
 uint32_t hash(uint32_t x) {  // a well-known integer mix (lowbias32)

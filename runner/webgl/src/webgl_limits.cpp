@@ -178,6 +178,7 @@ class Expander {
   }
   std::string out_of_memory(std::string_view token) const {
     return cat({"'", token,
+                // NOLINTNEXTLINE(bugprone-suspicious-missing-comma): one message in two literals
                 "' : out of memory (WebGL: ANGLE's preprocessor refuses a macro call whose "
                 "arguments or replacement expand to more than ",
                 std::to_string(limits_.max_macro_call_tokens), " tokens)"});

@@ -342,6 +342,7 @@ class Sizes {
     if (bytes >= l_.max_private_bytes) {
       out_.push_back({s_.where(name),
                       cat({"'", s_.at(name),
+                           // NOLINTNEXTLINE(bugprone-suspicious-missing-comma): one message in two literals
                            "' : Size of declared private variable exceeds implementation-defined "
                            "limit (",
                            std::to_string(bytes),
@@ -354,6 +355,7 @@ class Sizes {
       total_reported_ = true;
       out_.push_back(
           {s_.where(name),
+           // NOLINTNEXTLINE(bugprone-suspicious-missing-comma): one message in two literals
            cat({"'' : Total size of declared private variables exceeds "
                 "implementation-defined limit (",
                 std::to_string(total_), " bytes with '", s_.at(name), "'; WebGL refuses more than ",

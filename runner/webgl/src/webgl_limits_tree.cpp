@@ -209,6 +209,7 @@ class DepthWalk {
       return;
     }
     v_ = Violation{s_.where(at),
+                   // NOLINTNEXTLINE(bugprone-suspicious-missing-comma): one message in two literals
                    cat({"Expression too complex. (WebGL: ANGLE refuses a shader whose syntax "
                         "tree is deeper than ",
                         std::to_string(l_.max_tree_depth), " levels; here it is at least ",
@@ -314,7 +315,7 @@ class DepthWalk {
 
   void close_group(size_t i) {
     if (groups_.size() == 1) return;
-    Group g = std::move(groups_.back());
+    Group g = groups_.back();
     groups_.pop_back();
     int depth = g.value();
     const bool nonconst = g.nonconst || g.user_call;

@@ -66,10 +66,13 @@ Result<int> pick_count(const std::string& name, std::optional<long long> from_en
   return usage(what_when_none);
 }
 
+// `out` names the variables the macro declares: it cannot be parenthesised.
+// NOLINTBEGIN(bugprone-macro-parentheses)
 #define TRY_NUMBER(out, reader, name)              \
   auto out##_r = (reader).number(name);            \
   if (!out##_r) return std::move(out##_r).error(); \
   const std::optional<long long> out = *out##_r
+// NOLINTEND(bugprone-macro-parentheses)
 
 Result<std::optional<Found>> gitlab(const Reader& r, int count_flag) {
   TRY_NUMBER(index, r, "CI_NODE_INDEX");
