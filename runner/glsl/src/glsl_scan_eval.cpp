@@ -8,6 +8,12 @@
 namespace toyrun::glsl {
 namespace {
 
+// Arithmetic wraps around in 64 bits (unsigned, then two's complement): an overflow in a
+// condition, or a literal too large for 64 bits, is not undefined behaviour here. The loader only
+// follows conditions to find the #includes; the compiler judges the shader's text itself.
+using Bits = unsigned long long;
+long long wrapped(Bits v) { return static_cast<long long>(v); }
+
 // `a op b` as the preprocessor computes it; nullopt for a division by zero.
 std::optional<long long> apply_binary(const std::string& op, long long a, long long b) {
   if (op == "||") return (a || b) ? 1 : 0;
@@ -21,12 +27,13 @@ std::optional<long long> apply_binary(const std::string& op, long long a, long l
   if (op == ">") return a > b;
   if (op == "<=") return a <= b;
   if (op == ">=") return a >= b;
-  if (op == "<<") return (b < 0 || b > 62) ? 0 : a << b;
+  if (op == "<<") return (b < 0 || b > 62) ? 0 : wrapped(Bits(a) << b);
   if (op == ">>") return (b < 0 || b > 62) ? 0 : a >> b;
-  if (op == "+") return a + b;
-  if (op == "-") return a - b;
-  if (op == "*") return a * b;
+  if (op == "+") return wrapped(Bits(a) + Bits(b));
+  if (op == "-") return wrapped(Bits(a) - Bits(b));
+  if (op == "*") return wrapped(Bits(a) * Bits(b));
   if (b == 0) return std::nullopt;
+  if (b == -1) return op == "/" ? wrapped(Bits{0} - Bits(a)) : 0;  // LLONG_MIN / -1 wraps
   if (op == "/") return a / b;
   return a % b;
 }
@@ -187,7 +194,7 @@ class Evaluator {
     if (t == "-" || t == "+" || t == "!" || t == "~") {
       auto v = parse_primary();
       if (!v) return std::nullopt;
-      if (t == "-") return -*v;
+      if (t == "-") return wrapped(Bits{0} - Bits(*v));
       if (t == "!") return *v == 0 ? 1 : 0;
       if (t == "~") return ~*v;
       return v;
@@ -204,15 +211,15 @@ class Evaluator {
         base = 8;
         start = 1;
       }
-      long long v = 0;
+      Bits v = 0;
       if (start >= digits.size()) return base == 8 ? std::optional<long long>(0) : std::nullopt;
       for (size_t k = start; k < digits.size(); ++k) {
         char c = static_cast<char>(std::tolower(static_cast<unsigned char>(digits[k])));
         int d = is_digit(c) ? c - '0' : (c >= 'a' && c <= 'f') ? c - 'a' + 10 : 99;
         if (d >= base) return std::nullopt;
-        v = v * base + d;
+        v = v * static_cast<Bits>(base) + static_cast<Bits>(d);
       }
-      return v;
+      return wrapped(v);
     }
     if (is_ident_start(t[0])) return 0;  // an undefined name counts as 0
     return std::nullopt;

@@ -69,6 +69,20 @@ TEST(GlslScan, Conditionals) {
   EXPECT_EQ(active("#define M \\\n  1\n#if M\nx\n#endif"), "x");
 }
 
+// Overflow in a condition wraps around in 64 bits instead of being undefined (UBSan, which the
+// sanitizer leg runs this under, reports the old `v * base`; the fuzzer found it): a literal too
+// large, a sum, a product, a negated minimum and the minimum divided by -1.
+TEST(GlslScan, ConditionArithmeticWrapsInsteadOfOverflowing) {
+  EXPECT_EQ(active("#if 0x7fffffffffffffff + 1 < 0\nx\n#endif\ny"), "x y");
+  EXPECT_EQ(active("#if 3037000500 * 3037000500 < 0\nx\n#endif\ny"), "x y");
+  EXPECT_EQ(active("#if 55555555555555555555555555555 * 10 || 1\nx\n#endif"), "x");
+  EXPECT_EQ(active("#if -(-0x7fffffffffffffff - 1) < 0\nx\n#endif\ny"), "x y");
+  EXPECT_EQ(active("#if (-0x7fffffffffffffff - 1) / -1 < 0 && (-0x7fffffffffffffff - 1) % -1 == 0"
+                   "\nx\n#endif\ny"),
+            "x y");
+  EXPECT_EQ(active("#if 1 << 62 > 0 && (1 << 62) * 2 < 0\nx\n#endif\ny"), "x y");
+}
+
 TEST(GlslScan, UnreadableConditionIsReported) {
   Scan s = scan("#if 1 +\nx\n#endif\n");
   EXPECT_FALSE(s.conditionals_ok);
