@@ -57,9 +57,12 @@ CaseReport case_with_flag_names(CaseReport c) {
   return c;
 }
 
-int write_reports(const SuiteReport& report, const TestFlags& f) {
-  SuiteReport run = report;
-  for (CaseReport& c : run.cases) c = case_with_flag_names(std::move(c));  // idempotent
+void name_flags(SuiteReport& run) {
+  for (CaseReport& c : run.cases) c = case_with_flag_names(std::move(c));
+}
+
+// The reports of `run`, whose texts name_flags has already given their flags.
+int write_reports(const SuiteReport& run, const TestFlags& f) {
   int code = 0;
   if (!f.json.empty()) {
     if (Status s = write_file_atomic(f.json, report_json(run, f.json)); !s) {
@@ -92,7 +95,7 @@ int write_reports(const SuiteReport& report, const TestFlags& f) {
 int finish_run(SuiteReport& run, const SuiteReport& loaded, const TestFlags& f) {
   run.manifest_errors = loaded.manifest_errors;
   run.shard = loaded.shard;
-  for (CaseReport& c : run.cases) c = case_with_flag_names(std::move(c));
+  name_flags(run);
   std::cerr << "\n" << terminal_safe(summary_table(run));
   const int code = write_reports(run, f);
   return code == 0 ? run.exit_code() : code;
@@ -265,6 +268,7 @@ int run(const TestFlags& f) {
       hung.messages.push_back("timeout: the case did not finish within its time limit");
       run.cases.push_back(hung);
     }
+    name_flags(run);
     write_reports(run, f);
   });
   SessionPool sessions;
